@@ -1,0 +1,88 @@
+"""Sampling a trajectory at a rate, and the limit check every returned trajectory passes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swivel.errors import InvalidInputError, SwivelError
+from swivel.kinematics.rotations import FloatArray
+from swivel.trajectories.limits import DERIVATIVE_TOLERANCE, POSITION_TOLERANCE, KinematicLimits
+from swivel.trajectories.segments import evaluate
+from swivel.trajectories.waypoints import JointTrajectory
+
+MAX_SAMPLE_RATE = 10_000.0  # [Hz]
+TIME_MERGE = 1e-9  # [s] a grid instant this close to a waypoint instant is that instant
+
+
+class TrajectoryLimitError(SwivelError):
+    """A computed trajectory leaves its limits: a bug, reported rather than returned."""
+
+
+@dataclass(frozen=True)
+class Samples:
+    """A trajectory sampled in time.
+
+    Attributes:
+        t: Sample times [s], shape (K,); include 0, the duration and every waypoint instant.
+        q, qd, qdd, qddd: Joint positions [rad], velocities [rad/s], accelerations [rad/s^2], jerks [rad/s^3],
+            shape (K, dof). The jerk is piecewise constant; at a switching instant the value after it is given.
+    """
+
+    t: FloatArray
+    q: FloatArray
+    qd: FloatArray
+    qdd: FloatArray
+    qddd: FloatArray
+
+
+def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float) -> FloatArray:
+    """A uniform grid at ``sample_rate`` [Hz] from 0, plus the duration and every waypoint instant."""
+    if not (np.isfinite(sample_rate) and 0 < sample_rate <= MAX_SAMPLE_RATE):
+        raise InvalidInputError(f"sample_rate must be in (0, {MAX_SAMPLE_RATE:g}] Hz, got {sample_rate!r}")
+    grid = np.arange(int(np.floor(duration * sample_rate + 1e-9)) + 1) / sample_rate
+    grid = grid[grid < duration - TIME_MERGE]
+    marks = np.asarray(waypoint_times, dtype=float)
+    near = np.min(np.abs(grid[:, None] - marks[None, :]), axis=1) <= TIME_MERGE if grid.size else grid.astype(bool)
+    return np.unique(np.concatenate([grid[~near], marks, [duration]]))
+
+
+def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float) -> Samples:
+    """Positions and derivatives at ``sample_rate`` [Hz], checked against the trajectory's limits."""
+    times = sample_times(trajectory.duration, trajectory.waypoint_times, sample_rate)
+    # Sample k belongs to the segment whose start is the last waypoint instant <= t (the end to the last one).
+    index = np.clip(np.searchsorted(trajectory.waypoint_times, times, side="right") - 1, 0, len(trajectory.segments) - 1)
+    dof = trajectory.limits.dof
+    out = [np.empty((times.size, dof)) for _ in range(4)]
+    for i, segment in enumerate(trajectory.segments):
+        rows = index == i
+        values = evaluate(segment, times[rows] - trajectory.waypoint_times[i])
+        for target, value in zip(out, values, strict=True):
+            target[rows] = value
+    samples = Samples(times, *out)
+    check_limits(samples, trajectory.limits)
+    return samples
+
+
+def check_limits(samples: Samples, limits: KinematicLimits) -> None:
+    """Raise TrajectoryLimitError if any sample leaves the position, velocity, acceleration or jerk limits
+    (beyond POSITION_TOLERANCE [rad] / DERIVATIVE_TOLERANCE relative)."""
+    if not all(np.all(np.isfinite(v)) for v in (samples.q, samples.qd, samples.qdd, samples.qddd)):
+        raise TrajectoryLimitError("the trajectory has non-finite samples")
+    low = samples.q < limits.lower - POSITION_TOLERANCE
+    high = samples.q > limits.upper + POSITION_TOLERANCE
+    checks = [("position", low | high)]
+    for what, values, bound in (
+        ("velocity", samples.qd, limits.velocity),
+        ("acceleration", samples.qdd, limits.acceleration),
+        ("jerk", samples.qddd, limits.jerk),
+    ):
+        checks.append((what, np.abs(values) > bound * (1 + DERIVATIVE_TOLERANCE)))
+    for what, bad in checks:
+        if bad.any():
+            k, joint = (int(x) for x in np.argwhere(bad)[0])
+            raise TrajectoryLimitError(
+                f"sample at t = {samples.t[k]:.6f} s leaves the {what} limit of joint {joint + 1} "
+                f"({limits.names[joint]})"
+            )
