@@ -1,4 +1,4 @@
-"""The ``swivel`` command line: serve, models, fk, ik, sweep. Same core as the HTTP API.
+"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan. Same core as the HTTP API.
 
 Errors print one line on stderr (``swivel: error: ...``) and exit with status 2.
 """
@@ -280,6 +280,86 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plan_request(spec: Any) -> tuple[str, Any]:
+    """The spec file's trajectory type and its validated request body (the HTTP schemas)."""
+    from pydantic import ValidationError
+
+    from swivel.api import trajectory_schemas as ts
+
+    if not isinstance(spec, dict) or spec.get("type") not in ("joint", "cartesian"):
+        raise CLIError('the spec must be a JSON object with "type": "joint" or "cartesian"')
+    body = {k: v for k, v in spec.items() if k != "type"}
+    schema = ts.JointTrajectoryRequest if spec["type"] == "joint" else ts.CartesianTrajectoryRequest
+    try:
+        return spec["type"], schema.model_validate(body)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(part) for part in first["loc"]) or "spec"
+        raise CLIError(f"invalid spec: {where}: {first['msg']} ({exc.error_count()} error(s))") from exc
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    from swivel.api.trajectory_routes import plan_cartesian_request, plan_joint_request
+    from swivel.plots import trajectory_plot
+    from swivel.trajectories import Samples, limits_for
+    from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
+
+    kind, request = _plan_request(_read_json(args.spec, "spec"))
+    out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
+    if out_format not in FORMATS:
+        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, got {out_format!r}")
+    show_progress = sys.stderr.isatty() and not args.quiet
+    bar = None
+    if show_progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=100, desc=f"planning {kind}", unit="%", file=sys.stderr, leave=False)
+
+    def progress(fraction: float) -> None:
+        if bar is not None:
+            bar.update(round(100 * fraction) - bar.n)
+
+    if kind == "joint":
+        model, response = plan_joint_request(request)
+    else:
+        model, response = plan_cartesian_request(request, progress)
+    progress(1.0)
+    if bar is not None:
+        bar.close()
+    samples = response.samples
+    arrays = Samples(*(np.asarray(getattr(samples, name)) for name in ("t", "q", "qd", "qdd", "qddd")))
+    if out_format == "csv":
+        text = to_csv(response.joint_names, arrays, degrees=args.degrees, derivatives=args.derivatives)
+    elif out_format == "mot":
+        text = to_mot(response.joint_names, arrays, title=model.name)
+    else:
+        text = to_json(response.model_dump(exclude_none=True))
+    _write(args.output, text.encode())
+    if args.plot:
+        image_format = Path(args.plot).suffix.lstrip(".").lower()
+        if image_format not in PLOT_MEDIA_TYPES:
+            raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
+        limits = limits_for(model, request.limits.velocity, request.limits.acceleration, request.limits.jerk)
+        _write(args.plot, trajectory_plot(response.joint_names, arrays, limits, image_format))
+    if args.output:
+        print(
+            f"{kind} trajectory: {response.duration:.4f} s, {len(samples.t)} samples -> {args.output}",
+            file=sys.stderr,
+        )
+    return 0
+
+
+def _write(target: str | None, data: bytes) -> None:
+    if target is None or target == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+        return
+    try:
+        Path(target).write_bytes(data)
+    except OSError as exc:
+        raise CLIError(f"cannot write {target}: {exc.strerror}") from exc
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="swivel", description="IK and trajectories for 7-DOF arms.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -334,6 +414,18 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--step", type=float, help="phi step (rad, or deg with --degrees; default 1 deg)")
     sweep.add_argument("--plot", help="write the plot to this .png or .svg file")
     sweep.set_defaults(func=cmd_sweep)
+
+    plan = sub.add_parser(
+        "plan", help='plan a trajectory from a JSON spec (an endpoint\'s body plus "type": joint|cartesian)'
+    )
+    plan.add_argument("spec", help="spec file (or inline JSON)")
+    plan.add_argument("--format", choices=("csv", "json", "mot"), help="output format (default: from -o, else json)")
+    plan.add_argument("-o", "--output", help="output file (default stdout)")
+    plan.add_argument("--plot", help="also write q, qd, qdd against time with the limits to this .png or .svg")
+    plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")
+    plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
+    plan.add_argument("--quiet", action="store_true", help="no progress bar")
+    plan.set_defaults(func=cmd_plan)
     return parser
 
 

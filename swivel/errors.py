@@ -47,3 +47,15 @@ class InfeasibleError(SwivelError):
     def __init__(self, message: str, closest: dict[str, object] | None = None) -> None:
         super().__init__(message)
         self.closest = closest
+
+
+class PathError(SwivelError):
+    """A Cartesian path the arm cannot follow: unreachable, blocked by joint limits, or a singular crossing.
+
+    ``fraction`` says where along the path (0 = first pose, 1 = last) and ``pose`` the hand pose there.
+    """
+
+    def __init__(self, message: str, fraction: float, pose: list[list[float]] | None = None) -> None:
+        super().__init__(message)
+        self.fraction = fraction
+        self.pose = pose

@@ -1,8 +1,9 @@
-"""Plots for people (matplotlib, headless): theta_i(phi) sweeps."""
+"""Plots for people (matplotlib, headless): theta_i(phi) sweeps and trajectories against time."""
 
 from __future__ import annotations
 
 import io
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -12,6 +13,8 @@ from swivel.solvers.closed_form import BRANCHES
 if TYPE_CHECKING:
     from swivel.kinematics.model import ArmModel
     from swivel.solvers.sweep import Sweep
+    from swivel.trajectories.limits import KinematicLimits
+    from swivel.trajectories.samples import Samples
 
 
 def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> bytes:
@@ -57,5 +60,38 @@ def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> byte
     axes[-1].set_xlabel("swivel angle φ [deg]")
     buffer = io.BytesIO()
     figure.savefig(buffer, format=image_format, dpi=90)
+    plt.close(figure)
+    return buffer.getvalue()
+
+
+def trajectory_plot(
+    names: Sequence[str], samples: Samples, limits: KinematicLimits | None = None, image_format: str = "png"
+) -> bytes:
+    """Three panels against time: q [deg], qd [deg/s], qdd [deg/s^2] of every joint, each joint's limits
+    (position, velocity, acceleration) drawn dashed in its colour."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True, constrained_layout=True)
+    colours = plt.get_cmap("tab10")
+    panels = (
+        ("q [deg]", samples.q, None if limits is None else (limits.lower, limits.upper)),
+        ("qd [deg/s]", samples.qd, None if limits is None else (-limits.velocity, limits.velocity)),
+        ("qdd [deg/s²]", samples.qdd, None if limits is None else (-limits.acceleration, limits.acceleration)),
+    )
+    for axis, (label, values, bound) in zip(axes, panels, strict=True):
+        for joint, name in enumerate(names):
+            axis.plot(samples.t, np.degrees(values[:, joint]), color=colours(joint), linewidth=1.2, label=name)
+            for value in () if bound is None else (bound[0][joint], bound[1][joint]):
+                if np.isfinite(value):
+                    axis.axhline(np.degrees(value), color=colours(joint), linestyle="--", linewidth=0.7)
+        axis.set_ylabel(label)
+        axis.grid(True, alpha=0.3)
+    axes[0].legend(loc="upper right", fontsize="small", ncol=min(len(names), 4))
+    axes[-1].set_xlabel("time [s]")
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=image_format, dpi=110)
     plt.close(figure)
     return buffer.getvalue()

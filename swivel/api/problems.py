@@ -15,6 +15,7 @@ from swivel.errors import (
     InvalidInputError,
     InvalidModelError,
     NotSRSError,
+    PathError,
     SwivelError,
     UnknownModelError,
     UnreachableError,
@@ -68,6 +69,13 @@ KINDS = {
             "limits exclude it for every swivel angle on every branch; the detail names the blocking "
             "joints and `closest` gives the configuration with the smallest limit violation.",
         ),
+        ProblemKind(
+            "path-blocked",
+            "Path cannot be followed",
+            422,
+            "The Cartesian path leaves the workspace, is blocked by the joint limits, or crosses a "
+            "singularity; `fraction` (0 = first pose, 1 = last) and `pose` say where.",
+        ),
         ProblemKind("not-found", "Not found", 404, "No such route."),
         ProblemKind("method-not-allowed", "Method not allowed", 405, "The route exists but not for this method."),
         ProblemKind("internal", "Internal error", 500, "A bug: please report it with the request id."),
@@ -97,6 +105,8 @@ def _slug_for(error: SwivelError) -> str:
         return "not-srs"
     if isinstance(error, InfeasibleError):
         return "infeasible"
+    if isinstance(error, PathError):
+        return "path-blocked"
     if isinstance(error, InvalidModelError):
         return "invalid-model"
     if isinstance(error, InvalidInputError):
@@ -118,6 +128,8 @@ def install_problem_handlers(app: FastAPI) -> None:
             extra["distance"] = error.distance
         if isinstance(error, InfeasibleError):
             extra["closest"] = error.closest
+        if isinstance(error, PathError):
+            extra.update(fraction=error.fraction, pose=error.pose)
         return problem_response(_slug_for(error), str(error), request, **extra)
 
     @app.exception_handler(RequestValidationError)

@@ -36,7 +36,7 @@ from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 router = APIRouter()
 
-_ERRORS: dict[int | str, dict[str, Any]] = {
+ERRORS: dict[int | str, dict[str, Any]] = {
     status: {"model": schemas.Problem, "content": {"application/problem+json": {}}, "description": text}
     for status, text in (
         (400, "Malformed JSON"),
@@ -191,7 +191,7 @@ def list_models() -> schemas.ModelList:
     response_model=schemas.ModelDetail,
     tags=["models"],
     summary="A built-in model's full definition",
-    responses={404: _ERRORS[404]},
+    responses={404: ERRORS[404]},
 )
 def get_model(model_id: str) -> schemas.ModelDetail:
     model = load_model(model_id)
@@ -222,7 +222,7 @@ def get_model(model_id: str) -> schemas.ModelDetail:
     response_model=schemas.FKResponse,
     tags=["kinematics"],
     summary="Forward kinematics",
-    responses=_ERRORS,
+    responses=ERRORS,
 )
 def fk(request: schemas.FKRequest) -> schemas.FKResponse:
     """Hand pose, shoulder/elbow/wrist/hand points [m] and swivel angle phi [rad] for joint values q [rad]."""
@@ -247,7 +247,7 @@ def fk(request: schemas.FKRequest) -> schemas.FKResponse:
     response_model_exclude_none=True,
     tags=["kinematics"],
     summary="Closed-form IK: at a given swivel angle, or with phi optimised against the joint limits",
-    responses=_ERRORS,
+    responses=ERRORS,
 )
 def ik(request: schemas.IKRequest) -> schemas.IKResponse:
     """With ``phi``: all eight branches (shoulder, elbow, wrist) reaching ``pose`` with the elbow at ``phi``; with
@@ -282,7 +282,7 @@ def ik(request: schemas.IKRequest) -> schemas.IKResponse:
     response_model=schemas.BatchResponse,
     tags=["kinematics"],
     summary="IK with phi optimised, for many poses (vectorised)",
-    responses=_ERRORS,
+    responses=ERRORS,
 )
 def ik_batch(request: schemas.BatchRequest) -> schemas.BatchResponse:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
@@ -316,7 +316,7 @@ def ik_batch(request: schemas.BatchRequest) -> schemas.BatchResponse:
     tags=["kinematics"],
     summary="Joint angles as functions of phi (the thesis's graphs R-1 to R-10), as data or a plot",
     responses={
-        **_ERRORS,
+        **ERRORS,
         200: {
             "content": {"image/png": {}, "image/svg+xml": {}},
             "description": "JSON, or the plot with ?format=png|svg",

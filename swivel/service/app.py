@@ -8,6 +8,7 @@ from fastapi import FastAPI
 import swivel
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
+from swivel.api.trajectory_routes import router as trajectory_router
 from swivel.kinematics.fk import forward_kinematics
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.closed_form import solve_at_phi
@@ -30,6 +31,7 @@ def create_app() -> FastAPI:
     app = FastAPI(title="Swivel", version=swivel.__version__, description=DESCRIPTION)
     install_problem_handlers(app)
     app.include_router(router)
+    app.include_router(trajectory_router)
     for model_id in BUILTIN_MODEL_IDS:  # warm the model cache and the compiled kernels up front
         model = load_model(model_id)
         pose = forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose

@@ -52,7 +52,9 @@ def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float) -> 
     """Positions and derivatives at ``sample_rate`` [Hz], checked against the trajectory's limits."""
     times = sample_times(trajectory.duration, trajectory.waypoint_times, sample_rate)
     # Sample k belongs to the segment whose start is the last waypoint instant <= t (the end to the last one).
-    index = np.clip(np.searchsorted(trajectory.waypoint_times, times, side="right") - 1, 0, len(trajectory.segments) - 1)
+    index = np.clip(
+        np.searchsorted(trajectory.waypoint_times, times, side="right") - 1, 0, len(trajectory.segments) - 1
+    )
     dof = trajectory.limits.dof
     out = [np.empty((times.size, dof)) for _ in range(4)]
     for i, segment in enumerate(trajectory.segments):

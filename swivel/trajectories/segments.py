@@ -56,7 +56,10 @@ class SegmentPlanner:
         given.target_position, given.target_velocity, given.target_acceleration = (s.tolist() for s in target)
         try:
             result = self._ruckig.calculate(given, self._trajectory)
-        except (RuntimeError, ruckig.RuckigError):  # ruckig raises for target states its limits cannot hold (e.g. |v| > max)
+        except (
+            RuntimeError,
+            ruckig.RuckigError,
+        ):  # ruckig raises for target states its limits cannot hold (e.g. |v| > max)
             return False
         return result in (ruckig.Result.Working, ruckig.Result.Finished)
 

@@ -77,7 +77,7 @@ def _holds_velocity(velocity: float, acceleration: float, limits: KinematicLimit
     """Whether the state can bring its acceleration to zero without passing the velocity limit (else ruckig
     would need a braking phase, which leaves the limits)."""
     coast = velocity + acceleration * abs(acceleration) / (2 * limits.jerk[joint])
-    return abs(coast) <= limits.velocity[joint]
+    return bool(abs(coast) <= limits.velocity[joint])
 
 
 class _Search:
@@ -174,9 +174,7 @@ def plan_waypoints(
         if guess.durations.sum() < search.durations.sum():
             search = guess
         _descend(search, limits)
-    segments = tuple(
-        planner.segment(search._state(i), search._state(i + 1)) for i in range(count - 1)
-    )
+    segments = tuple(planner.segment(search._state(i), search._state(i + 1)) for i in range(count - 1))
     times = np.concatenate([[0.0], np.cumsum([s.duration for s in segments])])
     return JointTrajectory(
         segments=segments,
