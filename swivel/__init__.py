@@ -10,6 +10,7 @@ from swivel.errors import (
     InvalidInputError,
     InvalidModelError,
     NotSRSError,
+    PathError,
     SwivelError,
     UnknownModelError,
     UnreachableError,
@@ -21,6 +22,18 @@ from swivel.kinematics.swivel_angle import swivel_angle
 from swivel.models import BUILTIN_MODEL_IDS, builtin_model, human_arm, kuka_iiwa, load_model
 from swivel.solvers.closed_form import BRANCHES, ClosedFormIK, solve_at_phi
 from swivel.solvers.redundancy import Objective, Resolution, resolve
+from swivel.trajectories import (
+    CartesianLimits,
+    CartesianTrajectory,
+    JointTrajectory,
+    KinematicLimits,
+    PhiPolicy,
+    Samples,
+    limits_for,
+    plan_cartesian,
+    plan_waypoints,
+    sample_joint_trajectory,
+)
 
 __version__ = "0.1.0"
 
@@ -28,15 +41,22 @@ __all__ = [
     "BRANCHES",
     "BUILTIN_MODEL_IDS",
     "ArmModel",
+    "CartesianLimits",
+    "CartesianTrajectory",
     "ClosedFormIK",
     "FKResult",
     "InfeasibleError",
     "InvalidInputError",
     "InvalidModelError",
     "Joint",
+    "JointTrajectory",
+    "KinematicLimits",
     "NotSRSError",
     "Objective",
+    "PathError",
+    "PhiPolicy",
     "Resolution",
+    "Samples",
     "SwivelError",
     "UnknownModelError",
     "UnreachableError",
@@ -44,10 +64,14 @@ __all__ = [
     "forward_kinematics",
     "human_arm",
     "kuka_iiwa",
+    "limits_for",
     "load_model",
+    "plan_cartesian",
+    "plan_waypoints",
     "pose_from_matrix",
     "pose_from_position_quaternion",
     "resolve",
+    "sample_joint_trajectory",
     "solve_at_phi",
     "swivel_angle",
 ]

@@ -159,3 +159,44 @@ def test_sweep_writes_a_plot(tmp_path):
         check=False,
     )
     assert bad.returncode == 2 and ".png or .svg" in bad.stderr
+
+
+def _plan_spec(tmp_path, **changes):
+    from swivel.api.trajectory_schemas import JointTrajectoryRequest
+
+    spec = {"type": "joint", **JointTrajectoryRequest.model_config["json_schema_extra"]["examples"][0], **changes}
+    path = tmp_path / "spec.json"
+    path.write_text(json.dumps(spec))
+    return spec, path
+
+
+def test_plan_exports_csv_mot_json_and_plot(tmp_path):
+    spec, path = _plan_spec(tmp_path)
+    csv_out, mot_out, json_out, png = (tmp_path / name for name in ("t.csv", "t.mot", "t.json", "t.png"))
+    swivel("plan", str(path), "-o", str(csv_out), "--plot", str(png))
+    swivel("plan", str(path), "-o", str(mot_out))
+    swivel("plan", str(path), "--format", "json", "-o", str(json_out))
+    body = json.loads(json_out.read_text())
+    names = load_model("kuka-iiwa14").joint_names
+    csv_lines = csv_out.read_text().splitlines()
+    assert csv_lines[0] == ",".join(["time", *names])
+    assert len(csv_lines) - 1 == len(body["samples"]["t"])
+    np.testing.assert_allclose([float(v) for v in csv_lines[-1].split(",")[1:]], spec["waypoints"][-1], atol=1e-9)
+    mot = mot_out.read_text().splitlines()
+    assert "inDegrees=yes" in mot and mot[mot.index("endheader") + 1] == "\t".join(["time", *names])
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"type": "circle"}, '"type": "joint" or "cartesian"'),
+        ({"waypoints": [[0] * 7]}, "invalid spec: waypoints"),
+        ({"waypoints": [[0] * 7, [9] + [0] * 6]}, "waypoint 1: joint 1 (A1)"),
+    ],
+)
+def test_plan_bad_spec_is_one_line_and_exit_2(tmp_path, changes, message):
+    _, path = _plan_spec(tmp_path, **changes)
+    result = swivel("plan", str(path), "-o", str(tmp_path / "out.csv"), check=False)
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and message in result.stderr

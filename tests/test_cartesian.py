@@ -1,0 +1,109 @@
+"""Cartesian paths: exact IK at every sample, the hand on the path, continuous branch and phi, limits."""
+
+import numpy as np
+import pytest
+
+from swivel import PathError, forward_kinematics, load_model
+from swivel.trajectories import CartesianLimits, PhiPolicy, limits_for, plan_cartesian
+from swivel.trajectories.path import pose_path, rotation_angle
+
+ARM = load_model("human-arm-left")
+LIMITS = limits_for(ARM, [2.0] * 7, [10.0] * 7, [100.0] * 7)
+Q_START = np.radians([30, 60, 20, 70, 0, 10, 0])
+START = forward_kinematics(ARM, Q_START)
+
+
+def _line(offset):
+    end = START.pose[0].copy()
+    end[:3, 3] += offset
+    return np.stack([START.pose[0], end])
+
+
+def _check(trajectory, model=ARM):
+    fk = forward_kinematics(model, trajectory.samples.q)
+    np.testing.assert_allclose(fk.pose[:, :3, 3], trajectory.hand_poses[:, :3, 3], atol=1e-9)
+    assert rotation_angle(fk.pose[:, :3, :3], trajectory.hand_poses[:, :3, :3]).max() < 1e-9
+    np.testing.assert_allclose(fk.phi, trajectory.phi, atol=1e-7)
+    # continuous: no joint moves more per sample than its velocity limit allows
+    steps = np.abs(np.diff(trajectory.samples.q, axis=0))
+    dt = np.diff(trajectory.samples.t)[:, None]
+    assert np.all(steps <= LIMITS.velocity * dt * 1.01 + 1e-9)
+
+
+@pytest.mark.parametrize(
+    "policy",
+    [
+        PhiPolicy("closest_q"),
+        PhiPolicy("max_margin"),
+        PhiPolicy("fixed", phi=float(START.phi[0])),
+        PhiPolicy("interpolate", phis=(float(START.phi[0]), float(START.phi[0]) + 0.3)),
+    ],
+    ids=lambda p: p.kind,
+)
+def test_line_every_policy(policy):
+    poses = _line([0.0, 0.15, -0.1])
+    trajectory = plan_cartesian(ARM, poses, LIMITS, phi_policy=policy, q0=Q_START, sample_rate=500)
+    _check(trajectory)
+    # hand on the straight line between the two poses
+    p0, p1 = poses[:, :3, 3]
+    hand = trajectory.hand_poses[:, :3, 3]
+    direction = (p1 - p0) / np.linalg.norm(p1 - p0)
+    off_line = (hand - p0) - np.outer((hand - p0) @ direction, direction)
+    assert np.abs(off_line).max() < 1e-9
+    np.testing.assert_allclose(hand[[0, -1]], [p0, p1], atol=1e-12)
+    assert trajectory.samples.qd[[0, -1]] == pytest.approx(0, abs=1e-9)
+    if policy.kind == "fixed":
+        np.testing.assert_allclose(trajectory.phi, policy.phi, atol=1e-9)
+    if policy.kind == "interpolate":
+        np.testing.assert_allclose(trajectory.phi[[0, -1]], policy.phis, atol=1e-9)
+    if policy.kind == "closest_q":
+        np.testing.assert_allclose(trajectory.samples.q[0], Q_START, atol=1e-3)
+
+
+def test_linear_stops_at_each_pose_and_none_passes_through():
+    square = _line([0.0, 0.1, 0.0])
+    corner = square[1].copy()
+    corner[:3, 3] += [0.0, 0.0, -0.1]
+    poses = np.concatenate([square, corner[None]])
+    linear = plan_cartesian(ARM, poses, LIMITS, q0=Q_START, sample_rate=200)
+    _check(linear)
+    at = np.searchsorted(linear.samples.t, linear.waypoint_times)
+    assert np.abs(linear.samples.qd[at]).max() < 1e-9
+    # a dense arc as given: one motion, no stop at the listed poses
+    angles = np.linspace(0, np.pi / 2, 40)
+    arc = np.repeat(START.pose[:1], angles.size, axis=0)
+    arc[:, 1, 3] += 0.08 * np.sin(angles)
+    arc[:, 2, 3] += 0.08 * (np.cos(angles) - 1)
+    dense = plan_cartesian(ARM, arc, LIMITS, interpolation="none", q0=Q_START, sample_rate=200)
+    _check(dense)
+    at = np.searchsorted(dense.samples.t, dense.waypoint_times[1:-1])
+    assert np.all(np.abs(dense.samples.qd[at]).max(axis=1) > 1e-3)
+    np.testing.assert_allclose(dense.hand_poses[at, :3, 3], arc[1:-1, :3, 3], atol=1e-6)
+
+
+def test_cartesian_speed_limit_is_respected():
+    poses = _line([0.0, 0.15, 0.0])
+    trajectory = plan_cartesian(
+        ARM,
+        poses,
+        limits_for(ARM, [10.0] * 7, [50.0] * 7, [500.0] * 7),
+        q0=Q_START,
+        cartesian_limits=CartesianLimits(speed=0.05),
+        sample_rate=1000,
+    )
+    hand = trajectory.hand_poses[:, :3, 3]
+    speed = np.linalg.norm(np.diff(hand, axis=0), axis=1) / np.diff(trajectory.samples.t)
+    assert speed.max() <= 0.05 * (1 + 1e-3)
+    assert speed.max() > 0.03  # and it is not absurdly slow
+
+
+def test_unreachable_path_says_where():
+    with pytest.raises(PathError, match="out of reach") as error:
+        plan_cartesian(ARM, _line([0.6, 0.0, 0.0]), LIMITS, q0=Q_START)
+    assert 0 < error.value.fraction < 1
+    assert np.linalg.norm(np.array(error.value.pose)[:3, 3]) > 0.5
+
+
+def test_repeated_pose_is_rejected():
+    with pytest.raises(Exception, match="poses 0 and 1 are the same"):
+        pose_path(np.stack([START.pose[0], START.pose[0]]))

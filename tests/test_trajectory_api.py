@@ -1,0 +1,84 @@
+"""The trajectory endpoints on the live server: contracts, limits, and problem answers."""
+
+import copy
+
+import numpy as np
+import pytest
+
+from swivel import forward_kinematics, load_model
+from swivel.api.trajectory_schemas import CartesianTrajectoryRequest, JointTrajectoryRequest
+
+PROBLEM = "application/problem+json"
+
+
+def _example(schema):
+    return copy.deepcopy(schema.model_config["json_schema_extra"]["examples"][0])
+
+
+@pytest.mark.parametrize("schema", [JointTrajectoryRequest, CartesianTrajectoryRequest], ids=["joint", "cartesian"])
+def test_examples_plan_within_their_limits(client, schema):
+    body = _example(schema)
+    kind = "joint" if schema is JointTrajectoryRequest else "cartesian"
+    response = client.post(f"/v1/trajectories/{kind}", json=body)
+    assert response.status_code == 200, response.text
+    out = response.json()
+    samples = {k: np.array(v) for k, v in out["samples"].items() if v is not None and k != "hand_pose"}
+    model = load_model(body["model"])
+    assert out["joint_names"] == model.joint_names
+    assert samples["t"][0] == 0 and samples["t"][-1] == pytest.approx(out["duration"])
+    assert set(out["waypoint_times"]) <= set(samples["t"].tolist())
+    limits = body["limits"]
+    velocity = limits.get("velocity") or [j.velocity for j in model.joints]
+    assert np.all(np.abs(samples["qd"]) <= np.array(velocity) * (1 + 1e-9))
+    assert np.all(np.abs(samples["qdd"]) <= np.array(limits["acceleration"]) * (1 + 1e-9))
+    assert np.all(np.abs(samples["qddd"]) <= np.array(limits["jerk"]) * (1 + 1e-9))
+    assert np.all((samples["q"] >= model.lower - 1e-9) & (samples["q"] <= model.upper + 1e-9))
+    if kind == "joint":
+        at = np.searchsorted(samples["t"], out["waypoint_times"])
+        np.testing.assert_allclose(samples["q"][at], body["waypoints"], atol=1e-9)
+        assert out["duration"] < out["stop_and_go_duration"]
+    else:
+        fk = forward_kinematics(model, samples["q"])
+        hand = np.array([p["position"] for p in out["samples"]["hand_pose"]])
+        np.testing.assert_allclose(fk.pose[:, :3, 3], hand, atol=1e-6)
+        np.testing.assert_allclose(fk.phi, samples["phi"], atol=1e-6)
+        np.testing.assert_allclose(hand[[0, -1]], [p["position"] for p in body["poses"]], atol=1e-3)
+
+
+def _problem(response, kind):
+    assert response.status_code == 422, response.text
+    assert response.headers["content-type"].startswith(PROBLEM)
+    body = response.json()
+    assert body["type"] == f"/problems/{kind}"
+    return body
+
+
+def test_waypoint_outside_limits_names_waypoint_and_joint(client):
+    body = _example(JointTrajectoryRequest)
+    body["waypoints"][1][3] = 2.5
+    detail = _problem(client.post("/v1/trajectories/joint", json=body), "validation")["detail"]
+    assert "waypoint 1: joint 4 (A4)" in detail
+
+
+@pytest.mark.parametrize("bad", [[0, 5, 5, 5, 5, 5, 5], [5, 5, 5], [-1, 5, 5, 5, 5, 5, 5]])
+def test_limits_must_be_positive_with_seven_values(client, bad):
+    body = _example(JointTrajectoryRequest)
+    body["limits"]["acceleration"] = bad
+    _problem(client.post("/v1/trajectories/joint", json=body), "validation")
+
+
+def test_human_arm_without_velocity_limits_needs_them(client):
+    body = _example(CartesianTrajectoryRequest)
+    del body["limits"]["velocity"]
+    assert (
+        "limits.velocity is required"
+        in _problem(client.post("/v1/trajectories/cartesian", json=body), "validation")["detail"]
+    )
+
+
+def test_unfollowable_path_says_where(client):
+    body = _example(CartesianTrajectoryRequest)
+    body["poses"][1]["position"] = [1.2, 0.3, 0.0]
+    problem = _problem(client.post("/v1/trajectories/cartesian", json=body), "path-blocked")
+    assert 0 <= problem["fraction"] <= 1 and len(problem["pose"]) == 4
+    assert "% of the path" in problem["detail"]

@@ -1,0 +1,77 @@
+"""Multi-waypoint jerk-limited planning: exact pass-through, limits everywhere, shorter than stop-and-go."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from swivel import InvalidInputError, load_model
+from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
+from swivel.trajectories.samples import check_limits
+
+IIWA = load_model("kuka-iiwa14")
+LIMITS = limits_for(IIWA, np.radians([85, 85, 100, 75, 130, 135, 135]), [5.0] * 7, [50.0] * 7)
+
+
+def _dense(trajectory):
+    return sample_joint_trajectory(trajectory, 2000.0)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(2, 6))
+def test_random_waypoints_pass_exactly_and_respect_every_limit(seed, count):
+    rng = np.random.default_rng(seed)
+    waypoints = rng.uniform(IIWA.lower, IIWA.upper, size=(count, 7))
+    trajectory = plan_waypoints(waypoints, LIMITS)
+    samples = _dense(trajectory)  # raises if any sample leaves a limit
+    at = np.searchsorted(samples.t, trajectory.waypoint_times)
+    np.testing.assert_allclose(samples.t[at], trajectory.waypoint_times, atol=0)
+    np.testing.assert_allclose(samples.q[at], waypoints, atol=1e-9)
+    assert trajectory.duration <= trajectory.stop_and_go_duration + 1e-9
+    # the reported derivatives are those of the positions
+    np.testing.assert_allclose(np.gradient(samples.q, samples.t, axis=0)[1:-1], samples.qd[1:-1], atol=5e-3)
+
+
+def test_pass_through_is_shorter_than_stopping_when_the_joints_keep_their_direction():
+    waypoints = np.linspace(np.full(7, -0.8), np.full(7, 0.8), 5)
+    trajectory = plan_waypoints(waypoints, LIMITS)
+    assert trajectory.duration < 0.8 * trajectory.stop_and_go_duration
+    assert np.all(np.abs(trajectory.waypoint_velocity[1:-1]) > 0.1)
+    stop_and_go = plan_waypoints(waypoints, LIMITS, optimise=False)
+    assert stop_and_go.duration == pytest.approx(trajectory.stop_and_go_duration)
+    np.testing.assert_array_equal(stop_and_go.waypoint_velocity, 0)
+
+
+def test_waypoints_next_to_the_position_limits_stay_inside_them():
+    upper = IIWA.upper - 1e-3
+    waypoints = np.array([np.zeros(7), upper, upper * 0.2, upper, np.zeros(7)])
+    samples = _dense(plan_waypoints(waypoints, LIMITS))
+    assert np.all(samples.q <= IIWA.upper + 1e-9)
+
+
+def test_start_and_target_states_are_honoured():
+    v0, v1 = np.full(7, 0.3), np.full(7, -0.2)
+    trajectory = plan_waypoints([np.zeros(7), np.full(7, 0.5)], LIMITS, start_velocity=v0, target_velocity=v1)
+    samples = _dense(trajectory)
+    np.testing.assert_allclose(samples.qd[0], v0, atol=1e-9)
+    np.testing.assert_allclose(samples.qd[-1], v1, atol=1e-9)
+
+
+def test_bad_waypoints_and_limits_name_the_culprit():
+    waypoints = np.zeros((3, 7))
+    waypoints[2, 3] = 3.0
+    with pytest.raises(InvalidInputError, match=r"waypoint 2: joint 4 \(A4\) = 3 rad lies outside"):
+        plan_waypoints(waypoints, LIMITS)
+    with pytest.raises(InvalidInputError, match=r"limits.jerk\[2\] \(A3\) must be positive and finite"):
+        limits_for(IIWA, None, [5.0] * 7, [50, 50, 0, 50, 50, 50, 50])
+    with pytest.raises(InvalidInputError, match="limits.velocity is required"):
+        limits_for(load_model("human-arm-left"), None, [5.0] * 7, [50.0] * 7)
+    with pytest.raises(InvalidInputError, match="start_velocity"):
+        plan_waypoints(np.zeros((2, 7)), LIMITS, start_velocity=[9.0] * 7)
+
+
+def test_check_limits_reports_a_violation():
+    samples = _dense(plan_waypoints([np.zeros(7), np.full(7, 0.5)], LIMITS))
+    samples.qd[5, 2] = 2 * LIMITS.velocity[2]
+    with pytest.raises(Exception, match="velocity limit of joint 3"):
+        check_limits(samples, LIMITS)
