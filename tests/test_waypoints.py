@@ -64,7 +64,7 @@ def test_bad_waypoints_and_limits_name_the_culprit():
         plan_waypoints(waypoints, LIMITS)
     with pytest.raises(InvalidInputError, match=r"limits.jerk\[2\] \(A3\) must be positive and finite"):
         limits_for(IIWA, None, [5.0] * 7, [50, 50, 0, 50, 50, 50, 50])
-    with pytest.raises(InvalidInputError, match="limits.velocity is required"):
+    with pytest.raises(InvalidInputError, match=r"limits\.velocity is required"):
         limits_for(load_model("human-arm-left"), None, [5.0] * 7, [50.0] * 7)
     with pytest.raises(InvalidInputError, match="start_velocity"):
         plan_waypoints(np.zeros((2, 7)), LIMITS, start_velocity=[9.0] * 7)

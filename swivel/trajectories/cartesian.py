@@ -33,7 +33,9 @@ from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
 GRID_SPACING = 5e-4  # [m of path parameter] between grid points
 MIN_GRID_INTERVALS = 64
 MAX_GRID_POINTS = 200_000
-PHI_SPACING = 5e-3  # [m] between the points where an optimised phi is computed
+# [m] between the points where an optimised phi is computed, coarsest first: a coarser spline is smoother
+# (a faster path), a finer one follows the optimum (and the feasible set) more closely.
+PHI_SPACINGS = (5e-2, 2e-2, 5e-3)
 MIN_PHI_INTERVALS = 8
 JUMP = 0.05  # [rad] a joint step between neighbouring grid points larger than this is a discontinuity
 DERIVATIVE_MARGIN = 1.01  # grid derivative bounds are inflated by this factor
@@ -130,14 +132,20 @@ def _wrapped_distance(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def _optimised_phi(
-    model: ArmModel, path: PosePath, s: FloatArray, section: np.ndarray, policy: PhiPolicy, q0: FloatArray | None
+    model: ArmModel,
+    path: PosePath,
+    s: FloatArray,
+    section: np.ndarray,
+    policy: PhiPolicy,
+    q0: FloatArray | None,
+    spacing: float,
 ) -> tuple[int, FloatArray]:
     """Branch and phi on the grid from the redundancy resolution on a coarser grid, joined by a cubic
     spline per section: the optimiser's 1e-9 rad noise would dominate third derivatives on the fine grid."""
     coarse_parts = []
     for index in range(int(section.max()) + 1):
         start, end = s[section == index][[0, -1]]
-        count = max(MIN_PHI_INTERVALS, int(np.ceil((end - start) / PHI_SPACING))) + 1
+        count = max(MIN_PHI_INTERVALS, int(np.ceil((end - start) / spacing))) + 1
         coarse_parts.append((index, np.linspace(start, end, count)))
     coarse = np.concatenate([part for _, part in coarse_parts])
     objective = Objective("closest_q", q=tuple(q0)) if policy.kind == "closest_q" and q0 is not None else Objective()
@@ -169,6 +177,7 @@ def _branch_and_phi(
     poses: FloatArray,
     policy: PhiPolicy,
     q0: FloatArray | None,
+    spacing: float,
 ) -> tuple[int, FloatArray]:
     if policy.kind == "fixed":
         if policy.phi is None:
@@ -179,7 +188,7 @@ def _branch_and_phi(
             raise InvalidInputError(f"phi_policy interpolate needs one phi per pose ({path.poses.shape[0]})")
         phi = np.interp(s, path.knots, np.asarray(policy.phis, dtype=float))
     else:
-        return _optimised_phi(model, path, s, section, policy, q0)
+        return _optimised_phi(model, path, s, section, policy, q0, spacing)
     first = solve_at_phi(model, poses[:1], phi[:1])
     if not first.reachable[0]:
         raise _fail(path, 0.0, "the pose is out of reach")
@@ -200,7 +209,28 @@ def _solve_grid(
 ) -> tuple[int, _Grid]:
     s, section = _grid_s(sections)
     poses = path.at(s)
-    branch, phi = _branch_and_phi(model, path, s, section, poses, policy, q0)
+    spacings = PHI_SPACINGS if policy.kind in ("closest_q", "max_margin") else PHI_SPACINGS[-1:]
+    for attempt, spacing in enumerate(spacings):
+        try:
+            branch, phi = _branch_and_phi(model, path, s, section, poses, policy, q0, spacing)
+            return branch, _follow(model, path, s, section, poses, branch, phi, len(sections))
+        except PathError:
+            if attempt == len(spacings) - 1:
+                raise
+    raise AssertionError("unreachable")  # the loop returns or raises
+
+
+def _follow(
+    model: ArmModel,
+    path: PosePath,
+    s: FloatArray,
+    section: np.ndarray,
+    poses: FloatArray,
+    branch: int,
+    phi: FloatArray,
+    section_count: int,
+) -> _Grid:
+    """The grid solved on ``branch`` at ``phi``, or PathError where it cannot be followed."""
     solution = solve_at_phi(model, poses, phi)
     for flags, message in (
         (~solution.reachable, "the pose is out of reach"),
@@ -215,13 +245,13 @@ def _solve_grid(
     if np.any(step > JUMP):
         raise _fail(path, float(s[int(np.argmax(step > JUMP))]), "the joints jump (a singular crossing)")
     derivatives: list[FloatArray] = [np.zeros_like(q) for _ in range(3)]
-    for index in range(len(sections)):
+    for index in range(section_count):
         rows = section == index
         values = q[rows]
         for order in range(3):
             values = np.gradient(values, s[rows], axis=0)
             derivatives[order][rows] = values
-    return branch, _Grid(s, section, phi, q, (derivatives[0], derivatives[1], derivatives[2]))
+    return _Grid(s, section, phi, q, (derivatives[0], derivatives[1], derivatives[2]))
 
 
 def _path_speed_bounds(

@@ -66,10 +66,13 @@ def _slerp(start: FloatArray, end: FloatArray, u: FloatArray) -> FloatArray:
 
 
 def rotation_angle(start: FloatArray, end: FloatArray) -> FloatArray:
-    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3)."""
+    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3); atan2 of the sine and
+    cosine parts, accurate near 0 and pi (arccos of the trace alone loses half the digits near 0)."""
     relative = np.einsum("...ji,...jk->...ik", start, end)
     cosine = (np.trace(relative, axis1=-2, axis2=-1) - 1) / 2
-    angle: FloatArray = np.arccos(np.clip(cosine, -1.0, 1.0))
+    skew = relative - np.swapaxes(relative, -1, -2)
+    sine = np.sqrt(skew[..., 0, 1] ** 2 + skew[..., 0, 2] ** 2 + skew[..., 1, 2] ** 2) / 2
+    angle: FloatArray = np.arctan2(sine, cosine)
     return angle
 
 
