@@ -15,6 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from benchmarks import trajectories  # noqa: E402
 from benchmarks.thesis_algorithm import thesis_ik  # noqa: E402
 from swivel import forward_kinematics, load_model, solve_at_phi  # noqa: E402
 from swivel.solvers.redundancy import resolve  # noqa: E402
@@ -194,6 +195,8 @@ def closed_form_rows() -> list[tuple[str, str, str, str]]:
 def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
+    trajectory_rows = trajectories.waypoint_rows() + trajectories.point_to_point_rows() + trajectories.cartesian_rows()
+    _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
 
 
 if __name__ == "__main__":

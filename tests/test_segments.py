@@ -1,10 +1,11 @@
 """ruckig segments stored as phase arrays: sampling agrees with ruckig, position extrema are exact."""
 
 import numpy as np
+import pytest
 import ruckig
 
 from swivel.trajectories.limits import KinematicLimits
-from swivel.trajectories.segments import SegmentPlanner, _position_range, evaluate
+from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner, evaluate, position_range
 
 
 def _limits(dof=2, lower=-10.0, upper=10.0):
@@ -44,9 +45,25 @@ def test_evaluate_matches_ruckig_at_time():
 
 def test_position_range_finds_the_turning_point_in_a_zero_jerk_phase():
     # Moving up at 1 rad/s while decelerating at 3 rad/s^2 (zero jerk): the turning point lies mid-phase.
-    low, high = _position_range([0.5, 0, 0, 0, 0, 0, 0], [0.0] * 7, [0.0] * 8, [1.0] + [0.0] * 7, [-3.0] + [0.0] * 7)
-    assert abs(high - 1 / 6) < 1e-12  # v^2 / (2 |a|)
-    assert low == 0.0
+    durations = np.array([[0.5, 0, 0, 0, 0, 0, 0]])
+    segment = Segment(
+        duration=0.5,
+        phase_start=np.cumsum(durations, axis=1) - durations,
+        jerk=np.zeros((1, 7)),
+        position=np.array([[0.0] + [0.5 - 3 * 0.25 / 2] * 6]),
+        velocity=np.array([[1.0, -0.5, -0.5, -0.5, -0.5, -0.5, -0.5]]),
+        acceleration=np.full((1, 7), -3.0),
+    )
+    low, high = position_range(segment, durations, np.array([0.125]))
+    assert abs(high[0] - 1 / 6) < 1e-12  # v^2 / (2 |a|)
+    assert low[0] == 0.0  # the start; the end is at 0.125
+
+
+def test_segment_reports_the_joint_that_leaves_its_limits():
+    planner = SegmentPlanner(_limits(dof=2, lower=-1.0, upper=1.0))
+    with pytest.raises(PositionLimitError) as error:
+        planner.segment(_state([0.95, 0.0], [1.4, 0.0], [0.0, 0.0]), _state([0.0, 0.1], [0.0, 0.0], [0.0, 0.0]))
+    assert error.value.joints == [0]
 
 
 def test_duration_is_infinite_when_the_motion_must_leave_the_position_limits():

@@ -49,6 +49,8 @@ def _bound(values: Sequence[float] | None, fallback: FloatArray | None, what: st
     array = np.asarray(values, dtype=float)
     if array.shape != (len(names),):
         raise InvalidInputError(f"limits.{what} must have {len(names)} values, got shape {array.shape}")
+    if np.all(np.isfinite(array) & (array > 0)):
+        return array
     for index, (name, value) in enumerate(zip(names, array, strict=True)):
         if not (np.isfinite(value) and value > 0):
             raise InvalidInputError(
@@ -95,6 +97,8 @@ def check_waypoints(waypoints: object, limits: KinematicLimits) -> FloatArray:
         raise InvalidInputError(
             f"waypoints must be at least 2 configurations of {limits.dof} joint values, got shape {array.shape}"
         )
+    if np.all(np.isfinite(array)) and np.all((array >= limits.lower) & (array <= limits.upper)):
+        return array
     for index, row in enumerate(array):
         for joint, (value, lo, hi) in enumerate(zip(row, limits.lower, limits.upper, strict=True)):
             if not np.isfinite(value):

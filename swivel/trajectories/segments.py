@@ -47,8 +47,8 @@ class SegmentPlanner:
         self._input.max_acceleration = limits.acceleration.tolist()
         self._input.max_jerk = limits.jerk.tolist()
         self._trajectory = ruckig.Trajectory(limits.dof)
-        self._lower = (limits.lower - POSITION_TOLERANCE).tolist()
-        self._upper = (limits.upper + POSITION_TOLERANCE).tolist()
+        self._lower = limits.lower - POSITION_TOLERANCE
+        self._upper = limits.upper + POSITION_TOLERANCE
 
     def _calculate(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> bool:
         given = self._input
@@ -63,30 +63,33 @@ class SegmentPlanner:
             return False
         return result in (ruckig.Result.Working, ruckig.Result.Finished)
 
-    def _inside_positions(self) -> bool:
-        # Our own extrema: ruckig 0.19's position_extrema misses a turning point inside a zero-jerk phase.
-        for profile, lo, hi in zip(self._trajectory.profiles[0], self._lower, self._upper, strict=True):
-            low, high = _position_range(profile.t, profile.j, profile.p, profile.v, profile.a)
-            if low < lo or high > hi:
-                return False
-        return True
-
     def duration(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> float:
         """Minimum synchronised duration [s] from ``start`` to ``target`` (each (position, velocity,
-        acceleration) arrays), or inf if no motion within the limits exists (position limits included)."""
-        if not self._calculate(start, target) or not self._inside_positions():
+        acceleration) arrays), or inf if ruckig finds no motion or its position extrema leave the limits.
+
+        A fast screen for searches: ruckig 0.19's extrema can miss a turning point inside a zero-jerk phase,
+        so :meth:`segment` checks the exact extrema of the motion it returns."""
+        if not self._calculate(start, target):
             return float("inf")
+        for extrema, lo, hi in zip(self._trajectory.position_extrema, self._lower, self._upper, strict=True):
+            if extrema.min < lo or extrema.max > hi:
+                return float("inf")
         return float(self._trajectory.duration)
 
     def segment(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> Segment:
-        """The segment itself; raises SwivelError if :meth:`duration` would be inf."""
-        if not self._calculate(start, target) or not self._inside_positions():
-            raise SwivelError("no jerk-limited motion between these states stays inside the limits")
+        """The segment itself.
+
+        Raises:
+            SwivelError: ruckig finds no motion, or the start state needs a braking phase.
+            PositionLimitError: The motion leaves the position limits (``joints`` says which).
+        """
+        if not self._calculate(start, target):
+            raise SwivelError("no jerk-limited motion between these states")
         profiles = self._trajectory.profiles[0]
         if any(p.brake.duration > 0 or p.accel.duration > 0 for p in profiles):
             raise SwivelError("a start state outside the velocity or acceleration limits needs a braking phase")
         durations = np.array([p.t for p in profiles])
-        return Segment(
+        segment = Segment(
             duration=float(self._trajectory.duration),
             phase_start=np.cumsum(durations, axis=1) - durations,
             jerk=np.array([p.j for p in profiles]),
@@ -94,31 +97,39 @@ class SegmentPlanner:
             velocity=np.array([p.v[:7] for p in profiles]),
             acceleration=np.array([p.a[:7] for p in profiles]),
         )
+        low, high = position_range(segment, durations, np.array([p.p[7] for p in profiles]))
+        outside = np.flatnonzero((low < self._lower) | (high > self._upper))
+        if outside.size:
+            raise PositionLimitError(outside.tolist())
+        return segment
 
 
-def _position_range(
-    durations: list[float], jerks: list[float], p: list[float], v: list[float], a: list[float]
-) -> tuple[float, float]:
-    """Smallest and largest position of one joint's seven-phase profile: the phase ends and every
-    turning point (velocity zero) inside a phase."""
-    low, high = min(p), max(p)
-    for k in range(7):
-        duration, j, v0, a0 = durations[k], jerks[k], v[k], a[k]
-        if duration <= 0:
-            continue
-        if j == 0.0:
-            roots = [-v0 / a0] if a0 != 0.0 else []
-        else:  # v0 + a0 tau + j tau^2 / 2 = 0
-            disc = a0 * a0 - 2.0 * j * v0
-            if disc < 0:
-                continue
-            root = disc**0.5
-            roots = [(-a0 - root) / j, (-a0 + root) / j]
-        for tau in roots:
-            if 0.0 < tau < duration:
-                value = p[k] + tau * (v0 + tau * (a0 / 2.0 + tau * j / 6.0))
-                low, high = min(low, value), max(high, value)
-    return low, high
+class PositionLimitError(SwivelError):
+    """A segment leaves the position limits of ``joints`` (indices)."""
+
+    def __init__(self, joints: list[int]) -> None:
+        super().__init__(f"the motion leaves the position limits of joints {[j + 1 for j in joints]}")
+        self.joints = joints
+
+
+def position_range(segment: Segment, durations: FloatArray, end: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Smallest and largest position of each joint over the segment: phase starts, the ``end`` positions,
+    and every turning point (velocity zero) inside a phase. Returns two arrays of shape (dof,)."""
+    j, a0, v0, p0 = segment.jerk, segment.acceleration, segment.velocity, segment.position
+    with np.errstate(divide="ignore", invalid="ignore"):
+        linear = np.where(a0 != 0, -v0 / a0, -1.0)  # zero jerk: v0 + a0 tau = 0
+        root = np.sqrt(np.maximum(a0 * a0 - 2 * j * v0, 0.0))
+        has_roots = a0 * a0 - 2 * j * v0 >= 0
+        first = np.where(has_roots, (-a0 - root) / j, -1.0)
+        second = np.where(has_roots, (-a0 + root) / j, -1.0)
+    candidates = [p0]
+    for tau in (np.where(j == 0, linear, first), np.where(j == 0, -1.0, second)):
+        inside = (tau > 0) & (tau < durations)
+        tau = np.where(inside, tau, 0.0)
+        value = p0 + tau * (v0 + tau * (a0 / 2 + tau * j / 6))
+        candidates.append(np.where(inside, value, p0))
+    stacked = np.concatenate(candidates, axis=1)
+    return np.minimum(stacked.min(axis=1), end), np.maximum(stacked.max(axis=1), end)
 
 
 def evaluate(segment: Segment, times: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -17,7 +17,7 @@ import numpy as np
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import KinematicLimits, check_waypoints
-from swivel.trajectories.segments import Segment, SegmentPlanner
+from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner
 
 # Coordinate-descent step sizes, as fractions of each joint's velocity / acceleration limit.
 STEP_FRACTIONS = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)
@@ -109,14 +109,18 @@ class _Search:
         return False
 
 
-def _descend(search: _Search, limits: KinematicLimits) -> None:
+def _descend(
+    search: _Search, limits: KinematicLimits, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]]
+) -> None:
     interior = range(1, len(search.waypoints) - 1)
-    for fraction in STEP_FRACTIONS:
-        for _ in range(MAX_PASSES):
+    for fraction in steps:
+        for _ in range(passes):
             improved = False
             for i in interior:
                 for values, bound in ((search.velocity, limits.velocity), (search.acceleration, limits.acceleration)):
                     for joint in range(limits.dof):
+                        if (i, joint) in frozen:
+                            continue
                         step = fraction * bound[joint]
                         for candidate in (values[i, joint] + step, values[i, joint] - step):
                             if abs(candidate) <= bound[joint] and search.try_move(values, i, joint, candidate):
@@ -124,6 +128,75 @@ def _descend(search: _Search, limits: KinematicLimits) -> None:
                                 break
             if not improved:
                 break
+
+
+def _exact_segment(
+    planner: SegmentPlanner, points: FloatArray, velocity: FloatArray, acceleration: FloatArray, i: int
+) -> Segment:
+    try:
+        return planner.segment(
+            (points[i], velocity[i], acceleration[i]), (points[i + 1], velocity[i + 1], acceleration[i + 1])
+        )
+    except PositionLimitError as error:
+        raise InvalidInputError(
+            f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits of joints "
+            f"{[j + 1 for j in error.joints]} with the given start/target states"
+        ) from error
+
+
+def _search_states(
+    planner: SegmentPlanner,
+    points: FloatArray,
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    optimise: bool,
+    steps: tuple[float, ...],
+    passes: int,
+) -> tuple[tuple[Segment, ...], float, FloatArray, FloatArray]:
+    """Segments through the waypoints with searched pass-through states, the stop-and-go duration, and the
+    chosen states. A joint whose segment leaves the position limits (found by the exact check, which the
+    fast screen of the search may miss) is frozen at rest at that segment's interior ends and the search
+    resumed; at rest at both ends no motion leaves the hull of its end positions."""
+    limits = planner.limits
+    search = _Search(planner, points, velocity, acceleration)
+    if not np.all(np.isfinite(search.durations)):
+        segment = int(np.argmax(~np.isfinite(search.durations)))
+        raise InvalidInputError(
+            f"no jerk-limited motion from waypoint {segment} to {segment + 1} stays inside the position limits "
+            "with the given start/target states"
+        )
+    stop_and_go = float(search.durations.sum())
+    frozen: set[tuple[int, int]] = set()
+    if optimise:
+        heuristic = velocity.copy()
+        heuristic[1:-1] = _heuristic_velocity(points, search.durations, limits)[1:-1]
+        guess = _Search(planner, points, heuristic, acceleration)
+        if guess.durations.sum() < search.durations.sum():
+            search = guess
+        _descend(search, limits, steps[-2:], passes, frozen)
+    count = points.shape[0]
+    while True:
+        segments, blocked = [], []
+        for i in range(count - 1):
+            try:
+                segments.append(planner.segment(search._state(i), search._state(i + 1)))
+            except PositionLimitError as error:
+                ends = [(end, joint) for end in (i, i + 1) if 0 < end < count - 1 for joint in error.joints]
+                if not ends:  # both ends are the caller's start/target states
+                    raise InvalidInputError(
+                        f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits "
+                        f"of joints {[j + 1 for j in error.joints]} with the given start/target states"
+                    ) from error
+                blocked += ends
+        if not blocked:
+            return tuple(segments), stop_and_go, search.velocity, search.acceleration
+        if set(blocked) <= frozen:
+            raise InvalidInputError("no jerk-limited motion through these waypoints stays inside the position limits")
+        for end, joint in blocked:
+            frozen.add((end, joint))
+            search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
+        search = _Search(planner, points, search.velocity, search.acceleration)
+        _descend(search, limits, steps[-2:], passes, frozen)
 
 
 def plan_waypoints(
@@ -134,6 +207,8 @@ def plan_waypoints(
     target_velocity: object = None,
     target_acceleration: object = None,
     optimise: bool = True,
+    search_steps: tuple[float, ...] = STEP_FRACTIONS,
+    search_passes: int = MAX_PASSES,
 ) -> JointTrajectory:
     """The jerk-limited motion through every waypoint, as short as the search finds.
 
@@ -143,6 +218,8 @@ def plan_waypoints(
         start_velocity, start_acceleration: State at the first waypoint [rad/s], [rad/s^2] (default rest).
         target_velocity, target_acceleration: State at the last waypoint (default rest).
         optimise: Choose pass-through states (True) or stop at every waypoint (False).
+        search_steps, search_passes: Coordinate-descent step sizes (fractions of each limit) and passes per
+            step size; longer searches cost time for (usually small) further gains.
 
     Returns:
         The trajectory; it passes every waypoint exactly and never leaves the limits.
@@ -159,28 +236,19 @@ def plan_waypoints(
     velocity[-1] = _state_array(target_velocity, dof, "target_velocity", limits.velocity)
     acceleration[-1] = _state_array(target_acceleration, dof, "target_acceleration", limits.acceleration)
     planner = SegmentPlanner(limits)
-    search = _Search(planner, points, velocity, acceleration)
-    if not np.all(np.isfinite(search.durations)):
-        segment = int(np.argmax(~np.isfinite(search.durations)))
-        raise InvalidInputError(
-            f"no jerk-limited motion from waypoint {segment} to {segment + 1} stays inside the position limits "
-            "with the given start/target states"
+    if count == 2:  # point to point: one ruckig motion, nothing to choose
+        segments: tuple[Segment, ...] = (_exact_segment(planner, points, velocity, acceleration, 0),)
+        stop_and_go = segments[0].duration
+    else:
+        segments, stop_and_go, velocity, acceleration = _search_states(
+            planner, points, velocity, acceleration, optimise, search_steps, search_passes
         )
-    stop_and_go = float(search.durations.sum())
-    if optimise and count > 2:
-        heuristic = velocity.copy()
-        heuristic[1:-1] = _heuristic_velocity(points, search.durations, limits)[1:-1]
-        guess = _Search(planner, points, heuristic, acceleration)
-        if guess.durations.sum() < search.durations.sum():
-            search = guess
-        _descend(search, limits)
-    segments = tuple(planner.segment(search._state(i), search._state(i + 1)) for i in range(count - 1))
     times = np.concatenate([[0.0], np.cumsum([s.duration for s in segments])])
     return JointTrajectory(
         segments=segments,
         waypoint_times=times,
-        waypoint_velocity=search.velocity,
-        waypoint_acceleration=search.acceleration,
+        waypoint_velocity=velocity,
+        waypoint_acceleration=acceleration,
         limits=limits,
         stop_and_go_duration=stop_and_go,
     )

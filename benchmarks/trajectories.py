@@ -1,0 +1,160 @@
+"""Trajectory benchmarks: multi-waypoint duration vs stop-and-go, a long search and TOPP-RA (same run);
+Swivel's point-to-point layer vs raw ruckig; a 1 m Cartesian line at 1 kHz on the human arm."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+import ruckig
+
+from swivel import forward_kinematics, load_model
+from swivel.trajectories import PhiPolicy, limits_for, plan_cartesian, plan_waypoints, sample_joint_trajectory
+
+SEED = 20261214
+IIWA = load_model("kuka-iiwa14")
+IIWA_LIMITS = limits_for(IIWA, np.radians([85, 85, 100, 75, 130, 135, 135]), [5.0] * 7, [50.0] * 7)
+LONG_SEARCH = tuple(0.4 * 0.7**k for k in range(16))
+
+Row = tuple[str, str, str, str]
+
+
+def _toppra_duration(waypoints: np.ndarray) -> tuple[float, bool, float]:
+    """TOPP-RA on a cubic spline through the waypoints (velocity and acceleration limits only).
+
+    Returns the duration, whether its samples stay inside the position limits, and its peak jerk relative
+    to the jerk limit."""
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint
+
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    path = toppra.SplineInterpolator(np.linspace(0, 1, len(waypoints)), waypoints)
+    velocity = np.stack([-IIWA_LIMITS.velocity, IIWA_LIMITS.velocity], axis=1)
+    acceleration = np.stack([-IIWA_LIMITS.acceleration, IIWA_LIMITS.acceleration], axis=1)
+    instance = toppra.algorithm.TOPPRA(
+        [
+            toppra.constraint.JointVelocityConstraint(velocity),
+            toppra.constraint.JointAccelerationConstraint(acceleration),
+        ],
+        path,
+        parametrizer="ParametrizeConstAccel",
+    )
+    trajectory = instance.compute_trajectory()
+    times = np.linspace(0, trajectory.duration, 5000)
+    q, qdd = trajectory(times), trajectory(times, 2)
+    inside = bool(np.all((q >= IIWA.lower - 1e-9) & (q <= IIWA.upper + 1e-9)))
+    jerk = np.abs(np.diff(qdd, axis=0) / np.diff(times)[:, None]).max(axis=0) / IIWA_LIMITS.jerk
+    return float(trajectory.duration), inside, float(jerk.max())
+
+
+def waypoint_rows(problems: int = 50) -> list[Row]:
+    rng = np.random.default_rng(SEED)
+    ours, longer, topp, compute, topp_inside, topp_jerk = [], [], [], [], [], []
+    for _ in range(problems):
+        waypoints = rng.uniform(IIWA.lower, IIWA.upper, size=(5, 7))
+        start = time.perf_counter()
+        trajectory = plan_waypoints(waypoints, IIWA_LIMITS)
+        compute.append(time.perf_counter() - start)
+        sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
+        stop = trajectory.stop_and_go_duration
+        ours.append(trajectory.duration / stop)
+        longer.append(
+            plan_waypoints(waypoints, IIWA_LIMITS, search_steps=LONG_SEARCH, search_passes=12).duration / stop
+        )
+        duration, inside, jerk = _toppra_duration(waypoints)
+        topp.append(duration / stop)
+        topp_inside.append(inside)
+        topp_jerk.append(jerk)
+    ours_a, longer_a, topp_a = np.array(ours), np.array(longer), np.array(topp)
+    spread = "median {:.3f} ({:.3f} .. {:.3f})"
+    return [
+        (
+            f"{problems} x 5 waypoints, iiwa14: Swivel",
+            f"{np.median(compute) * 1e3:.1f} ms",
+            spread.format(np.median(ours_a), ours_a.min(), ours_a.max()) + " x stop-and-go",
+            "every sample within limits (1 kHz check)",
+        ),
+        (
+            "  long search (16 step sizes, 12 passes)",
+            "",
+            spread.format(np.median(longer_a), longer_a.min(), longer_a.max()),
+            f"Swivel within {100 * (np.median(ours_a / longer_a) - 1):.2f}% (median)",
+        ),
+        (
+            "  TOPP-RA, cubic spline (v, a only)",
+            "",
+            spread.format(np.median(topp_a), topp_a.min(), topp_a.max()),
+            f"{100 * (1 - np.mean(topp_inside)):.0f}% leave position limits, jerk up to "
+            f"{np.median(topp_jerk):.0f}x limit (median)",
+        ),
+    ]
+
+
+def point_to_point_rows(problems: int = 2000) -> list[Row]:
+    rng = np.random.default_rng(SEED + 1)
+    pairs = rng.uniform(IIWA.lower, IIWA.upper, size=(problems, 2, 7))
+    otg, given, output = ruckig.Ruckig(7), ruckig.InputParameter(7), ruckig.Trajectory(7)
+    given.max_velocity = IIWA_LIMITS.velocity.tolist()
+    given.max_acceleration = IIWA_LIMITS.acceleration.tolist()
+    given.max_jerk = IIWA_LIMITS.jerk.tolist()
+
+    def raw(pair: np.ndarray, rate: float | None) -> None:
+        given.current_position, given.target_position = pair[0].tolist(), pair[1].tolist()
+        otg.calculate(given, output)
+        if rate is not None:
+            for t in np.arange(0, output.duration, 1 / rate):
+                output.at_time(t)
+
+    def ours(pair: np.ndarray, rate: float | None) -> None:
+        trajectory = plan_waypoints(pair, IIWA_LIMITS)
+        if rate is not None:
+            sample_joint_trajectory(trajectory, rate)
+
+    rows: list[Row] = []
+    for rate, label in ((None, "plan only"), (100.0, "plan + samples at 100 Hz"), (1000.0, "plan + 1 kHz")):
+        count = problems if rate is None else problems // 10
+        timings = {}
+        for name, call in (("raw", raw), ("ours", ours)):
+            start = time.perf_counter()
+            for pair in pairs[:count]:
+                call(pair, rate)
+            timings[name] = (time.perf_counter() - start) / count
+        rows.append(
+            (
+                f"point to point, {label}",
+                f"{timings['ours'] * 1e6:.1f} us",
+                f"raw ruckig {timings['raw'] * 1e6:.1f} us",
+                f"overhead ratio {timings['ours'] / timings['raw']:.2f}",
+            )
+        )
+    return rows
+
+
+def cartesian_rows() -> list[Row]:
+    arm = load_model("human-arm-left")
+    limits = limits_for(arm, [3.0] * 7, [20.0] * 7, [200.0] * 7)
+    # Two postures whose hand positions are 1.11 m apart; the line is cut to 1 m from the first.
+    q_start = np.array([1.11, 0.869, -1.266, 0.875, -0.671, -0.346, -0.031])
+    q_end = np.array([-0.26, 2.097, 0.464, 0.828, 0.935, -0.56, -0.233])
+    start, end = forward_kinematics(arm, np.stack([q_start, q_end])).pose
+    end = end.copy()
+    end[:3, 3] = start[:3, 3] + (end[:3, 3] - start[:3, 3]) / np.linalg.norm(end[:3, 3] - start[:3, 3])
+    timings, trajectory = [], None
+    for _ in range(3):
+        begin = time.perf_counter()
+        trajectory = plan_cartesian(
+            arm, np.stack([start, end]), limits, phi_policy=PhiPolicy("max_margin"), q0=q_start, sample_rate=1000.0
+        )
+        timings.append(time.perf_counter() - begin)
+    assert trajectory is not None
+    error = np.abs(forward_kinematics(arm, trajectory.samples.q).pose[:, :3, 3] - trajectory.hand_poses[:, :3, 3])
+    return [
+        (
+            "Cartesian 1 m line, human-arm-left, 1 kHz",
+            f"{np.median(timings) * 1e3:.0f} ms",
+            f"{trajectory.samples.t.size} samples, {trajectory.duration:.2f} s motion",
+            f"max_margin phi; hand off path {error.max():.1e} m",
+        )
+    ]
