@@ -13,6 +13,7 @@ corner); with ``none`` the poses are one dense path travelled without stopping.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -29,6 +30,7 @@ from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.path import PosePath, pose_path
 from swivel.trajectories.samples import Samples, check_limits, sample_times
 from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
+from swivel.trajectories.waypoints import plan_states
 
 GRID_SPACING = 5e-4  # [m of path parameter] between grid points
 MIN_GRID_INTERVALS = 64
@@ -37,6 +39,8 @@ MAX_GRID_POINTS = 200_000
 # (a faster path), a finer one follows the optimum (and the feasible set) more closely.
 PHI_SPACINGS = (5e-2, 2e-2, 5e-3)
 MIN_PHI_INTERVALS = 8
+SUBSECTION_LENGTH = 0.02  # [m of path parameter] each with its own path-speed bounds
+MAX_SUBSECTIONS = 64  # per section
 JUMP = 0.05  # [rad] a joint step between neighbouring grid points larger than this is a discontinuity
 DERIVATIVE_MARGIN = 1.01  # grid derivative bounds are inflated by this factor
 
@@ -270,7 +274,48 @@ def _path_speed_bounds(
     return bounds
 
 
-def _section_motion(
+@dataclass(frozen=True)
+class _PathMotion:
+    """s(t): 1-D jerk-limited segments through sub-section knots, at rest at every section end."""
+
+    segments: tuple[Segment, ...]
+    starts: FloatArray  # start time of each segment [s], plus the end time
+    knots: FloatArray  # s at the start of each segment, plus the end
+    section: np.ndarray  # section index per segment
+
+    @property
+    def duration(self) -> float:
+        return float(self.starts[-1])
+
+    def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
+        """Segment index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
+        index = np.clip(np.searchsorted(self.starts, times, side="right") - 1, 0, len(self.segments) - 1)
+        motion = np.zeros((times.size, 4))
+        for i, segment in enumerate(self.segments):
+            rows = index == i
+            if rows.any():
+                motion[rows] = np.hstack(evaluate(segment, times[rows] - self.starts[i]))
+        return index, motion
+
+    def times_at(self, s_targets: FloatArray) -> FloatArray:
+        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
+        fine = np.linspace(0.0, self.duration, 50_001)
+        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
+        times = np.interp(s_targets, s_fine, fine)
+        for _ in range(3):  # Newton on s(t) = target
+            s, sd = self.at(times)[1][:, :2].T
+            times = np.clip(
+                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
+            )
+        return times
+
+
+def _sub_knots(start: float, end: float) -> FloatArray:
+    count = int(np.clip(np.ceil((end - start) / SUBSECTION_LENGTH), 1, MAX_SUBSECTIONS))
+    return np.linspace(start, end, count + 1)
+
+
+def _path_limits(
     grid: _Grid,
     rows: np.ndarray,
     start: float,
@@ -278,20 +323,18 @@ def _section_motion(
     limits: KinematicLimits,
     cartesian: CartesianLimits,
     hand: FloatArray,
-) -> Segment:
+) -> KinematicLimits:
+    """Limits on (s, sd, sdd, sddd) over [start, end] from the grid rows there."""
     d1, d2, d3 = (DERIVATIVE_MARGIN * np.abs(d[rows]).max(axis=0) for d in grid.dq)
     velocity, acceleration, jerk = limits.velocity, limits.acceleration, limits.jerk
     if cartesian.speed is not None or cartesian.acceleration is not None:
-        p = hand[rows]
-        p1 = np.gradient(p, grid.s[rows], axis=0)
-        p2 = np.gradient(p1, grid.s[rows], axis=0)
-        norms = [DERIVATIVE_MARGIN * np.linalg.norm(v, axis=1).max() for v in (p1, p2)]
+        norms = [DERIVATIVE_MARGIN * np.linalg.norm(v[rows], axis=1).max() for v in hand]
         d1, d2, d3 = np.append(d1, norms[0]), np.append(d2, norms[1]), np.append(d3, 0.0)
         velocity = np.append(velocity, cartesian.speed or np.inf)
         acceleration = np.append(acceleration, cartesian.acceleration or np.inf)
         jerk = np.append(jerk, np.inf)
     speed, accel, jerk_s = _path_speed_bounds(d1, d2, d3, velocity, acceleration, jerk)
-    one = KinematicLimits(
+    return KinematicLimits(
         lower=np.array([start]),
         upper=np.array([end]),
         velocity=np.array([speed]),
@@ -299,19 +342,43 @@ def _section_motion(
         jerk=np.array([jerk_s]),
         names=("path",),
     )
-    zero = np.zeros(1)
-    return SegmentPlanner(one).segment((np.array([start]), zero, zero), (np.array([end]), zero, zero))
 
 
-def _times_at(segment: Segment, t0: float, s_targets: FloatArray) -> FloatArray:
-    """Instants [s] at which the (monotone) path motion passes ``s_targets``."""
-    fine = np.linspace(0.0, segment.duration, 20_001)
-    s_fine = evaluate(segment, fine)[0][:, 0]
-    times = np.interp(s_targets, s_fine, fine)
-    for _ in range(3):  # Newton on s(t) = target
-        s, sd = (v[:, 0] for v in evaluate(segment, times)[:2])
-        times = np.clip(times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, segment.duration)
-    return t0 + times
+def _path_motion(
+    grid: _Grid,
+    sections: list[tuple[float, float]],
+    limits: KinematicLimits,
+    cartesian: CartesianLimits,
+    hand: FloatArray,
+) -> _PathMotion:
+    """Each section split into sub-sections with their own path-speed bounds, joined without stopping
+    (the multi-waypoint planner in one dimension), at rest at the section ends."""
+    segments: list[Segment] = []
+    knots: list[float] = []
+    owners: list[int] = []
+    for index, (start, end) in enumerate(sections):
+        on_section = grid.section == index
+        sub = _sub_knots(start, end)
+        planners = []
+        for lo, hi in itertools.pairwise(sub):
+            # grid rows covering [lo, hi], one beyond each end: the bounds hold across the knots too
+            inside = np.flatnonzero(on_section & (grid.s >= lo) & (grid.s <= hi))
+            rows = np.zeros_like(on_section)
+            rows[max(inside[0] - 1, int(np.flatnonzero(on_section)[0])) : inside[-1] + 2] = True
+            rows &= on_section
+            planners.append(SegmentPlanner(_path_limits(grid, rows, lo, hi, limits, cartesian, hand)))
+        zeros = np.zeros((sub.size, 1))
+        plan = plan_states(planners, sub[:, None], zeros, zeros.copy())
+        segments += plan.segments
+        knots += sub[:-1].tolist()
+        owners += [index] * len(plan.segments)
+    durations = np.array([segment.duration for segment in segments])
+    return _PathMotion(
+        segments=tuple(segments),
+        starts=np.concatenate([[0.0], np.cumsum(durations)]),
+        knots=np.array([*knots, sections[-1][1]]),
+        section=np.array(owners),
+    )
 
 
 def plan_cartesian(
@@ -354,24 +421,30 @@ def plan_cartesian(
     sections = _sections(path, interpolation)
     branch, grid = _solve_grid(model, path, sections, policy, reference)
     report(0.4)
-    hand = path.at(grid.s)[:, :3, 3]
-    motions, starts = [], [0.0]
-    for index, (start, end) in enumerate(sections):
-        motions.append(_section_motion(grid, grid.section == index, start, end, limits, cartesian, hand))
-        starts.append(starts[-1] + motions[-1].duration)
+    hand_grid = path.at(grid.s)[:, :3, 3]
+    hand_derivatives = []
+    if cartesian.speed is not None or cartesian.acceleration is not None:
+        p1 = np.zeros_like(hand_grid)
+        p2 = np.zeros_like(hand_grid)
+        for index in range(len(sections)):
+            rows = grid.section == index
+            p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
+            p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
+        hand_derivatives = [p1, p2]
+    motion = _path_motion(grid, sections, limits, cartesian, np.array(hand_derivatives))
     report(0.5)
+    section_ends = np.concatenate(
+        [[0.0], [motion.starts[np.flatnonzero(motion.section == i)[-1] + 1] for i in range(len(sections))]]
+    )
     if interpolation == "linear":
-        waypoint_times = np.array(starts)
+        waypoint_times = section_ends
     else:
-        waypoint_times = _times_at(motions[0], 0.0, path.knots)
-        waypoint_times[0], waypoint_times[-1] = 0.0, motions[0].duration
-    times = sample_times(starts[-1], np.union1d(waypoint_times, starts), sample_rate)
-    section_of = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(motions) - 1)
-    motion = np.zeros((times.size, 4))
-    for i, segment in enumerate(motions):
-        rows = section_of == i
-        motion[rows] = np.hstack(evaluate(segment, times[rows] - starts[i]))
-    s, sd, sdd, sddd = motion.T
+        waypoint_times = motion.times_at(path.knots)
+        waypoint_times[0], waypoint_times[-1] = 0.0, motion.duration
+    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate)
+    segment_of, values = motion.at(times)
+    section_of = motion.section[segment_of]
+    s, sd, sdd, sddd = values.T
     s = np.clip(s, 0.0, path.length)
     hand_poses = path.at(s)
     # Interpolate along the section each sample belongs to (section ends repeat an s value on the grid).

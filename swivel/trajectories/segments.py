@@ -63,14 +63,19 @@ class SegmentPlanner:
             return False
         return result in (ruckig.Result.Working, ruckig.Result.Finished)
 
-    def duration(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> float:
+    def duration(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...], exact: bool = False) -> float:
         """Minimum synchronised duration [s] from ``start`` to ``target`` (each (position, velocity,
-        acceleration) arrays), or inf if ruckig finds no motion or its position extrema leave the limits.
+        acceleration) arrays), or inf if there is no motion within the limits.
 
-        A fast screen for searches: ruckig 0.19's extrema can miss a turning point inside a zero-jerk phase,
-        so :meth:`segment` checks the exact extrema of the motion it returns."""
+        By default a fast screen for searches, with ruckig's position extrema; ruckig 0.19's extrema can miss
+        a turning point inside a zero-jerk phase, so ``exact`` (and :meth:`segment`) use exact extrema."""
         if not self._calculate(start, target):
             return float("inf")
+        if exact:
+            try:
+                return self._extract().duration
+            except SwivelError:
+                return float("inf")
         for extrema, lo, hi in zip(self._trajectory.position_extrema, self._lower, self._upper, strict=True):
             if extrema.min < lo or extrema.max > hi:
                 return float("inf")
@@ -85,6 +90,9 @@ class SegmentPlanner:
         """
         if not self._calculate(start, target):
             raise SwivelError("no jerk-limited motion between these states")
+        return self._extract()
+
+    def _extract(self) -> Segment:
         profiles = self._trajectory.profiles[0]
         if any(p.brake.duration > 0 or p.accel.duration > 0 for p in profiles):
             raise SwivelError("a start state outside the velocity or acceleration limits needs a braking phase")

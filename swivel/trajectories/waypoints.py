@@ -1,4 +1,4 @@
-"""Jerk-limited motion through joint-space waypoints, offline: ruckig segments joined at chosen states.
+"""Jerk-limited motion through waypoints, offline: ruckig segments joined at chosen states.
 
 Any motion through the waypoints passes each one with some velocity and acceleration; between two
 waypoints the fastest motion given those states is exactly a time-synchronised ruckig segment. So the
@@ -6,10 +6,14 @@ time-optimal motion is the best choice of the intermediate states, and each cand
 ruckig calls (microseconds each). We start from stop-and-go (every state at rest) and from a heuristic
 pass-through velocity, then improve by coordinate descent on each waypoint's velocity and acceleration,
 with shrinking steps, accepting a move only if the two adjacent segments get shorter in total.
+
+Each segment may have its own limits (the Cartesian planner's path-speed bounds vary along the path); the
+state at a waypoint then respects both neighbours' limits.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,8 +24,8 @@ from swivel.trajectories.limits import KinematicLimits, check_waypoints
 from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner
 
 # Coordinate-descent step sizes, as fractions of each joint's velocity / acceleration limit.
-STEP_FRACTIONS = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)
-MAX_PASSES = 4
+STEP_FRACTIONS = (0.4, 0.15, 0.05, 0.015)
+MAX_PASSES = 3
 
 
 @dataclass(frozen=True)
@@ -48,6 +52,20 @@ class JointTrajectory:
         return float(self.waypoint_times[-1])
 
 
+@dataclass(frozen=True)
+class StatePlan:
+    """The result of :func:`plan_states`: segments, the chosen waypoint states, the stop-and-go duration."""
+
+    segments: tuple[Segment, ...]
+    velocity: FloatArray
+    acceleration: FloatArray
+    stop_and_go_duration: float
+
+    @property
+    def waypoint_times(self) -> FloatArray:
+        return np.concatenate([[0.0], np.cumsum([s.duration for s in self.segments])])
+
+
 def _state_array(value: object, dof: int, what: str, bound: FloatArray) -> FloatArray:
     if value is None:
         return np.zeros(dof)
@@ -60,48 +78,50 @@ def _state_array(value: object, dof: int, what: str, bound: FloatArray) -> Float
     return array
 
 
-def _heuristic_velocity(waypoints: FloatArray, durations: FloatArray, limits: KinematicLimits) -> FloatArray:
-    """Pass-through velocities: the slower of the two adjacent mean velocities where a joint keeps its
-    direction, zero where it turns back (at the first and last waypoint the caller's states apply)."""
-    steps = np.diff(waypoints, axis=0)
-    mean = steps / np.maximum(durations, 1e-12)[:, None]
-    before, after = mean[:-1], mean[1:]
-    same_direction = np.sign(before) * np.sign(after) > 0
-    speed = np.minimum(np.abs(before), np.abs(after))
-    velocity = np.zeros_like(waypoints)
-    velocity[1:-1] = np.where(same_direction, np.sign(before) * np.minimum(speed, limits.velocity), 0.0)
-    return velocity
-
-
-def _holds_velocity(velocity: float, acceleration: float, limits: KinematicLimits, joint: int) -> bool:
-    """Whether the state can bring its acceleration to zero without passing the velocity limit (else ruckig
-    would need a braking phase, which leaves the limits)."""
-    coast = velocity + acceleration * abs(acceleration) / (2 * limits.jerk[joint])
-    return bool(abs(coast) <= limits.velocity[joint])
-
-
 class _Search:
-    """Total duration of the waypoint states ``velocity``/``acceleration`` (M, dof), segment by segment."""
+    """Total duration of the waypoint states ``velocity``/``acceleration`` (M, dof), segment by segment.
 
-    def __init__(self, planner: SegmentPlanner, waypoints: FloatArray, velocity: FloatArray, acceleration: FloatArray):
-        self.planner, self.waypoints = planner, waypoints
+    Segments in ``exact`` are evaluated with exact position extrema (those the fast screen got wrong)."""
+
+    def __init__(
+        self,
+        planners: Sequence[SegmentPlanner],
+        waypoints: FloatArray,
+        velocity: FloatArray,
+        acceleration: FloatArray,
+        exact: set[int] | None = None,
+    ):
+        self.planners, self.waypoints = planners, waypoints
         self.velocity, self.acceleration = velocity.copy(), acceleration.copy()
-        self.durations = np.array([self._segment_duration(i) for i in range(len(waypoints) - 1)])
+        self.exact = set() if exact is None else exact
+        limits = [p.limits for p in planners]
+        # A waypoint's state must hold in both adjacent segments: the tighter of their limits.
+        self.velocity_bound = _neighbour_min([lim.velocity for lim in limits])
+        self.acceleration_bound = _neighbour_min([lim.acceleration for lim in limits])
+        self.jerk_bound = _neighbour_min([lim.jerk for lim in limits])
+        self.durations = np.array([self.segment_duration(i) for i in range(len(waypoints) - 1)])
 
-    def _state(self, i: int) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def state(self, i: int) -> tuple[FloatArray, FloatArray, FloatArray]:
         return self.waypoints[i], self.velocity[i], self.acceleration[i]
 
-    def _segment_duration(self, i: int) -> float:
-        return self.planner.duration(self._state(i), self._state(i + 1))
+    def segment_duration(self, i: int) -> float:
+        return self.planners[i].duration(self.state(i), self.state(i + 1), exact=i in self.exact)
+
+    def holds_velocity(self, i: int, joint: int) -> bool:
+        """Whether the state can bring its acceleration to zero without passing the velocity limit (else
+        ruckig would need a braking phase, which leaves the limits)."""
+        acceleration = self.acceleration[i, joint]
+        coast = self.velocity[i, joint] + acceleration * abs(acceleration) / (2 * self.jerk_bound[i, joint])
+        return bool(abs(coast) <= self.velocity_bound[i, joint])
 
     def try_move(self, values: FloatArray, i: int, joint: int, new_value: float) -> bool:
         """Set ``values[i, joint]`` to ``new_value`` if that shortens the two segments around waypoint i."""
         old_value = values[i, joint]
         values[i, joint] = new_value
-        if not _holds_velocity(self.velocity[i, joint], self.acceleration[i, joint], self.planner.limits, joint):
+        if not self.holds_velocity(i, joint):
             values[i, joint] = old_value
             return False
-        before, after = self._segment_duration(i - 1), self._segment_duration(i)
+        before, after = self.segment_duration(i - 1), self.segment_duration(i)
         if before + after < self.durations[i - 1] + self.durations[i] - 1e-12:
             self.durations[i - 1], self.durations[i] = before, after
             return True
@@ -109,56 +129,69 @@ class _Search:
         return False
 
 
-def _descend(
-    search: _Search, limits: KinematicLimits, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]]
-) -> None:
+def _neighbour_min(per_segment: list[FloatArray]) -> FloatArray:
+    """Per waypoint, the smaller of the two adjacent segments' values (the ends have one neighbour)."""
+    values = np.array(per_segment)
+    return np.minimum(np.vstack([values[:1], values]), np.vstack([values, values[-1:]]))
+
+
+def _heuristic_velocity(search: _Search) -> FloatArray:
+    """Pass-through velocities: the slower of the two adjacent mean velocities where a joint keeps its
+    direction, zero where it turns back (at the first and last waypoint the caller's states apply)."""
+    mean = np.diff(search.waypoints, axis=0) / np.maximum(search.durations, 1e-12)[:, None]
+    before, after = mean[:-1], mean[1:]
+    same_direction = np.sign(before) * np.sign(after) > 0
+    speed = np.minimum(np.minimum(np.abs(before), np.abs(after)), search.velocity_bound[1:-1])
+    velocity = search.velocity.copy()
+    velocity[1:-1] = np.where(same_direction, np.sign(before) * speed, 0.0)
+    return velocity
+
+
+def _descend(search: _Search, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]]) -> None:
     interior = range(1, len(search.waypoints) - 1)
+    dof = search.waypoints.shape[1]
     for fraction in steps:
         for _ in range(passes):
             improved = False
             for i in interior:
-                for values, bound in ((search.velocity, limits.velocity), (search.acceleration, limits.acceleration)):
-                    for joint in range(limits.dof):
+                for values, bounds in (
+                    (search.velocity, search.velocity_bound),
+                    (search.acceleration, search.acceleration_bound),
+                ):
+                    for joint in range(dof):
                         if (i, joint) in frozen:
                             continue
-                        step = fraction * bound[joint]
+                        bound = bounds[i, joint]
+                        step = fraction * bound
                         for candidate in (values[i, joint] + step, values[i, joint] - step):
-                            if abs(candidate) <= bound[joint] and search.try_move(values, i, joint, candidate):
+                            if abs(candidate) <= bound and search.try_move(values, i, joint, candidate):
                                 improved = True
                                 break
             if not improved:
                 break
 
 
-def _exact_segment(
-    planner: SegmentPlanner, points: FloatArray, velocity: FloatArray, acceleration: FloatArray, i: int
-) -> Segment:
-    try:
-        return planner.segment(
-            (points[i], velocity[i], acceleration[i]), (points[i + 1], velocity[i + 1], acceleration[i + 1])
-        )
-    except PositionLimitError as error:
-        raise InvalidInputError(
-            f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits of joints "
-            f"{[j + 1 for j in error.joints]} with the given start/target states"
-        ) from error
-
-
-def _search_states(
-    planner: SegmentPlanner,
+def plan_states(
+    planners: Sequence[SegmentPlanner],
     points: FloatArray,
     velocity: FloatArray,
     acceleration: FloatArray,
-    optimise: bool,
-    steps: tuple[float, ...],
-    passes: int,
-) -> tuple[tuple[Segment, ...], float, FloatArray, FloatArray]:
-    """Segments through the waypoints with searched pass-through states, the stop-and-go duration, and the
-    chosen states. A joint whose segment leaves the position limits (found by the exact check, which the
-    fast screen of the search may miss) is frozen at rest at that segment's interior ends and the search
-    resumed; at rest at both ends no motion leaves the hull of its end positions."""
-    limits = planner.limits
-    search = _Search(planner, points, velocity, acceleration)
+    optimise: bool = True,
+    steps: tuple[float, ...] = STEP_FRACTIONS,
+    passes: int = MAX_PASSES,
+) -> StatePlan:
+    """Segments through ``points`` (M, dof), segment i planned by ``planners[i]``, with the interior states
+    searched (the first and last rows of ``velocity``/``acceleration`` are kept).
+
+    The search screens position limits with ruckig's extrema; each resulting segment is checked exactly,
+    and a segment that fails is re-searched with exact extrema (its blocked joints first put at rest at its
+    interior ends, where no motion leaves the hull of the end positions).
+
+    Raises:
+        InvalidInputError: No motion within the limits for the given first/last states.
+    """
+    search = _Search(planners, points, velocity, acceleration)
+    count = points.shape[0]
     if not np.all(np.isfinite(search.durations)):
         segment = int(np.argmax(~np.isfinite(search.durations)))
         raise InvalidInputError(
@@ -167,36 +200,36 @@ def _search_states(
         )
     stop_and_go = float(search.durations.sum())
     frozen: set[tuple[int, int]] = set()
-    if optimise:
-        heuristic = velocity.copy()
-        heuristic[1:-1] = _heuristic_velocity(points, search.durations, limits)[1:-1]
-        guess = _Search(planner, points, heuristic, acceleration)
+    if optimise and count > 2:
+        guess = _Search(planners, points, _heuristic_velocity(search), acceleration)
         if guess.durations.sum() < search.durations.sum():
             search = guess
-        _descend(search, limits, steps[-2:], passes, frozen)
-    count = points.shape[0]
+        _descend(search, steps, passes, frozen)
     while True:
-        segments, blocked = [], []
+        segments: list[Segment] = []
+        failed: list[tuple[int, list[int]]] = []
         for i in range(count - 1):
             try:
-                segments.append(planner.segment(search._state(i), search._state(i + 1)))
+                segments.append(planners[i].segment(search.state(i), search.state(i + 1)))
             except PositionLimitError as error:
-                ends = [(end, joint) for end in (i, i + 1) if 0 < end < count - 1 for joint in error.joints]
-                if not ends:  # both ends are the caller's start/target states
+                failed.append((i, error.joints))
+        if not failed:
+            return StatePlan(tuple(segments), search.velocity, search.acceleration, stop_and_go)
+        for i, joints in failed:
+            if i in search.exact:  # already searched exactly and still outside: rest is the fallback
+                ends = [end for end in (i, i + 1) if 0 < end < count - 1]
+                if not ends or all((end, j) in frozen for end in ends for j in joints):
                     raise InvalidInputError(
                         f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits "
-                        f"of joints {[j + 1 for j in error.joints]} with the given start/target states"
-                    ) from error
-                blocked += ends
-        if not blocked:
-            return tuple(segments), stop_and_go, search.velocity, search.acceleration
-        if set(blocked) <= frozen:
-            raise InvalidInputError("no jerk-limited motion through these waypoints stays inside the position limits")
-        for end, joint in blocked:
-            frozen.add((end, joint))
-            search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
-        search = _Search(planner, points, search.velocity, search.acceleration)
-        _descend(search, limits, steps[-2:], passes, frozen)
+                        f"of joints {[j + 1 for j in joints]}"
+                    )
+                for end in ends:
+                    for joint in joints:
+                        frozen.add((end, joint))
+                        search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
+            search.exact.add(i)
+        search = _Search(planners, points, search.velocity, search.acceleration, search.exact)
+        _descend(search, steps, passes, frozen)
 
 
 def plan_waypoints(
@@ -237,18 +270,25 @@ def plan_waypoints(
     acceleration[-1] = _state_array(target_acceleration, dof, "target_acceleration", limits.acceleration)
     planner = SegmentPlanner(limits)
     if count == 2:  # point to point: one ruckig motion, nothing to choose
-        segments: tuple[Segment, ...] = (_exact_segment(planner, points, velocity, acceleration, 0),)
-        stop_and_go = segments[0].duration
+        try:
+            segment = planner.segment(
+                (points[0], velocity[0], acceleration[0]), (points[1], velocity[1], acceleration[1])
+            )
+        except PositionLimitError as error:
+            raise InvalidInputError(
+                f"no jerk-limited motion from waypoint 0 to 1 stays inside the position limits of joints "
+                f"{[j + 1 for j in error.joints]} with the given start/target states"
+            ) from error
+        plan = StatePlan((segment,), velocity, acceleration, segment.duration)
     else:
-        segments, stop_and_go, velocity, acceleration = _search_states(
-            planner, points, velocity, acceleration, optimise, search_steps, search_passes
+        plan = plan_states(
+            [planner] * (count - 1), points, velocity, acceleration, optimise, search_steps, search_passes
         )
-    times = np.concatenate([[0.0], np.cumsum([s.duration for s in segments])])
     return JointTrajectory(
-        segments=segments,
-        waypoint_times=times,
-        waypoint_velocity=velocity,
-        waypoint_acceleration=acceleration,
+        segments=plan.segments,
+        waypoint_times=plan.waypoint_times,
+        waypoint_velocity=plan.velocity,
+        waypoint_acceleration=plan.acceleration,
         limits=limits,
-        stop_and_go_duration=stop_and_go,
+        stop_and_go_duration=plan.stop_and_go_duration,
     )
