@@ -112,6 +112,7 @@ def point_to_point_rows(problems: int = 2000) -> list[Row]:
         if rate is not None:
             sample_joint_trajectory(trajectory, rate)
 
+    ours(pairs[0], 100.0)  # compile the sampling kernel outside the timing
     rows: list[Row] = []
     for rate, label in ((None, "plan only"), (100.0, "plan + samples at 100 Hz"), (1000.0, "plan + 1 kHz")):
         count = problems if rate is None else problems // 10

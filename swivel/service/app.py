@@ -13,6 +13,7 @@ from swivel.kinematics.fk import forward_kinematics
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
+from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
 
 DESCRIPTION = """
 Inverse kinematics for 7-DOF arms with a spherical shoulder, a revolute elbow and a spherical wrist:
@@ -37,4 +38,6 @@ def create_app() -> FastAPI:
         pose = forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose
         solve_at_phi(model, pose, np.zeros(1))
         resolve(model, pose)
+    rest, unit = np.zeros(model.dof), np.ones(model.dof)
+    sample_joint_trajectory(plan_waypoints([rest, rest + 0.01], limits_for(model, unit, unit, unit)), 10.0)
     return app

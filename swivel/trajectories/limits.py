@@ -41,7 +41,9 @@ class KinematicLimits:
         return len(self.names)
 
 
-def _bound(values: Sequence[float] | None, fallback: FloatArray | None, what: str, names: Sequence[str]) -> FloatArray:
+def _bound(
+    values: Sequence[float] | FloatArray | None, fallback: FloatArray | None, what: str, names: Sequence[str]
+) -> FloatArray:
     if values is None:
         if fallback is None:
             raise InvalidInputError(f"limits.{what} is required: the model defines no {what} limits")
@@ -62,9 +64,9 @@ def _bound(values: Sequence[float] | None, fallback: FloatArray | None, what: st
 
 def limits_for(
     model: ArmModel,
-    velocity: Sequence[float] | None = None,
-    acceleration: Sequence[float] | None = None,
-    jerk: Sequence[float] | None = None,
+    velocity: Sequence[float] | FloatArray | None = None,
+    acceleration: Sequence[float] | FloatArray | None = None,
+    jerk: Sequence[float] | FloatArray | None = None,
 ) -> KinematicLimits:
     """The model's position limits with given (or the model's) velocity, acceleration and jerk bounds.
 

@@ -15,6 +15,7 @@ import ruckig
 from swivel.errors import SwivelError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import POSITION_TOLERANCE, KinematicLimits
+from swivel.trajectories.sampling_kernel import evaluate_phases, position_range_phases
 
 
 @dataclass(frozen=True)
@@ -123,21 +124,19 @@ class PositionLimitError(SwivelError):
 def position_range(segment: Segment, durations: FloatArray, end: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Smallest and largest position of each joint over the segment: phase starts, the ``end`` positions,
     and every turning point (velocity zero) inside a phase. Returns two arrays of shape (dof,)."""
-    j, a0, v0, p0 = segment.jerk, segment.acceleration, segment.velocity, segment.position
-    with np.errstate(divide="ignore", invalid="ignore"):
-        linear = np.where(a0 != 0, -v0 / a0, -1.0)  # zero jerk: v0 + a0 tau = 0
-        root = np.sqrt(np.maximum(a0 * a0 - 2 * j * v0, 0.0))
-        has_roots = a0 * a0 - 2 * j * v0 >= 0
-        first = np.where(has_roots, (-a0 - root) / j, -1.0)
-        second = np.where(has_roots, (-a0 + root) / j, -1.0)
-    candidates = [p0]
-    for tau in (np.where(j == 0, linear, first), np.where(j == 0, -1.0, second)):
-        inside = (tau > 0) & (tau < durations)
-        tau = np.where(inside, tau, 0.0)
-        value = p0 + tau * (v0 + tau * (a0 / 2 + tau * j / 6))
-        candidates.append(np.where(inside, value, p0))
-    stacked = np.concatenate(candidates, axis=1)
-    return np.minimum(stacked.min(axis=1), end), np.maximum(stacked.max(axis=1), end)
+    low, high = np.empty(end.size), np.empty(end.size)
+    position_range_phases(
+        segment.phase_start,
+        durations,
+        segment.jerk,
+        segment.position,
+        segment.velocity,
+        segment.acceleration,
+        end,
+        low,
+        high,
+    )
+    return low, high
 
 
 def evaluate(segment: Segment, times: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
@@ -146,16 +145,19 @@ def evaluate(segment: Segment, times: FloatArray) -> tuple[FloatArray, FloatArra
     Returns:
         Four arrays of shape (len(times), dof).
     """
-    dof = segment.jerk.shape[0]
-    rows = np.arange(dof)[None, :]
-    phase = np.empty((times.size, dof), dtype=np.int64)
-    for joint in range(dof):  # phases of zero duration share a start time; searchsorted takes the last one
-        phase[:, joint] = np.searchsorted(segment.phase_start[joint], times, side="right") - 1
-    phase = np.clip(phase, 0, 6)
-    tau = times[:, None] - segment.phase_start[rows, phase]
-    j = segment.jerk[rows, phase]
-    a0, v0, p0 = segment.acceleration[rows, phase], segment.velocity[rows, phase], segment.position[rows, phase]
-    acceleration = a0 + j * tau
-    velocity = v0 + a0 * tau + j * tau**2 / 2
-    position = p0 + v0 * tau + a0 * tau**2 / 2 + j * tau**3 / 6
-    return position, velocity, acceleration, j
+    times = np.ascontiguousarray(times, dtype=float)
+    shape = (times.size, segment.jerk.shape[0])
+    q, qd, qdd, qddd = (np.empty(shape) for _ in range(4))
+    evaluate_phases(
+        segment.phase_start,
+        segment.jerk,
+        segment.position,
+        segment.velocity,
+        segment.acceleration,
+        times,
+        q,
+        qd,
+        qdd,
+        qddd,
+    )
+    return q, qd, qdd, qddd

@@ -1,0 +1,61 @@
+"""Compiled sampling of constant-jerk phase profiles (numba): one pass over samples and joints."""
+
+from numba import njit
+
+
+@njit(cache=True, nogil=True)
+def evaluate_phases(phase_start, jerk, position, velocity, acceleration, times, q, qd, qdd, qddd):
+    """Fill q, qd, qdd, qddd (K, dof) at ``times`` (K,) from per-joint phases (dof, 7): the last phase
+    whose start is <= t (so zero-length phases are skipped), extrapolated within it."""
+    dof = jerk.shape[0]
+    for k in range(times.shape[0]):
+        t = times[k]
+        for joint in range(dof):
+            phase = 0
+            for candidate in range(1, 7):
+                if phase_start[joint, candidate] <= t:
+                    phase = candidate
+            tau = t - phase_start[joint, phase]
+            j = jerk[joint, phase]
+            a0 = acceleration[joint, phase]
+            v0 = velocity[joint, phase]
+            qddd[k, joint] = j
+            qdd[k, joint] = a0 + j * tau
+            qd[k, joint] = v0 + tau * (a0 + tau * j / 2.0)
+            q[k, joint] = position[joint, phase] + tau * (v0 + tau * (a0 / 2.0 + tau * j / 6.0))
+
+
+@njit(cache=True, nogil=True)
+def position_range_phases(phase_start, durations, jerk, position, velocity, acceleration, end, low, high):
+    """Fill low, high (dof,) with each joint's extreme positions: phase starts, ``end`` and every turning
+    point (velocity zero) strictly inside a phase."""
+    dof = jerk.shape[0]
+    for joint in range(dof):
+        lo = min(end[joint], position[joint, 0])
+        hi = max(end[joint], position[joint, 0])
+        for k in range(7):
+            p0 = position[joint, k]
+            lo = min(lo, p0)
+            hi = max(hi, p0)
+            duration = durations[joint, k]
+            if duration <= 0.0:
+                continue
+            j = jerk[joint, k]
+            a0 = acceleration[joint, k]
+            v0 = velocity[joint, k]
+            roots = (-1.0, -1.0)
+            if j == 0.0:
+                if a0 != 0.0:
+                    roots = (-v0 / a0, -1.0)
+            else:
+                disc = a0 * a0 - 2.0 * j * v0
+                if disc >= 0.0:
+                    root = disc**0.5
+                    roots = ((-a0 - root) / j, (-a0 + root) / j)
+            for tau in roots:
+                if 0.0 < tau < duration:
+                    value = p0 + tau * (v0 + tau * (a0 / 2.0 + tau * j / 6.0))
+                    lo = min(lo, value)
+                    hi = max(hi, value)
+        low[joint] = lo
+        high[joint] = hi
