@@ -82,3 +82,23 @@ def test_unfollowable_path_says_where(client):
     problem = _problem(client.post("/v1/trajectories/cartesian", json=body), "path-blocked")
     assert 0 <= problem["fraction"] <= 1 and len(problem["pose"]) == 4
     assert "% of the path" in problem["detail"]
+
+
+def test_joint_plan_includes_phi_and_hand_pose(client):
+    body = _example(JointTrajectoryRequest)
+    body["include"] = ["phi", "hand_pose"]
+    out = client.post("/v1/trajectories/joint", json=body).json()
+    q = np.array(out["samples"]["q"])
+    fk = forward_kinematics(load_model(body["model"]), q)
+    np.testing.assert_allclose(out["samples"]["phi"], fk.phi, atol=1e-12)
+    np.testing.assert_allclose([p["matrix"] for p in out["samples"]["hand_pose"]], fk.pose, atol=1e-12)
+
+
+def test_examples_in_docs_are_valid_specs():
+    import json
+    from pathlib import Path
+
+    for path in sorted(Path(__file__).parent.parent.joinpath("docs", "examples").glob("*.json")):
+        spec = json.loads(path.read_text())
+        schema = JointTrajectoryRequest if spec.pop("type") == "joint" else CartesianTrajectoryRequest
+        schema.model_validate(spec)
