@@ -61,7 +61,10 @@ def waypoint_rows(problems: int = 50) -> list[Row]:
         stop = trajectory.stop_and_go_duration
         ours.append(trajectory.duration / stop)
         longer.append(
-            plan_waypoints(waypoints, IIWA_LIMITS, search_steps=LONG_SEARCH, search_passes=12).duration / stop
+            plan_waypoints(
+                waypoints, IIWA_LIMITS, search_steps=LONG_SEARCH, search_passes=12, search_time=60.0
+            ).duration
+            / stop
         )
         duration, inside, jerk = _toppra_duration(waypoints)
         topp.append(duration / stop)

@@ -75,3 +75,18 @@ def test_check_limits_reports_a_violation():
     samples.qd[5, 2] = 2 * LIMITS.velocity[2]
     with pytest.raises(Exception, match="velocity limit of joint 3"):
         check_limits(samples, LIMITS)
+
+
+def test_a_spent_search_budget_still_gives_a_valid_trajectory():
+    waypoints = np.random.default_rng(7).uniform(IIWA.lower, IIWA.upper, size=(200, 7))
+    trajectory = plan_waypoints(waypoints, LIMITS, search_time=0.0)  # no improvement step at all
+    samples = sample_joint_trajectory(trajectory, 50.0)
+    np.testing.assert_allclose(samples.q[np.searchsorted(samples.t, trajectory.waypoint_times)], waypoints, atol=1e-9)
+    assert trajectory.duration <= trajectory.stop_and_go_duration + 1e-9
+
+
+def test_sample_count_is_capped():
+    slow = limits_for(IIWA, [0.01] * 7, [5.0] * 7, [50.0] * 7)
+    trajectory = plan_waypoints([np.zeros(7), np.full(7, 2.0)], slow)  # 200 s
+    with pytest.raises(InvalidInputError, match="more than the cap of 500000: lower sample_rate"):
+        sample_joint_trajectory(trajectory, 10_000.0)

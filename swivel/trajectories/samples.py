@@ -13,6 +13,7 @@ from swivel.trajectories.segments import evaluate
 from swivel.trajectories.waypoints import JointTrajectory
 
 MAX_SAMPLE_RATE = 10_000.0  # [Hz]
+MAX_SAMPLES = 500_000  # per trajectory: beyond this a response would be hundreds of MB
 TIME_MERGE = 1e-9  # [s] a grid instant this close to a waypoint instant is that instant
 
 
@@ -41,7 +42,13 @@ def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float
     """A uniform grid at ``sample_rate`` [Hz] from 0, plus the duration and every waypoint instant."""
     if not (np.isfinite(sample_rate) and 0 < sample_rate <= MAX_SAMPLE_RATE):
         raise InvalidInputError(f"sample_rate must be in (0, {MAX_SAMPLE_RATE:g}] Hz, got {sample_rate!r}")
-    grid = np.arange(int(np.floor(duration * sample_rate + 1e-9)) + 1) / sample_rate
+    count = int(np.floor(duration * sample_rate + 1e-9)) + 1
+    if count + len(waypoint_times) > MAX_SAMPLES:
+        raise InvalidInputError(
+            f"{duration:.3f} s at {sample_rate:g} Hz would give {count} samples, more than the cap of "
+            f"{MAX_SAMPLES}: lower sample_rate"
+        )
+    grid = np.arange(count) / sample_rate
     grid = grid[grid < duration - TIME_MERGE]
     marks = np.asarray(waypoint_times, dtype=float)
     near = np.min(np.abs(grid[:, None] - marks[None, :]), axis=1) <= TIME_MERGE if grid.size else grid.astype(bool)

@@ -13,6 +13,7 @@ state at a waypoint then respects both neighbours' limits.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -26,6 +27,7 @@ from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPla
 # Coordinate-descent step sizes, as fractions of each joint's velocity / acceleration limit.
 STEP_FRACTIONS = (0.4, 0.15, 0.05, 0.015)
 MAX_PASSES = 3
+SEARCH_TIME = 0.5  # [s] the search stops improving after this; the result is valid either way
 
 
 @dataclass(frozen=True)
@@ -147,11 +149,15 @@ def _heuristic_velocity(search: _Search) -> FloatArray:
     return velocity
 
 
-def _descend(search: _Search, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]]) -> None:
+def _descend(
+    search: _Search, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]], deadline: float
+) -> None:
     interior = range(1, len(search.waypoints) - 1)
     dof = search.waypoints.shape[1]
     for fraction in steps:
         for _ in range(passes):
+            if time.perf_counter() > deadline:
+                return
             improved = False
             for i in interior:
                 for values, bounds in (
@@ -179,6 +185,7 @@ def plan_states(
     optimise: bool = True,
     steps: tuple[float, ...] = STEP_FRACTIONS,
     passes: int = MAX_PASSES,
+    search_time: float = SEARCH_TIME,
 ) -> StatePlan:
     """Segments through ``points`` (M, dof), segment i planned by ``planners[i]``, with the interior states
     searched (the first and last rows of ``velocity``/``acceleration`` are kept).
@@ -190,6 +197,7 @@ def plan_states(
     Raises:
         InvalidInputError: No motion within the limits for the given first/last states.
     """
+    deadline = time.perf_counter() + search_time
     search = _Search(planners, points, velocity, acceleration)
     count = points.shape[0]
     if not np.all(np.isfinite(search.durations)):
@@ -204,7 +212,7 @@ def plan_states(
         guess = _Search(planners, points, _heuristic_velocity(search), acceleration)
         if guess.durations.sum() < search.durations.sum():
             search = guess
-        _descend(search, steps, passes, frozen)
+        _descend(search, steps, passes, frozen, deadline)
     while True:
         segments: list[Segment] = []
         failed: list[tuple[int, list[int]]] = []
@@ -229,7 +237,7 @@ def plan_states(
                         search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
             search.exact.add(i)
         search = _Search(planners, points, search.velocity, search.acceleration, search.exact)
-        _descend(search, steps, passes, frozen)
+        _descend(search, steps, passes, frozen, deadline)
 
 
 def plan_waypoints(
@@ -242,6 +250,7 @@ def plan_waypoints(
     optimise: bool = True,
     search_steps: tuple[float, ...] = STEP_FRACTIONS,
     search_passes: int = MAX_PASSES,
+    search_time: float = SEARCH_TIME,
 ) -> JointTrajectory:
     """The jerk-limited motion through every waypoint, as short as the search finds.
 
@@ -253,6 +262,7 @@ def plan_waypoints(
         optimise: Choose pass-through states (True) or stop at every waypoint (False).
         search_steps, search_passes: Coordinate-descent step sizes (fractions of each limit) and passes per
             step size; longer searches cost time for (usually small) further gains.
+        search_time: Time budget [s] of the search (long waypoint lists stop improving when it is spent).
 
     Returns:
         The trajectory; it passes every waypoint exactly and never leaves the limits.
