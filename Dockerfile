@@ -9,7 +9,7 @@ RUN pip install --no-cache-dir -c constraints.txt -e . \
     && useradd --create-home --uid 10001 swivel
 USER swivel
 # Compile the numba kernels into the image (~/.cache/swivel) so that containers start warm.
-RUN python -c "from swivel.service.app import create_app; create_app()"
+RUN python -c "from swivel.models import BUILTIN_MODEL_IDS; from swivel.service.app import warm; warm(BUILTIN_MODEL_IDS, [])"
 
 EXPOSE 8000
 HEALTHCHECK --interval=30s --timeout=3s --start-period=10s --retries=3 \

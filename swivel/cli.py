@@ -99,6 +99,9 @@ def cmd_serve(args: argparse.Namespace) -> int:
         host=args.host or settings.host,
         port=args.port or settings.port,
         log_level=settings.log_level,
+        workers=args.workers or settings.workers,
+        timeout_graceful_shutdown=settings.graceful_shutdown,  # in-flight requests finish, then exit
+        access_log=False,  # swivel.service.request_id logs one JSON line per request instead
     )
     return 0
 
@@ -287,6 +290,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve = sub.add_parser("serve", help="serve the HTTP API (env HOST, PORT)")
     serve.add_argument("--host", default=None)
     serve.add_argument("--port", type=int, default=None)
+    serve.add_argument("--workers", type=int, default=None, help="worker processes (env SWIVEL_WORKERS, default 1)")
     serve.set_defaults(func=cmd_serve)
 
     models = sub.add_parser("models", help="list the built-in models")

@@ -47,3 +47,12 @@ class InfeasibleError(SwivelError):
     def __init__(self, message: str, closest: dict[str, object] | None = None) -> None:
         super().__init__(message)
         self.closest = closest
+
+
+class TooLargeError(InvalidInputError):
+    """An input exceeds a size cap (e.g. the poses of one batch); the message names the cap."""
+
+    def __init__(self, what: str, count: int, cap: int) -> None:
+        super().__init__(f"{what}: {count} exceeds the cap of {cap}")
+        self.count = count
+        self.cap = cap

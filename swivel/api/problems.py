@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,11 +17,15 @@ from swivel.errors import (
     InvalidModelError,
     NotSRSError,
     SwivelError,
+    TooLargeError,
     UnknownModelError,
     UnreachableError,
 )
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
+#: ASGI scope keys shared with the service middleware: the problem slug answered, the request id.
+PROBLEM_SCOPE_KEY = "swivel.problem"
+REQUEST_ID_SCOPE_KEY = "swivel.request_id"
 
 
 @dataclass(frozen=True)
@@ -68,6 +73,32 @@ KINDS = {
             "limits exclude it for every swivel angle on every branch; the detail names the blocking "
             "joints and `closest` gives the configuration with the smallest limit violation.",
         ),
+        ProblemKind(
+            "too-large",
+            "Request too large",
+            413,
+            "The body exceeds the size cap, or a list (e.g. the poses of a batch) exceeds its count cap; the "
+            "detail names the cap (see the settings in the README).",
+        ),
+        ProblemKind(
+            "unauthorised",
+            "Unauthorised",
+            401,
+            "API keys are configured and the request carries no valid `Authorization: Bearer <key>`.",
+        ),
+        ProblemKind(
+            "deadline",
+            "Deadline exceeded",
+            504,
+            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT); retry with less work.",
+        ),
+        ProblemKind("not-ready", "Not ready", 503, "The service is still loading models and compiling its kernels."),
+        ProblemKind(
+            "unsupported-media-type",
+            "Unsupported media type",
+            415,
+            "The body must be sent as `Content-Type: application/json`.",
+        ),
         ProblemKind("not-found", "Not found", 404, "No such route."),
         ProblemKind("method-not-allowed", "Method not allowed", 405, "The route exists but not for this method."),
         ProblemKind("internal", "Internal error", 500, "A bug: please report it with the request id."),
@@ -75,7 +106,9 @@ KINDS = {
 }
 
 
-def problem_response(slug: str, detail: str, request: Request, **extra: Any) -> JSONResponse:
+def problem_response(
+    slug: str, detail: str, request: Request, headers: Mapping[str, str] | None = None, **extra: Any
+) -> JSONResponse:
     kind = KINDS[slug]
     body: dict[str, Any] = {
         "type": kind.type,
@@ -84,8 +117,12 @@ def problem_response(slug: str, detail: str, request: Request, **extra: Any) -> 
         "detail": detail,
         "instance": request.url.path,
     }
+    request_id = request.scope.get(REQUEST_ID_SCOPE_KEY)
+    if request_id:
+        body["request_id"] = request_id
     body.update({k: v for k, v in extra.items() if v is not None})
-    return JSONResponse(body, status_code=kind.status, media_type=PROBLEM_MEDIA_TYPE)
+    request.scope[PROBLEM_SCOPE_KEY] = slug  # read by the metrics middleware (outcome label)
+    return JSONResponse(body, status_code=kind.status, media_type=PROBLEM_MEDIA_TYPE, headers=headers)
 
 
 def _slug_for(error: SwivelError) -> str:
@@ -99,9 +136,14 @@ def _slug_for(error: SwivelError) -> str:
         return "infeasible"
     if isinstance(error, InvalidModelError):
         return "invalid-model"
+    if isinstance(error, TooLargeError):
+        return "too-large"
     if isinstance(error, InvalidInputError):
         return "validation"
     return "internal"
+
+
+_SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
 
 
 def _location(loc: tuple[Any, ...]) -> str:
@@ -143,6 +185,9 @@ def install_problem_handlers(app: FastAPI) -> None:
             return problem_response(
                 "method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request
             )
+        slug = _SLUG_BY_STATUS.get(error.status_code)
+        if slug is not None:  # raised by the service middleware (body cap, auth) from inside the app
+            return problem_response(slug, str(error.detail), request, headers=error.headers)
         body = {
             "type": "about:blank",
             "title": str(error.detail),

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Depends, Response
 
 from swivel.api import schemas
+from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.problems import KINDS
 from swivel.errors import InfeasibleError, UnknownModelError
 from swivel.kinematics.fk import forward_kinematics
@@ -41,7 +42,7 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
     for status, text in (
         (400, "Malformed JSON"),
         (404, "Unknown model"),
-        (422, "Invalid input, invalid model, not SRS, or unreachable pose"),
+        (422, "Invalid input, invalid model, not SRS, unreachable or infeasible pose"),
     )
 }
 
@@ -164,16 +165,22 @@ def check_feasible(model: ArmModel, resolution: Resolution, row: int = 0) -> Non
 
 
 @router.get("/healthz", tags=["service"], summary="Liveness")
-def healthz() -> dict[str, str]:
+async def healthz() -> dict[str, str]:  # async: answers on the event loop even when the thread pool is busy
     return {"status": "ok"}
 
 
-@router.get("/problems/{slug}", tags=["service"], summary="What a problem type means")
-def problem_type(slug: str) -> dict[str, Any]:
+@router.get(
+    "/problems/{slug}",
+    response_model=schemas.ProblemType,
+    tags=["service"],
+    summary="What a problem type means",
+    responses={404: {"description": "No such problem type"}},
+)
+def problem_type(slug: str) -> schemas.ProblemType:
     kind = KINDS.get(slug)
     if kind is None:
         raise UnknownProblem(slug)
-    return {"type": kind.type, "title": kind.title, "status": kind.status, "description": kind.description}
+    return schemas.ProblemType(type=kind.type, title=kind.title, status=kind.status, description=kind.description)
 
 
 class UnknownProblem(UnknownModelError):
@@ -224,7 +231,7 @@ def get_model(model_id: str) -> schemas.ModelDetail:
     summary="Forward kinematics",
     responses=_ERRORS,
 )
-def fk(request: schemas.FKRequest) -> schemas.FKResponse:
+async def fk(request: schemas.FKRequest) -> schemas.FKResponse:  # async: one pose, ~0.1 ms (see ik)
     """Hand pose, shoulder/elbow/wrist/hand points [m] and swivel angle phi [rad] for joint values q [rad]."""
     model = resolve_model(request.model)
     result = forward_kinematics(model, request.q)
@@ -249,7 +256,9 @@ def fk(request: schemas.FKRequest) -> schemas.FKResponse:
     summary="Closed-form IK: at a given swivel angle, or with phi optimised against the joint limits",
     responses=_ERRORS,
 )
-def ik(request: schemas.IKRequest) -> schemas.IKResponse:
+# async, on the event loop: one pose is ~0.2-1 ms of CPU, less than the thread-pool hop costs under load.
+# Unbounded work (batches, sweeps) stays in sync handlers, which FastAPI runs in the thread pool.
+async def ik(request: schemas.IKRequest) -> schemas.IKResponse:
     """With ``phi``: all eight branches (shoulder, elbow, wrist) reaching ``pose`` with the elbow at ``phi``; with
     ``respect_limits`` (default) only those inside the joint limits (an empty list is a valid answer).
 
@@ -284,12 +293,16 @@ def ik(request: schemas.IKRequest) -> schemas.IKResponse:
     summary="IK with phi optimised, for many poses (vectorised)",
     responses=_ERRORS,
 )
-def ik_batch(request: schemas.BatchRequest) -> schemas.BatchResponse:
+def ik_batch(
+    request: schemas.BatchRequest, max_poses: Annotated[int, Depends(max_batch_poses)]
+) -> schemas.BatchResponse:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
 
     With ``sequence``, each pose after the first minimises the joint distance to the previous answer, so a
-    sequence of poses gives a continuous arm motion.
+    sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
+    more is a 413 ``too-large`` naming the cap.
     """
+    check_count("poses", len(request.poses), max_poses)
     model = resolve_model(request.model)
     require_srs(model)
     poses = parse_poses(request.poses)

@@ -350,3 +350,13 @@ class Problem(BaseModel):
     detail: str
     instance: str | None = None
     errors: list[dict[str, object]] | None = Field(None, description="field-level validation errors")
+    request_id: str | None = Field(None, description="the X-Request-ID of the request, to quote in reports")
+
+
+class ProblemType(BaseModel):
+    """What a problem ``type`` means."""
+
+    type: str = Field(examples=["/problems/unreachable"])
+    title: str
+    status: int
+    description: str

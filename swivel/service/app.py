@@ -1,15 +1,31 @@
-"""The FastAPI application factory."""
+"""The FastAPI application factory: routes, problem handlers, the service middleware, warm-up."""
 
 from __future__ import annotations
 
+import gc
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+import anyio
+import anyio.to_thread
 import numpy as np
 from fastapi import FastAPI
+from starlette.middleware.cors import CORSMiddleware
 
 import swivel
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.kinematics.fk import forward_kinematics
 from swivel.models import BUILTIN_MODEL_IDS, load_model
+from swivel.service import probes
+from swivel.service.auth import ApiKeyMiddleware
+from swivel.service.contract import install_contract
+from swivel.service.deadline import DeadlineMiddleware
+from swivel.service.limits import BodyLimitMiddleware
+from swivel.service.metrics import Metrics, MetricsMiddleware
+from swivel.service.request_id import RequestIdMiddleware, configure_access_log
+from swivel.service.settings import Settings
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
 
@@ -21,18 +37,74 @@ Units: metres and radians. Poses are `transform_hand_to_world` in the model's wo
 arms: origin at the shoulder centre, X forward, Y left, Z up). The swivel angle phi is the elbow's
 right-handed rotation about the shoulder->wrist line, 0 when the elbow is on the `up` side.
 Every error is an RFC 9457 problem (`application/problem+json`) whose `type` is documented at
-`/problems/{kind}`.
+`/problems/{kind}`. When the server sets `SWIVEL_API_KEYS`, every `/v1` route needs
+`Authorization: Bearer <key>`. Every response carries an `X-Request-ID` (the client's own when sane).
 """
 
+log = logging.getLogger("swivel.service")
 
-def create_app() -> FastAPI:
-    """A ready app: routes, problem handlers, and the built-in models' geometry computed up front."""
-    app = FastAPI(title="Swivel", version=swivel.__version__, description=DESCRIPTION)
-    install_problem_handlers(app)
-    app.include_router(router)
-    for model_id in BUILTIN_MODEL_IDS:  # warm the model cache and the compiled kernels up front
+
+def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
+    """Load each built-in model and run the kernels once (compiles them, or loads numba's cache)."""
+    for model_id in model_ids:
         model = load_model(model_id)
         pose = forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose
         solve_at_phi(model, pose, np.zeros(1))
         resolve(model, pose)
+        warmed.append(model_id)
+
+
+@asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    settings: Settings = app.state.settings
+    app.state.metrics.time_handlers(app)  # here, so routers included after create_app's own are timed too
+    # Sync handlers run in anyio's default thread pool; its size bounds concurrent CPU work.
+    anyio.to_thread.current_default_thread_limiter().total_tokens = settings.thread_pool_size
+    async with anyio.create_task_group() as tasks:
+
+        async def warm_up() -> None:
+            await anyio.to_thread.run_sync(warm, BUILTIN_MODEL_IDS, app.state.warmed)
+            # Everything loaded so far (numba, matplotlib, the models) lives as long as the process: moving it
+            # out of the collector's generations keeps full collections short (they were p99 spikes of ~50 ms).
+            gc.collect()
+            gc.freeze()
+            app.state.ready = True
+            log.info("ready: %s", ", ".join(app.state.warmed))
+
+        tasks.start_soon(warm_up)  # /healthz answers meanwhile; /readyz says 503 until it is done
+        yield
+        tasks.cancel_scope.cancel()
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A ready app for the given settings (default: from the environment)."""
+    settings = settings or Settings()
+    app = FastAPI(title="Swivel", version=swivel.__version__, description=DESCRIPTION, lifespan=lifespan)
+    app.state.settings = settings
+    app.state.ready = False
+    app.state.warmed = []
+    app.state.metrics = Metrics()
+    install_problem_handlers(app)
+    app.include_router(router)
+    app.include_router(probes.router)
+    install_contract(app)
+    configure_access_log(settings.log_level)
+    # add_middleware wraps: the last added is the outermost. Order, outside in: request id and access log,
+    # metrics, CORS (so refusals carry its headers and preflights need no key), auth, body cap, readiness,
+    # deadline.
+    app.add_middleware(DeadlineMiddleware, timeout=settings.request_timeout)
+    app.add_middleware(probes.ReadinessGate, state=app.state)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    if settings.api_key_list:
+        app.add_middleware(ApiKeyMiddleware, keys=settings.api_key_list)
+    if settings.cors_origin_list:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=list(settings.cors_origin_list),
+            allow_methods=["GET", "POST"],
+            allow_headers=["authorization", "content-type", "x-request-id"],
+            expose_headers=["x-request-id"],
+        )
+    app.add_middleware(MetricsMiddleware, metrics=app.state.metrics)
+    app.add_middleware(RequestIdMiddleware, access_log=settings.access_log)
     return app

@@ -1,0 +1,95 @@
+"""Request ids (``X-Request-ID``, echoed; a client's own when sane) and one JSON access-log line per request."""
+
+from __future__ import annotations
+
+import json
+import logging
+import re
+import sys
+import time
+import uuid
+from typing import Any
+
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from swivel.api.problems import PROBLEM_SCOPE_KEY, REQUEST_ID_SCOPE_KEY
+
+HEADER = "x-request-id"
+# Sane: short, printable, no spaces or quotes, so it is safe to echo in a header and a log line.
+_SANE = re.compile(r"[A-Za-z0-9._:/+=-]{1,128}")
+
+access_logger = logging.getLogger("swivel.access")
+
+
+def configure_access_log(level: str) -> None:
+    """Access lines go to stderr as they are (already JSON); set up once per process."""
+    if not access_logger.handlers:
+        handler = logging.StreamHandler(sys.stderr)
+        handler.setFormatter(logging.Formatter("%(message)s"))
+        access_logger.addHandler(handler)
+        access_logger.propagate = False
+    access_logger.setLevel(level.upper())
+
+
+def request_id_of(headers: list[tuple[bytes, bytes]]) -> str:
+    """The client's id when it is sane, else a new random one."""
+    for name, value in headers:
+        if name == b"x-request-id":
+            text = value.decode("latin-1")
+            if _SANE.fullmatch(text):
+                return text
+            break
+    return uuid.uuid4().hex
+
+
+def route_template(scope: Scope) -> str:
+    """The matched route's template (``/v1/models/{model_id}``), bounded for labels: unmatched is one value."""
+    route = scope.get("route")
+    path = getattr(route, "path", None)
+    return path if isinstance(path, str) else "<unmatched>"
+
+
+class RequestIdMiddleware:
+    """Outermost: tags the request, echoes the id, logs the line after the response."""
+
+    def __init__(self, app: ASGIApp, access_log: bool = True) -> None:
+        self.app = app
+        self.access_log = access_log
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        request_id = request_id_of(scope["headers"])
+        scope[REQUEST_ID_SCOPE_KEY] = request_id
+        start = time.perf_counter()
+        status = 500
+        sent = 0
+
+        async def tagged_send(message: Message) -> None:
+            nonlocal status, sent
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                message["headers"] = [*message.get("headers", []), (b"x-request-id", request_id.encode())]
+            elif message["type"] == "http.response.body":
+                sent += len(message.get("body", b""))
+            await send(message)
+
+        try:
+            await self.app(scope, receive, tagged_send)
+        finally:
+            if self.access_log and access_logger.isEnabledFor(logging.INFO):
+                line: dict[str, Any] = {
+                    "ts": round(time.time(), 3),
+                    "request_id": request_id,
+                    "method": scope["method"],
+                    "path": scope["path"],
+                    "route": route_template(scope),
+                    "status": status,
+                    "duration_ms": round(1000 * (time.perf_counter() - start), 3),
+                    "bytes": sent,
+                    "client": scope["client"][0] if scope.get("client") else None,
+                }
+                if scope.get(PROBLEM_SCOPE_KEY):
+                    line["problem"] = scope[PROBLEM_SCOPE_KEY]
+                access_logger.info(json.dumps(line))
