@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -146,6 +146,13 @@ def _slug_for(error: SwivelError) -> str:
 _SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
 
 
+def _body_not_json(request: Request, errors: Sequence[Any]) -> bool:
+    """FastAPI leaves a non-JSON body as bytes, which then fails as "not an object": say what is wrong."""
+    media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
+    is_json = media_type == "application/json" or media_type.endswith("+json")
+    return not is_json and any(tuple(e.get("loc", ())) == ("body",) for e in errors)
+
+
 def _location(loc: tuple[Any, ...]) -> str:
     return ".".join(str(part) for part in loc if part != "body") or "body"
 
@@ -167,6 +174,11 @@ def install_problem_handlers(app: FastAPI) -> None:
         errors = error.errors()
         if any(e.get("type") == "json_invalid" for e in errors):
             return problem_response("malformed-json", "the request body is not valid JSON", request)
+        if _body_not_json(request, errors):
+            media_type = request.headers.get("content-type") or "none"
+            return problem_response(
+                "unsupported-media-type", f"the body must be application/json, not {media_type}", request
+            )
         compact = [
             {"loc": _location(tuple(e.get("loc", ()))), "msg": e.get("msg", ""), "type": e.get("type", "")}
             for e in errors[:20]

@@ -72,7 +72,9 @@ def rotate_z_columns(m, angle):
         m[i, 1] = c * y - s * x
 
 
-@njit(cache=True)
+# nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
+# GIL and the server's event loop keeps answering.
+@njit(cache=True, nogil=True)
 def chain_pose(q, fused, offsets, out, frames, frame_rows, tmp):
     """Hand pose ``out`` (4x4) of one configuration; joint frames J_k for k in ``frame_rows`` into ``frames``.
 
@@ -95,7 +97,7 @@ def chain_pose(q, fused, offsets, out, frames, frame_rows, tmp):
                 out[i, j] = tmp[i, j]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def forward_kinematics_batch(q, fused, offsets, frame_rows, poses, frames):
     """Hand poses (N, 4, 4) and selected joint frames (N, K, 4, 4) of configurations q (N, dof)."""
     tmp = np.empty((4, 4))

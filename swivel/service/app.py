@@ -57,7 +57,6 @@ def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
 @asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
-    app.state.metrics.time_handlers(app)  # here, so routers included after create_app's own are timed too
     # Sync handlers run in anyio's default thread pool; its size bounds concurrent CPU work.
     anyio.to_thread.current_default_thread_limiter().total_tokens = settings.thread_pool_size
     async with anyio.create_task_group() as tasks:

@@ -41,6 +41,7 @@ def shape_contract(spec: dict[str, Any]) -> dict[str, Any]:
             if has_body:
                 _add(responses, 400, _describe("malformed-json"))
                 _add(responses, 413, _describe("too-large") + " (body over SWIVEL_MAX_BODY_BYTES, or a count cap)")
+                _add(responses, 415, _describe("unsupported-media-type"))
             if has_body or has_params:
                 _add(responses, 422, _describe("validation"))
             if "{" in path:

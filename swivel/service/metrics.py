@@ -6,21 +6,16 @@ With several uvicorn workers each worker has its own counters: scrape each, or r
 
 from __future__ import annotations
 
-import functools
-import inspect
 import time
-from collections.abc import Callable
-from typing import Any
 
-from fastapi import FastAPI
-from fastapi.routing import APIRoute
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, disable_created_metrics, generate_latest
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import PROBLEM_SCOPE_KEY
 from swivel.service.request_id import route_template
 
-disable_created_metrics()  # type: ignore[no-untyped-call]  # the *_created series double the output and no dashboard of ours reads them
+# The *_created series double the output and no dashboard of ours reads them.
+disable_created_metrics()  # type: ignore[no-untyped-call]
 CONTENT_TYPE = "text/plain; version=0.0.4; charset=utf-8"
 # Seconds: single IK requests take ~1 ms, 10,000-pose batches ~1 s.
 LATENCY_BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
@@ -42,7 +37,7 @@ class Metrics:
         self.in_flight = Gauge("swivel_http_requests_in_flight", "Requests being served", registry=self.registry)
         self.solver_time = Histogram(
             "swivel_solver_duration_seconds",
-            "Time in the route's handler (the core's computation, in the thread pool)",
+            "From the last request byte received to the response start: validation, the core's work, encoding",
             ["route"],
             buckets=LATENCY_BUCKETS,
             registry=self.registry,
@@ -57,45 +52,6 @@ class Metrics:
     def render(self) -> bytes:
         return generate_latest(self.registry)
 
-    def time_handlers(self, app: FastAPI) -> None:
-        """Wrap every route handler (ours and those added later by other routers) to time it."""
-        for route in app.routes:
-            if not isinstance(route, APIRoute):
-                continue
-            call = route.dependant.call
-            if call is not None and not getattr(call, "_swivel_timed", False):
-                route.dependant.call = self._timed(route.path, call)
-
-    def _timed(self, path: str, call: Callable[..., Any]) -> Callable[..., Any]:
-        histogram = self.solver_time.labels(path)
-        if _is_async(call):
-
-            @functools.wraps(call)
-            async def timed_async(*args: Any, **kwargs: Any) -> Any:
-                start = time.perf_counter()
-                try:
-                    return await call(*args, **kwargs)
-                finally:
-                    histogram.observe(time.perf_counter() - start)
-
-            timed_async._swivel_timed = True  # type: ignore[attr-defined]
-            return timed_async
-
-        @functools.wraps(call)
-        def timed(*args: Any, **kwargs: Any) -> Any:
-            start = time.perf_counter()
-            try:
-                return call(*args, **kwargs)
-            finally:
-                histogram.observe(time.perf_counter() - start)
-
-        timed._swivel_timed = True  # type: ignore[attr-defined]
-        return timed
-
-
-def _is_async(call: Callable[..., Any]) -> bool:
-    return inspect.iscoroutinefunction(call)
-
 
 class MetricsMiddleware:
     def __init__(self, app: ASGIApp, metrics: Metrics) -> None:
@@ -106,18 +62,27 @@ class MetricsMiddleware:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        start = time.perf_counter()
+        start = received = time.perf_counter()
         status = 500
+        work = 0.0
+
+        async def observed_receive() -> Message:
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request" and not message.get("more_body", False):
+                received = time.perf_counter()
+            return message
 
         async def observed_send(message: Message) -> None:
-            nonlocal status
+            nonlocal status, work
             if message["type"] == "http.response.start":
                 status = message["status"]
+                work = time.perf_counter() - received
             await send(message)
 
         self.metrics.in_flight.inc()
         try:
-            await self.app(scope, receive, observed_send)
+            await self.app(scope, observed_receive, observed_send)
         finally:
             self.metrics.in_flight.dec()
             route = route_template(scope)
@@ -126,3 +91,4 @@ class MetricsMiddleware:
             self.metrics.latency.labels(*labels).observe(time.perf_counter() - start)
             if route.startswith("/v1/"):
                 self.metrics.outcomes.labels(route, scope.get(PROBLEM_SCOPE_KEY) or "ok").inc()
+                self.metrics.solver_time.labels(route).observe(work)

@@ -79,7 +79,9 @@ def representative(angle, lower, upper, tolerance):
 
 
 # ------------------------------------------------------------------------------------------ triples
-@njit(cache=True)
+# nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
+# GIL and the server's event loop keeps answering.
+@njit(cache=True, nogil=True)
 def triple_consistent(m, triple_scalars):
     """Whether some spherical triple produces ``m = P0^T R`` (always true for +-90 deg twists)."""
     rho, delta = triple_scalars[TRIPLE_RHO], triple_scalars[TRIPLE_DELTA]
@@ -87,7 +89,7 @@ def triple_consistent(m, triple_scalars):
     return -1.0 - 1e-9 <= c <= 1.0 + 1e-9
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, theta, work):
     """Joint variables (3,) of root ``root`` (0: t2 = base + x, 1: base - x) of ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``.
 
@@ -162,7 +164,7 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
 
 
 # ------------------------------------------------------------------------------------------ set-up
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def pose_setup(pose, model, frame, rotation7):
     """Swivel frame (rows m_hat, k_hat, m_hat x k_hat) and R_J7 of one pose.
 
@@ -197,7 +199,7 @@ def pose_setup(pose, model, frame, rotation7):
     return x4, (0.0 if excess <= tolerances[REACH_TOL] else excess), reachable, used_fallback
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def elbow_setup(elbow_root, x4, model, frame, rotation7, affine, work, work3):
     """Elbow angle t4 of one elbow root and the affine forms ``affine[triple, (sin, cos, 1)]`` of P0^T R.
 
@@ -281,7 +283,7 @@ def branch_index(model, shoulder_root, elbow_root, wrist_root):
 
 
 # ------------------------------------------------------------------------------------------ at a given phi
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def solve_batch(
     poses,
     phis,

@@ -80,7 +80,9 @@ def _add_roots(a, b, c, out, count):
     return count + 2
 
 
-@njit(cache=True)
+# nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
+# GIL and the server's event loop keeps answering.
+@njit(cache=True, nogil=True)
 def triple_crossings(affine, model, triple, out, count):
     """Append every phi at which a joint of triple ``triple`` meets one of its limits (both roots of the triple),
     and the stationary points of its M_zz."""
@@ -124,7 +126,7 @@ def triple_crossings(affine, model, triple, out, count):
     return count
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def limit_crossings(affine, model, out, count):
     """Append the crossings of both triples."""
     count = triple_crossings(affine, model, 0, out, count)
@@ -173,7 +175,7 @@ def cost_of(q, phi, joints, weights, phi0, q_ref, q_weights):
     return cost
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def branch_cost(phi, ctx):
     """Cost of one branch at phi; ``ctx`` is the :func:`branch_context` tuple (its ``q`` receives the joints)."""
     t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work = ctx
@@ -187,7 +189,7 @@ def branch_context(t4, affine, model, shoulder_root, wrist_root, weights, phi0, 
     return (t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def root_values(m, model, triple, root, theta, work):
     """Joint values (3,) of one root of one triple (0 shoulder, 1 wrist) for m = P0^T R, shifted into the limits."""
     joints, tolerances = model[JOINTS], model[TOLERANCES]
@@ -208,7 +210,7 @@ def root_values(m, model, triple, root, theta, work):
         theta[k] = representative(theta[k], joints[LOWER, j], joints[UPPER, j], tolerances[LIMIT_TOL])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work):
     """Joint values q (7,) of one branch at swivel angle phi, shifted into the limits (m, work: buffers)."""
     joints, tolerances = model[JOINTS], model[TOLERANCES]
@@ -220,7 +222,7 @@ def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work)
     q[3] = representative(t4 - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], tolerances[LIMIT_TOL])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def root_angles(phi, affine, model, theta, m, work):
     """Joint values of both roots of both triples at phi, shifted into the limits: theta[triple, root, 3]."""
     s, c = math.sin(phi), math.cos(phi)
@@ -230,7 +232,7 @@ def root_angles(phi, affine, model, theta, m, work):
             root_values(m, model, triple, root, theta[triple, root], work)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def nearest_in_interval(lo, hi, phi0):
     """The point of [lo, hi] nearest to phi0 around the circle (closest_phi, exact)."""
     if lo <= phi0 <= hi:
@@ -238,7 +240,7 @@ def nearest_in_interval(lo, hi, phi0):
     return lo if abs(wrap_to_pi(lo - phi0)) <= abs(wrap_to_pi(hi - phi0)) else hi
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def brent_minimize(a, b, x, fx, ctx, tolerance):
     """Brent's bounded minimisation on [a, b] from the point x (cost fx) to ``tolerance`` [rad] (absolute).
 
@@ -303,13 +305,13 @@ def brent_minimize(a, b, x, fx, ctx, tolerance):
     return xf, fx, a, b
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def brent_full(lo, hi, x, fx, ctx):
     x, fx, _, _ = brent_minimize(lo, hi, x, fx, ctx, PHI_TOLERANCE)
     return x, fx
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def margins_at(phi, ctx, out):
     """Normalised margins of the phi-dependent joints (others +inf) into out (7,); returns the active joint."""
     t4, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
@@ -326,7 +328,7 @@ def margins_at(phi, ctx, out):
     return active
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def refine_max_margin(lo, hi, x, fx, ctx):
     """Pure max_margin: Brent down to a coarse bracket; then, if the optimum is a kink (the joint nearest to a
     limit changes across the bracket, from a to b), the root of m_a(phi) - m_b(phi) by safeguarded secant steps
@@ -364,7 +366,7 @@ def refine_max_margin(lo, hi, x, fx, ctx):
     return x, fx
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def optimise_elbow(
     intervals,
     counts,
@@ -462,7 +464,7 @@ def optimise_elbow(
             best_cost[b], best_phi[b] = cost, phi
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def arc_cuts(affine, model, breakpoints):
     """Sorted cut points of one elbow branch: every limit crossing, the gimbal candidates, and +-pi."""
     count = limit_crossings(affine, model, breakpoints, 0)
@@ -471,7 +473,7 @@ def arc_cuts(affine, model, breakpoints):
     return np.sort(breakpoints[: count + 2])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def root_sets(affine, model, triple, breakpoints, sets, counts, m, theta, work):
     """Feasible phi intervals of both roots of one triple (its own three joints only) into sets[root, :counts]."""
     count = triple_crossings(affine, model, triple, breakpoints, 0)
@@ -499,7 +501,7 @@ def root_sets(affine, model, triple, breakpoints, sets, counts, m, theta, work):
             open_end[root] = hi
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def intersect(a, na, b, nb, out):
     """Intersection of two sorted disjoint interval lists into ``out``; returns its length."""
     i = j = count = 0
@@ -515,7 +517,7 @@ def intersect(a, na, b, nb, out):
     return count
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def triple_within(m, model, triple, root, theta, work):
     """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints inside limits."""
     joints = model[JOINTS]
@@ -527,7 +529,7 @@ def triple_within(m, model, triple, root, theta, work):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def diagnose(
     n,
     affine,
@@ -566,7 +568,7 @@ def diagnose(
                         closest_q_out[n] = q
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def resolve_batch(
     poses,
     model,
