@@ -8,7 +8,7 @@ INSTALL_RUNTIME := pip install --no-cache-dir -c constraints.txt -e .
 RUNTIME_STAMP := $(VENV)/.runtime-installed
 DEV_STAMP := $(VENV)/.dev-installed
 
-.PHONY: install serve test lint bench clean
+.PHONY: install serve test lint bench fuzz wrk load load-long clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +36,21 @@ test: lint
 
 bench: $(DEV_STAMP)
 	$(BIN)/python -m benchmarks
+
+# The schemathesis contract run of `make test`, with many more examples per operation (a few minutes).
+fuzz: $(DEV_STAMP)
+	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-400} $(BIN)/pytest tests/test_contract_fuzz.py
+
+wrk:
+	@command -v wrk >/dev/null || (apt-get update -qq && apt-get install -y -qq wrk)
+
+# Load test of the real server on loopback (not part of `make test`): the table in the README.
+load: $(DEV_STAMP) wrk
+	$(BIN)/python -m benchmarks.load --workers $${WORKERS:-1}
+
+# Five minutes at 32 connections: zero errors, RSS flat within 10% and at most 400 MiB (non-zero exit otherwise).
+load-long: $(DEV_STAMP) wrk
+	$(BIN)/python -m benchmarks.load --workers $${WORKERS:-1} --soak $${SECONDS_LONG:-300}
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache .hypothesis
