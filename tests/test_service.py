@@ -56,7 +56,10 @@ def test_a_declared_length_over_the_cap_is_refused_before_the_body_is_sent(serve
             b"POST /v1/ik/batch HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
             b"Content-Length: %d\r\n\r\n" % (9 * 1024 * 1024)
         )
-        head = sock.recv(65536).decode()
+        answer = b""
+        while chunk := sock.recv(65536):  # the server closes the connection after its answer
+            answer += chunk
+    head = answer.decode()
     assert head.startswith("HTTP/1.1 413 ")
     assert f"content-type: {PROBLEM}" in head.lower()
     assert "/problems/too-large" in head and "8388608 bytes" in head
