@@ -59,3 +59,12 @@ class PathError(SwivelError):
         super().__init__(message)
         self.fraction = fraction
         self.pose = pose
+
+
+class TooLargeError(InvalidInputError):
+    """An input exceeds a size cap (e.g. the poses of one batch); the message names the cap."""
+
+    def __init__(self, what: str, count: int, cap: int) -> None:
+        super().__init__(f"{what}: {count} exceeds the cap of {cap}")
+        self.count = count
+        self.cap = cap

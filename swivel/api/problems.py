@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,11 +18,15 @@ from swivel.errors import (
     NotSRSError,
     PathError,
     SwivelError,
+    TooLargeError,
     UnknownModelError,
     UnreachableError,
 )
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
+#: ASGI scope keys shared with the service middleware: the problem slug answered, the request id.
+PROBLEM_SCOPE_KEY = "swivel.problem"
+REQUEST_ID_SCOPE_KEY = "swivel.request_id"
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,32 @@ KINDS = {
             "The Cartesian path leaves the workspace, is blocked by the joint limits, or crosses a "
             "singularity; `fraction` (0 = first pose, 1 = last) and `pose` say where.",
         ),
+        ProblemKind(
+            "too-large",
+            "Request too large",
+            413,
+            "The body exceeds the size cap, or a list (e.g. the poses of a batch) exceeds its count cap; the "
+            "detail names the cap (see the settings in the README).",
+        ),
+        ProblemKind(
+            "unauthorised",
+            "Unauthorised",
+            401,
+            "API keys are configured and the request carries no valid `Authorization: Bearer <key>`.",
+        ),
+        ProblemKind(
+            "deadline",
+            "Deadline exceeded",
+            504,
+            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT); retry with less work.",
+        ),
+        ProblemKind("not-ready", "Not ready", 503, "The service is still loading models and compiling its kernels."),
+        ProblemKind(
+            "unsupported-media-type",
+            "Unsupported media type",
+            415,
+            "The body must be sent as `Content-Type: application/json`.",
+        ),
         ProblemKind("not-found", "Not found", 404, "No such route."),
         ProblemKind("method-not-allowed", "Method not allowed", 405, "The route exists but not for this method."),
         ProblemKind("internal", "Internal error", 500, "A bug: please report it with the request id."),
@@ -83,7 +114,9 @@ KINDS = {
 }
 
 
-def problem_response(slug: str, detail: str, request: Request, **extra: Any) -> JSONResponse:
+def problem_response(
+    slug: str, detail: str, request: Request, headers: Mapping[str, str] | None = None, **extra: Any
+) -> JSONResponse:
     kind = KINDS[slug]
     body: dict[str, Any] = {
         "type": kind.type,
@@ -92,8 +125,12 @@ def problem_response(slug: str, detail: str, request: Request, **extra: Any) -> 
         "detail": detail,
         "instance": request.url.path,
     }
+    request_id = request.scope.get(REQUEST_ID_SCOPE_KEY)
+    if request_id:
+        body["request_id"] = request_id
     body.update({k: v for k, v in extra.items() if v is not None})
-    return JSONResponse(body, status_code=kind.status, media_type=PROBLEM_MEDIA_TYPE)
+    request.scope[PROBLEM_SCOPE_KEY] = slug  # read by the metrics middleware (outcome label)
+    return JSONResponse(body, status_code=kind.status, media_type=PROBLEM_MEDIA_TYPE, headers=headers)
 
 
 def _slug_for(error: SwivelError) -> str:
@@ -109,9 +146,21 @@ def _slug_for(error: SwivelError) -> str:
         return "path-blocked"
     if isinstance(error, InvalidModelError):
         return "invalid-model"
+    if isinstance(error, TooLargeError):
+        return "too-large"
     if isinstance(error, InvalidInputError):
         return "validation"
     return "internal"
+
+
+_SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
+
+
+def _body_not_json(request: Request, errors: Sequence[Any]) -> bool:
+    """FastAPI leaves a non-JSON body as bytes, which then fails as "not an object": say what is wrong."""
+    media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
+    is_json = media_type == "application/json" or media_type.endswith("+json")
+    return not is_json and any(tuple(e.get("loc", ())) == ("body",) for e in errors)
 
 
 def _location(loc: tuple[Any, ...]) -> str:
@@ -137,6 +186,11 @@ def install_problem_handlers(app: FastAPI) -> None:
         errors = error.errors()
         if any(e.get("type") == "json_invalid" for e in errors):
             return problem_response("malformed-json", "the request body is not valid JSON", request)
+        if _body_not_json(request, errors):
+            media_type = request.headers.get("content-type") or "none"
+            return problem_response(
+                "unsupported-media-type", f"the body must be application/json, not {media_type}", request
+            )
         compact = [
             {"loc": _location(tuple(e.get("loc", ()))), "msg": e.get("msg", ""), "type": e.get("type", "")}
             for e in errors[:20]
@@ -155,6 +209,9 @@ def install_problem_handlers(app: FastAPI) -> None:
             return problem_response(
                 "method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request
             )
+        slug = _SLUG_BY_STATUS.get(error.status_code)
+        if slug is not None:  # raised by the service middleware (body cap, auth) from inside the app
+            return problem_response(slug, str(error.detail), request, headers=error.headers)
         body = {
             "type": "about:blank",
             "title": str(error.detail),

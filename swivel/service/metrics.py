@@ -1,0 +1,94 @@
+"""Prometheus metrics: requests and latency per route template and status, solver time and outcomes.
+
+One registry per app (not the process-global one), so several apps in one process (tests) do not collide.
+With several uvicorn workers each worker has its own counters: scrape each, or run one worker per container.
+"""
+
+from __future__ import annotations
+
+import time
+
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, disable_created_metrics, generate_latest
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from swivel.api.problems import PROBLEM_SCOPE_KEY
+from swivel.service.request_id import route_template
+
+# The *_created series double the output and no dashboard of ours reads them.
+disable_created_metrics()  # type: ignore[no-untyped-call]
+CONTENT_TYPE = "text/plain; version=0.0.4; charset=utf-8"
+# Seconds: single IK requests take ~1 ms, 10,000-pose batches ~1 s.
+LATENCY_BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
+
+
+class Metrics:
+    def __init__(self) -> None:
+        self.registry = CollectorRegistry()
+        self.requests = Counter(
+            "swivel_http_requests", "HTTP requests answered", ["method", "route", "status"], registry=self.registry
+        )
+        self.latency = Histogram(
+            "swivel_http_request_duration_seconds",
+            "Time from request start to the last response byte",
+            ["method", "route", "status"],
+            buckets=LATENCY_BUCKETS,
+            registry=self.registry,
+        )
+        self.in_flight = Gauge("swivel_http_requests_in_flight", "Requests being served", registry=self.registry)
+        self.solver_time = Histogram(
+            "swivel_solver_duration_seconds",
+            "From the last request byte received to the response start: validation, the core's work, encoding",
+            ["route"],
+            buckets=LATENCY_BUCKETS,
+            registry=self.registry,
+        )
+        self.outcomes = Counter(
+            "swivel_solver_outcomes",
+            "Answers of the /v1 routes: ok, or the problem type's slug",
+            ["route", "outcome"],
+            registry=self.registry,
+        )
+
+    def render(self) -> bytes:
+        return generate_latest(self.registry)
+
+
+class MetricsMiddleware:
+    def __init__(self, app: ASGIApp, metrics: Metrics) -> None:
+        self.app = app
+        self.metrics = metrics
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        start = received = time.perf_counter()
+        status = 500
+        work = 0.0
+
+        async def observed_receive() -> Message:
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request" and not message.get("more_body", False):
+                received = time.perf_counter()
+            return message
+
+        async def observed_send(message: Message) -> None:
+            nonlocal status, work
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                work = time.perf_counter() - received
+            await send(message)
+
+        self.metrics.in_flight.inc()
+        try:
+            await self.app(scope, observed_receive, observed_send)
+        finally:
+            self.metrics.in_flight.dec()
+            route = route_template(scope)
+            labels = (scope["method"], route, str(status))
+            self.metrics.requests.labels(*labels).inc()
+            self.metrics.latency.labels(*labels).observe(time.perf_counter() - start)
+            if route.startswith("/v1/"):
+                self.metrics.outcomes.labels(route, scope.get(PROBLEM_SCOPE_KEY) or "ok").inc()
+                self.metrics.solver_time.labels(route).observe(work)
