@@ -40,8 +40,16 @@ def _ik_batch() -> dict[str, Any]:
     return {"model": "human-arm-left", "poses": _poses(100)}
 
 
+def _joint_trajectory() -> dict[str, Any]:
+    from swivel.api.trajectory_schemas import JointTrajectoryRequest
+
+    example = JointTrajectoryRequest.model_config["json_schema_extra"]["examples"][0]
+    return dict(example)
+
+
 SCENARIOS = [
     Scenario("ik, phi given", "/v1/ik", _ik_at_phi),
     Scenario("ik, phi optimised", "/v1/ik", _ik_optimised),
     Scenario("ik/batch, 100 poses", "/v1/ik/batch", _ik_batch),
+    Scenario("trajectories/joint, 3 waypoints, 100 Hz", "/v1/trajectories/joint", _joint_trajectory),
 ]
