@@ -1,0 +1,85 @@
+"""A chain's forward kinematics and Jacobian as CasADi functions, built once per chain and cached.
+
+The functions are SX (scalar) graphs: calling them on SX symbols inlines them into an NLP, which is what
+``swivel.solvers.numeric.ipopt`` does. Built per :class:`Chain` object (``lru_cache`` on identity; a DH model
+maps to one chain object), never per request.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import casadi as ca
+import numpy as np
+
+from swivel.solvers.numeric.chain import Chain
+
+
+@dataclass(frozen=True, eq=False)
+class CasadiChain:
+    """CasADi functions of one chain.
+
+    Attributes:
+        fk: ``q [rad] (n) -> transform_hand_to_world (4x4) [m]``.
+        jacobian: ``q -> J (6 x n)``: rows 0-2 map joint rates to the hand's linear velocity [m/s], rows 3-5 to
+            its angular velocity [rad/s], both in the world frame.
+        arm_points: For DH models, ``q -> (shoulder, elbow, wrist)`` [m] in the world (the points the swivel
+            angle is defined by, see ``swivel.kinematics.srs``); None for other chains.
+    """
+
+    fk: ca.Function
+    jacobian: ca.Function
+    arm_points: ca.Function | None
+
+
+def _rotation(axis: np.ndarray, angle: ca.SX) -> ca.SX:
+    """4x4 SX rotation about a constant unit ``axis`` by a symbolic ``angle`` (Rodrigues)."""
+    x, y, z = (float(v) for v in axis)
+    c, s = ca.cos(angle), ca.sin(angle)
+    v = 1 - c
+    out = ca.SX.eye(4)
+    out[0, 0], out[0, 1], out[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
+    out[1, 0], out[1, 1], out[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
+    out[2, 0], out[2, 1], out[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    return out
+
+
+def symbolic_frames(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], ca.SX]:
+    """The joint frames (each just after its joint's rotation) and the hand pose, as SX 4x4 expressions."""
+    transform = ca.SX(chain.fixed[0])
+    frames = []
+    for i in range(chain.dof):
+        transform = transform @ _rotation(chain.axes[i], q[i] + float(chain.offsets[i]))
+        frames.append(transform)
+        transform = transform @ ca.SX(chain.fixed[i + 1])
+    return frames, transform
+
+
+@lru_cache(maxsize=256)
+def casadi_chain(chain: Chain) -> CasadiChain:
+    """Build (once per chain) the FK, Jacobian and arm-point functions."""
+    q = ca.SX.sym("q", chain.dof)
+    frames, hand = symbolic_frames(chain, q)
+    fk = ca.Function("fk", [q], [hand], ["q"], ["transform_hand_to_world"])
+    columns = []
+    for i, frame in enumerate(frames):
+        # The joint frame's rotation maps the axis (given in the frame before it) to the world: R_i a_i.
+        omega = frame[:3, :3] @ ca.DM(chain.axes[i])
+        columns.append(ca.vertcat(ca.cross(omega, hand[:3, 3] - frame[:3, 3]), omega))
+    jacobian = ca.Function("jacobian", [q], [ca.horzcat(*columns)], ["q"], ["J"])
+    arm_points = None
+    if chain.arm is not None:
+        points = chain.arm.points
+
+        def world(frame: ca.SX, local: np.ndarray) -> ca.SX:
+            return frame[:3, :3] @ ca.DM(local) + frame[:3, 3]
+
+        arm_points = ca.Function(
+            "arm_points",
+            [q],
+            [world(frames[1], points.shoulder_in_j2), world(frames[3], points.elbow_in_j4), world(frames[5], points.wrist_in_j6)],
+            ["q"],
+            ["shoulder", "elbow", "wrist"],
+        )
+    return CasadiChain(fk=fk, jacobian=jacobian, arm_points=arm_points)

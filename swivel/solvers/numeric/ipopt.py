@@ -1,0 +1,426 @@
+"""Optimisation-based IK with IPOPT (through CasADi) for any revolute chain.
+
+Problem, for a target ``transform_hand_to_world`` T* = (R*, p*)::
+
+    min_q  w_p |p(q) - p*|^2 + w_o ||R(q) - R*||_F^2 / 2          (pose residual; w_o = 0: position only)
+         + w_ref |q - q_ref|^2 + w_margin sum_j ((q_j - c_j) / h_j)^2   (optional preferences)
+    s.t.   lower <= q <= upper
+           phi(q) = phi*  or  |phi(q) - phi_c| <= h_phi               (SRS models, swivel angle as in
+                                                                       swivel.kinematics.swivel_angle)
+
+``||R - R*||_F^2 / 2 = 2 (1 - cos theta)`` is smooth and behaves like theta^2. A reachable target has a
+zero-residual optimum, where IPOPT's Newton steps converge quadratically; the preference terms would bias
+that optimum, so a start that ends outside the tolerance with preferences on is polished once with them off
+(the preferences then choose *which* exact solution, not how exact it is).
+
+Starts, in order: ``q0``; for SRS models the closed-form solutions (at ``phi`` when given, else the
+redundancy resolution's optimum per branch); the limits' centre; then seeded uniform random configurations.
+The first start that meets the tolerance ends the search unless ``all_solutions``. The deadline is passed to
+IPOPT's own ``max_wall_time`` (and ``max_cpu_time``) for every start, with what is left of it.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, replace
+from functools import lru_cache
+from typing import Any, Literal
+
+import casadi as ca
+import numpy as np
+
+from swivel.errors import InvalidInputError, NotSRSError
+from swivel.kinematics.fk import forward_kinematics
+from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.numeric.casadi_chain import casadi_chain
+from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
+from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
+
+#: Per-start wall-time limits [s] the solvers are built for: a start gets the largest one that fits in what is
+#: left of the deadline (IPOPT's time limit is fixed when a CasADi solver is created).
+TIME_LADDER = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 30.0)
+#: IPOPT iterations per start.
+MAX_ITERATIONS = 100
+#: Two solutions closer than this (max |dq| [rad]) are the same one (``all_solutions``).
+DISTINCT_TOLERANCE = 1e-3
+#: Regularisation of |n| for the phi constraint (straight arm, where phi is undefined).
+_PHI_EPS = 1e-12
+
+PhiMode = Literal["free", "phi"]
+
+
+@dataclass(frozen=True)
+class IpoptIKInput:
+    """What to solve for (all optional but the target, which is passed separately).
+
+    Attributes:
+        q0: Initial guess [rad], tried first.
+        position_weight: w_p [1/m^2].
+        orientation_weight: w_o; 0 means position only (orientation is then neither optimised nor checked).
+        reference_q: q_ref [rad] of the reference term.
+        reference_weight: w_ref [1/rad^2] (0: off).
+        margin_weight: w_margin (0: off): pulls joints toward the middle of their limits.
+        phi: Swivel-angle target [rad] (SRS models only), honoured as an equality constraint.
+        phi_interval: ``(lo, hi)`` [rad], lo <= hi, hi - lo <= 2 pi: phi must lie in it (SRS models only).
+        position_tolerance: Success threshold on |p - p*| [m].
+        orientation_tolerance: Success threshold on the rotation angle [rad] (and on the phi error [rad]).
+        max_time: Deadline for the whole solve [s] (all starts).
+        starts: Largest number of starts (q0 and closed-form starts included).
+        seed: Seed of the random starts (deterministic for a given seed).
+        all_solutions: Run every start and return every distinct solution instead of the first.
+        closed_form_start: Seed SRS models with the closed-form solutions.
+    """
+
+    q0: FloatArray | None = None
+    position_weight: float = 1.0
+    orientation_weight: float = 1.0
+    reference_q: FloatArray | None = None
+    reference_weight: float = 0.0
+    margin_weight: float = 0.0
+    phi: float | None = None
+    phi_interval: tuple[float, float] | None = None
+    position_tolerance: float = 1e-6
+    orientation_tolerance: float = 1e-6
+    max_time: float = 1.0
+    starts: int = 8
+    seed: int = 0
+    all_solutions: bool = False
+    closed_form_start: bool = True
+
+    def validated(self, chain: Chain) -> IpoptIKInput:
+        """This input checked against ``chain`` (InvalidInputError / NotSRSError with a precise message)."""
+        scalars = {
+            "position_weight": self.position_weight,
+            "orientation_weight": self.orientation_weight,
+            "reference_weight": self.reference_weight,
+            "margin_weight": self.margin_weight,
+        }
+        for name, value in scalars.items():
+            if not (np.isfinite(value) and value >= 0):
+                raise InvalidInputError(f"{name} must be finite and >= 0, got {value}")
+        if self.position_weight + self.orientation_weight == 0:
+            raise InvalidInputError("position_weight and orientation_weight cannot both be 0")
+        for name, value in (
+            ("position_tolerance", self.position_tolerance),
+            ("orientation_tolerance", self.orientation_tolerance),
+            ("max_time", self.max_time),
+        ):
+            if not (np.isfinite(value) and value > 0):
+                raise InvalidInputError(f"{name} must be finite and > 0, got {value}")
+        if self.starts < 1:
+            raise InvalidInputError(f"starts must be >= 1, got {self.starts}")
+        q0 = None if self.q0 is None else validated_q(chain, self.q0, "q0")
+        reference = None if self.reference_q is None else validated_q(chain, self.reference_q, "reference_q")
+        if self.reference_weight > 0 and reference is None and q0 is None:
+            raise InvalidInputError("reference_weight needs reference_q (or q0)")
+        if (self.phi is not None or self.phi_interval is not None) and not chain.srs:
+            raise NotSRSError(f"chain {chain.name!r} is not SRS: a swivel-angle target does not apply")
+        if self.phi is not None and self.phi_interval is not None:
+            raise InvalidInputError("give phi or phi_interval, not both")
+        if self.phi is not None and not np.isfinite(self.phi):
+            raise InvalidInputError("phi must be finite")
+        if self.phi_interval is not None:
+            lo, hi = self.phi_interval
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi <= lo + 2 * np.pi):
+                raise InvalidInputError(f"phi_interval must be finite with lo <= hi <= lo + 2 pi, got {[lo, hi]}")
+        return replace(self, q0=q0, reference_q=reference if reference is not None else q0)
+
+
+@dataclass(frozen=True, eq=False)
+class _Problem:
+    """The NLP of one chain and phi mode: CasADi expressions, parameter layout, the limits' centre and width."""
+
+    nlp: dict[str, ca.SX]
+    centre: FloatArray
+    half: FloatArray
+
+
+def _parameter_size(dof: int) -> int:
+    # p* (3), R* (9, column-major), w_p, w_o, q_ref (n), w_ref, w_margin, cos phi_c, sin phi_c
+    return 3 + 9 + 2 + dof + 2 + 2
+
+
+@lru_cache(maxsize=256)
+def _problem(chain: Chain, mode: PhiMode) -> _Problem:
+    """Build the NLP expressions once per (chain, mode)."""
+    functions = casadi_chain(chain)
+    n = chain.dof
+    q = ca.SX.sym("q", n)
+    p = ca.SX.sym("p", _parameter_size(n))
+    position_target, rotation_target = p[0:3], ca.reshape(p[3:12], 3, 3)
+    w_p, w_o = p[12], p[13]
+    q_ref = p[14 : 14 + n]
+    w_ref, w_margin = p[14 + n], p[15 + n]
+    cos_c, sin_c = p[16 + n], p[17 + n]
+    hand = functions.fk(q)
+    position_error = hand[:3, 3] - position_target
+    rotation_error = hand[:3, :3] - rotation_target
+    finite = np.isfinite(chain.lower) & np.isfinite(chain.upper)
+    centre = chain.centre()
+    half = np.where(finite, np.maximum(0.5 * (np.where(finite, chain.upper - chain.lower, 0.0)), 1e-9), np.inf)
+    margin = ca.sumsqr((q - ca.DM(centre)) / ca.DM(np.where(finite, half, 1.0)) * ca.DM(finite.astype(float)))
+    cost = (
+        w_p * ca.sumsqr(position_error)
+        + 0.5 * w_o * ca.sumsqr(rotation_error)
+        + w_ref * ca.sumsqr(q - q_ref)
+        + w_margin * margin
+    )
+    nlp: dict[str, ca.SX] = {"x": q, "p": p, "f": cost}
+    if mode == "phi":
+        assert chain.arm is not None and functions.arm_points is not None
+        shoulder, elbow, wrist = functions.arm_points(q)
+        m = wrist - shoulder
+        m = m / ca.norm_2(m)
+        up = ca.DM(chain.arm.up)
+        k = up - ca.dot(m, up) * m
+        se = elbow - shoulder
+        perpendicular = se - ca.dot(se, m) * m
+        # phi = atan2((k x p).m, k.p); rotate by -phi_c so that the constraint is on the deviation from phi_c.
+        x = ca.dot(k, perpendicular)
+        y = ca.dot(ca.cross(k, perpendicular), m)
+        x_c, y_c = cos_c * x + sin_c * y, cos_c * y - sin_c * x
+        norm = ca.sqrt(x_c**2 + y_c**2 + _PHI_EPS)
+        # sin and cos of (phi - phi_c). No fallback reference here (SW parallel to up): such solutions are
+        # checked afterwards with the exact convention and fail the phi test if they disagree.
+        nlp["g"] = ca.vertcat(y_c / norm, x_c / norm)
+    return _Problem(nlp=nlp, centre=centre, half=half)
+
+
+def _ipopt_options(time_limit: float) -> dict[str, Any]:
+    return {
+        "print_time": False,
+        "ipopt.print_level": 0,
+        "ipopt.sb": "yes",  # no banner
+        "ipopt.max_iter": MAX_ITERATIONS,
+        # Residuals are checked by us afterwards (a start that stopped short just fails); these stop IPOPT once
+        # the gradient of the zero-residual least squares is at round-off level (measured: 17 iterations median
+        # from the limits' centre on the iiwa, 40 of 40 random poses within 1e-6).
+        "ipopt.tol": 1e-10,
+        "ipopt.acceptable_tol": 1e-8,
+        "ipopt.acceptable_iter": 1,
+        "ipopt.nlp_scaling_method": "none",
+        "ipopt.mu_init": 1e-3,
+        "ipopt.max_wall_time": time_limit,
+        "ipopt.max_cpu_time": time_limit,
+        "ipopt.bound_relax_factor": 0.0,  # solutions strictly inside the limits
+        "ipopt.bound_push": 1e-8,  # keep warm starts (closed-form solutions) where they are
+        "ipopt.bound_frac": 1e-8,
+        "ipopt.mu_strategy": "adaptive",
+        "ipopt.hessian_approximation": "exact",
+    }
+
+
+@lru_cache(maxsize=1024)
+def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> ca.Function:
+    """The IPOPT solver of (chain, mode) with a per-start time limit [s] (built on first use, then cached)."""
+    return ca.nlpsol(f"ik_{mode}", "ipopt", _problem(chain, mode).nlp, _ipopt_options(time_limit))
+
+
+def warm_up(chain: Chain) -> None:
+    """Build the solvers a default request uses (so that the first request does not pay for it)."""
+    for limit in TIME_LADDER[:9]:
+        _solver(chain, "free", limit)
+
+
+def _closed_form_starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> list[FloatArray]:
+    """Closed-form solutions (SRS models): at phi (or the interval's centre), else the resolved optimum per branch."""
+    from swivel.solvers.closed_form import solve_at_phi
+    from swivel.solvers.redundancy import resolve
+
+    arm = chain.arm
+    assert arm is not None
+    phi = spec.phi
+    if phi is None and spec.phi_interval is not None:
+        phi = 0.5 * (spec.phi_interval[0] + spec.phi_interval[1])
+    if phi is not None:
+        result = solve_at_phi(arm, target[None], np.array([phi]))
+        order = np.argsort(~result.within_limits[0], kind="stable")  # branches inside the limits first
+        return [result.q[0, b] for b in order]
+    resolution = resolve(arm, target[None])
+    ranked = resolution.ranked_branches(0)
+    if ranked:
+        return [resolution.best_q[0, b] for b in ranked]
+    return [resolution.closest_q[0]] if resolution.reachable[0] else []
+
+
+def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> list[tuple[StartKind, FloatArray]]:
+    starts: list[tuple[StartKind, FloatArray]] = []
+    if spec.q0 is not None:
+        starts.append(("q0", spec.q0))
+    if chain.srs and spec.closed_form_start:
+        closed = _closed_form_starts(chain, target, spec)
+        if spec.q0 is not None:  # nearest to the caller's guess first
+            closed.sort(key=lambda q: float(np.abs(wrap_into_limits(chain, q) - spec.q0).max()))
+        starts += [("closed_form", wrap_into_limits(chain, q)) for q in closed]
+    starts.append(("centre", chain.centre()))
+    rng = np.random.default_rng(spec.seed)
+    low, high = chain.sample_bounds()
+    while len(starts) < spec.starts:
+        starts.append(("random", rng.uniform(low, high)))
+    return starts[: spec.starts]
+
+
+def _parameters(chain: Chain, target: FloatArray, spec: IpoptIKInput, preferences: bool) -> FloatArray:
+    phi_centre = spec.phi
+    if spec.phi_interval is not None:
+        phi_centre = 0.5 * (spec.phi_interval[0] + spec.phi_interval[1])
+    phi_centre = 0.0 if phi_centre is None else phi_centre
+    q_ref = spec.reference_q if spec.reference_q is not None else np.zeros(chain.dof)
+    return np.concatenate(
+        [
+            target[:3, 3],
+            target[:3, :3].ravel(order="F"),
+            [spec.position_weight, spec.orientation_weight],
+            q_ref,
+            [spec.reference_weight if preferences else 0.0, spec.margin_weight if preferences else 0.0],
+            [np.cos(phi_centre), np.sin(phi_centre)],
+        ]
+    )
+
+
+def _phi_bounds(spec: IpoptIKInput) -> tuple[list[float], list[float]]:
+    if spec.phi is not None:  # sin(dev) = 0 and cos(dev) >= 0
+        return [0.0, 0.0], [0.0, np.inf]
+    assert spec.phi_interval is not None
+    half = 0.5 * (spec.phi_interval[1] - spec.phi_interval[0])
+    return [-np.inf, float(np.cos(half))], [np.inf, np.inf]
+
+
+def _phi_of(chain: Chain, q: FloatArray) -> float | None:
+    if chain.arm is None:
+        return None
+    fk = forward_kinematics(chain.arm, q)
+    return float(fk.phi[0]) if fk.phi_defined[0] else None
+
+
+def _phi_ok(chain: Chain, phi: float | None, spec: IpoptIKInput) -> bool:
+    if spec.phi is None and spec.phi_interval is None:
+        return True
+    if phi is None:
+        return False
+    if spec.phi is not None:
+        return abs(float(np.angle(np.exp(1j * (phi - spec.phi))))) <= spec.orientation_tolerance
+    assert spec.phi_interval is not None
+    lo, hi = spec.phi_interval
+    centre, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    return abs(float(np.angle(np.exp(1j * (phi - centre))))) <= half + spec.orientation_tolerance
+
+
+def _evaluate(
+    chain: Chain, target: FloatArray, spec: IpoptIKInput, q: FloatArray, status: str, iterations: int, start: StartKind
+) -> NumericSolution:
+    """A solution's residuals from the plain numpy FK (independent of the CasADi graph that produced it)."""
+    q = wrap_into_limits(chain, np.clip(q, chain.lower, chain.upper))
+    position_error, orientation_error = pose_errors(chain_forward(chain, q), target)
+    phi = _phi_of(chain, q)
+    inside = bool(np.all((q >= chain.lower) & (q <= chain.upper)))
+    position_only = spec.orientation_weight == 0
+    success = (
+        inside
+        and position_error <= spec.position_tolerance
+        and (position_only or orientation_error <= spec.orientation_tolerance)
+        and _phi_ok(chain, phi, spec)
+    )
+    return NumericSolution(
+        q=q,
+        within_limits=inside,
+        position_error=position_error,
+        orientation_error=orientation_error,
+        phi=phi,
+        status=status,
+        iterations=iterations,
+        start=start,
+        success=success,
+    )
+
+
+def _time_limit(remaining: float) -> float | None:
+    fitting = [limit for limit in TIME_LADDER if limit <= remaining]
+    return fitting[-1] if fitting else None
+
+
+def _run(
+    chain: Chain, mode: PhiMode, spec: IpoptIKInput, x0: FloatArray, parameters: FloatArray, deadline: float
+) -> tuple[FloatArray, str, int] | None:
+    """One IPOPT solve from ``x0``; None if too little time is left to start it."""
+    limit = _time_limit(deadline - time.monotonic())
+    if limit is None:
+        return None
+    solver = _solver(chain, mode, limit)
+    arguments: dict[str, Any] = {"x0": x0, "p": parameters, "lbx": chain.lower, "ubx": chain.upper}
+    if mode == "phi":
+        arguments["lbg"], arguments["ubg"] = _phi_bounds(spec)
+    out = solver(**arguments)
+    stats = solver.stats()
+    return np.asarray(out["x"]).ravel(), str(stats["return_status"]), int(stats["iter_count"])
+
+
+def _rank_key(solution: NumericSolution) -> tuple[bool, float]:
+    return (not solution.success, solution.position_error + solution.orientation_error)
+
+
+def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIKInput | None = None) -> NumericIKResult:
+    """IK for one target pose by IPOPT with seeded multi-start (see the module docstring).
+
+    Args:
+        chain: The chain (``chain_from_model(model)`` or a URDF chain).
+        transform_hand_to_world: Target pose (4, 4) [m] with an exact rotation (``swivel.pose_from_matrix``).
+        spec: Weights, tolerances, phi, deadline and start options (defaults: full pose, 1e-6 m / 1e-6 rad, 1 s).
+
+    Returns:
+        The solutions meeting the tolerance (best first; the first found unless ``all_solutions``), the best
+        residual reached, and whether the deadline cut the search.
+
+    Raises:
+        InvalidInputError: malformed options (wrong q0 size, NaN, negative weights, ...).
+        NotSRSError: a phi target on a chain that is not SRS.
+    """
+    started = time.monotonic()
+    spec = (spec or IpoptIKInput()).validated(chain)
+    target = np.asarray(transform_hand_to_world, dtype=float)
+    if target.shape != (4, 4) or not np.all(np.isfinite(target)):
+        raise InvalidInputError(f"the target pose must be a finite 4x4 matrix, got shape {target.shape}")
+    deadline = started + spec.max_time
+    mode: PhiMode = "free" if spec.phi is None and spec.phi_interval is None else "phi"
+    preferences = spec.reference_weight > 0 or spec.margin_weight > 0
+    with_preferences = _parameters(chain, target, spec, preferences=True)
+    without_preferences = _parameters(chain, target, spec, preferences=False) if preferences else with_preferences
+    found: list[NumericSolution] = []
+    best: NumericSolution | None = None
+    tried, deadline_hit = 0, False
+    for kind, x0 in _starts(chain, target, spec):
+        solution = _evaluate(chain, target, spec, x0, "start_met_tolerance", 0, kind)
+        if not (solution.success and not preferences):  # a closed-form start is often exact already
+            run = _run(chain, mode, spec, x0, with_preferences, deadline)
+            if run is None:
+                deadline_hit = True
+                break
+            q, status, iterations = run
+            solution = _evaluate(chain, target, spec, q, status, iterations, kind)
+        tried += 1
+        if not solution.success and preferences:
+            polished = _run(chain, mode, spec, solution.q, without_preferences, deadline)
+            if polished is not None:
+                q, status, more = polished
+                solution = _evaluate(chain, target, spec, q, status, iterations + more, kind)
+        if solution.status in ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded") and not solution.success:
+            deadline_hit = True
+        if best is None or _rank_key(solution) < _rank_key(best):
+            best = solution
+        if solution.success and all(np.abs(solution.q - other.q).max() > DISTINCT_TOLERANCE for other in found):
+            found.append(solution)
+            if not spec.all_solutions:
+                break
+        if time.monotonic() >= deadline:
+            deadline_hit = not found
+            break
+    found.sort(key=_rank_key)
+    return NumericIKResult(
+        method="ipopt",
+        solutions=tuple(found),
+        best=best,
+        starts_tried=tried,
+        deadline_exceeded=deadline_hit and not found,
+        elapsed=time.monotonic() - started,
+    )
+

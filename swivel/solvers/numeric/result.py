@@ -1,0 +1,76 @@
+"""Results of the numeric IK solvers (IPOPT and mink): plain data out."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.numeric.chain import Chain
+
+StartKind = Literal["q0", "closed_form", "centre", "random"]
+NumericMethod = Literal["ipopt", "mink"]
+
+
+@dataclass(frozen=True)
+class NumericSolution:
+    """One configuration a solver reached, with residuals from the plain numpy FK.
+
+    Attributes:
+        q: Joint values [rad], shape (n,).
+        within_limits: Every joint inside its position limits.
+        position_error: |p_FK(q) - p_target| [m].
+        orientation_error: Angle of R_FK(q)^T R_target [rad].
+        phi: Swivel angle [rad] of q for DH models (None for URDF chains or a straight arm).
+        status: The solver's status (IPOPT's ``return_status``; mink: ``converged``, ``max_iterations`` ...).
+        iterations: Solver iterations spent on this solution.
+        start: Which start it came from (``q0``, ``closed_form``, ``centre``, ``random``).
+        success: Within limits and within the requested tolerances (and phi target, if any).
+    """
+
+    q: FloatArray
+    within_limits: bool
+    position_error: float
+    orientation_error: float
+    phi: float | None
+    status: str
+    iterations: int
+    start: StartKind
+    success: bool
+
+
+@dataclass(frozen=True)
+class NumericIKResult:
+    """The outcome of one numeric IK solve.
+
+    Attributes:
+        method: ``ipopt`` or ``mink``.
+        solutions: Solutions meeting the tolerance, best first (empty if none did).
+        best: The smallest residual reached over all starts, successful or not (None if no start ran).
+        starts_tried: Starts that ran.
+        deadline_exceeded: The deadline ended the search before any start succeeded.
+        elapsed: Wall time of the solve [s].
+    """
+
+    method: NumericMethod
+    solutions: tuple[NumericSolution, ...]
+    best: NumericSolution | None
+    starts_tried: int
+    deadline_exceeded: bool
+    elapsed: float
+
+    @property
+    def converged(self) -> bool:
+        return bool(self.solutions)
+
+
+def wrap_into_limits(chain: Chain, q: FloatArray) -> FloatArray:
+    """``q`` [rad] with each joint shifted by a multiple of 2 pi into its limits where one such shift exists."""
+    q = np.asarray(q, dtype=float).copy()
+    for k in (0.0, 2 * np.pi, -2 * np.pi, 4 * np.pi, -4 * np.pi):
+        shifted = q + k
+        move = ~((q >= chain.lower) & (q <= chain.upper)) & (shifted >= chain.lower) & (shifted <= chain.upper)
+        q = np.where(move, shifted, q)
+    return q
