@@ -47,3 +47,18 @@ class InfeasibleError(SwivelError):
     def __init__(self, message: str, closest: dict[str, object] | None = None) -> None:
         super().__init__(message)
         self.closest = closest
+
+
+class NotConvergedError(SwivelError):
+    """A numeric IK solve found no configuration within the tolerance (and the limits, and phi).
+
+    ``best`` describes the smallest residual reached (q [rad], position_error [m], orientation_error [rad]).
+    """
+
+    def __init__(self, message: str, best: dict[str, object] | None = None) -> None:
+        super().__init__(message)
+        self.best = best
+
+
+class DeadlineError(NotConvergedError):
+    """A numeric IK solve ran out of its time budget (``max_time``) before meeting the tolerance."""

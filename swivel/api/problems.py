@@ -11,9 +11,11 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from swivel.errors import (
+    DeadlineError,
     InfeasibleError,
     InvalidInputError,
     InvalidModelError,
+    NotConvergedError,
     NotSRSError,
     SwivelError,
     UnknownModelError,
@@ -68,6 +70,20 @@ KINDS = {
             "limits exclude it for every swivel angle on every branch; the detail names the blocking "
             "joints and `closest` gives the configuration with the smallest limit violation.",
         ),
+        ProblemKind(
+            "not-converged",
+            "Numeric IK did not converge",
+            422,
+            "No start of the numeric solver reached the tolerance inside the joint limits (the pose may be out of "
+            "reach); `best` gives the smallest residual reached.",
+        ),
+        ProblemKind(
+            "deadline",
+            "Deadline exceeded",
+            422,
+            "The numeric solver used up `max_time` before reaching the tolerance; `best` gives the smallest "
+            "residual reached so far.",
+        ),
         ProblemKind("not-found", "Not found", 404, "No such route."),
         ProblemKind("method-not-allowed", "Method not allowed", 405, "The route exists but not for this method."),
         ProblemKind("internal", "Internal error", 500, "A bug: please report it with the request id."),
@@ -97,6 +113,10 @@ def _slug_for(error: SwivelError) -> str:
         return "not-srs"
     if isinstance(error, InfeasibleError):
         return "infeasible"
+    if isinstance(error, DeadlineError):
+        return "deadline"
+    if isinstance(error, NotConvergedError):
+        return "not-converged"
     if isinstance(error, InvalidModelError):
         return "invalid-model"
     if isinstance(error, InvalidInputError):
@@ -118,6 +138,8 @@ def install_problem_handlers(app: FastAPI) -> None:
             extra["distance"] = error.distance
         if isinstance(error, InfeasibleError):
             extra["closest"] = error.closest
+        if isinstance(error, NotConvergedError):
+            extra["best"] = error.best
         return problem_response(_slug_for(error), str(error), request, **extra)
 
     @app.exception_handler(RequestValidationError)

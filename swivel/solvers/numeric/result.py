@@ -7,6 +7,7 @@ from typing import Literal
 
 import numpy as np
 
+from swivel.errors import DeadlineError, NotConvergedError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain
 
@@ -74,3 +75,42 @@ def wrap_into_limits(chain: Chain, q: FloatArray) -> FloatArray:
         move = ~((q >= chain.lower) & (q <= chain.upper)) & (shifted >= chain.lower) & (shifted <= chain.upper)
         q = np.where(move, shifted, q)
     return q
+
+
+def best_of(result: NumericIKResult) -> dict[str, object] | None:
+    """The best residual reached, as plain data (for error reports)."""
+    best = result.best
+    if best is None:
+        return None
+    return {
+        "q": best.q.tolist(),
+        "position_error": best.position_error,
+        "orientation_error": best.orientation_error,
+        "within_limits": best.within_limits,
+        "phi": best.phi,
+        "status": best.status,
+    }
+
+
+def check_converged(result: NumericIKResult) -> None:
+    """Raise DeadlineError or NotConvergedError (with the best residual) if no solution met the tolerance."""
+    if result.converged:
+        return
+    best = result.best
+    reached = (
+        "no start could run"
+        if best is None
+        else f"the best residual reached is {best.position_error:.3g} m and {best.orientation_error:.3g} rad"
+        + ("" if best.within_limits else " (outside the joint limits)")
+    )
+    if result.deadline_exceeded:
+        raise DeadlineError(
+            f"{result.method} used up max_time after {result.starts_tried} start(s) ({result.elapsed:.3g} s); "
+            f"{reached}",
+            best=best_of(result),
+        )
+    raise NotConvergedError(
+        f"{result.method} found no solution within the tolerance and the joint limits in {result.starts_tried} "
+        f"start(s); {reached}",
+        best=best_of(result),
+    )
