@@ -72,7 +72,7 @@ def test_phi_target_honoured_by_the_nlp():
     """Without the closed-form start the phi constraint alone must put the elbow at the requested phi."""
     model = load_model("kuka-iiwa14")
     chain = chain_from_model(model)
-    q, poses, phis = _random_poses(model, 6, seed=7)
+    _, poses, phis = _random_poses(model, 6, seed=7)
     checked = 0
     for pose, phi in zip(poses, phis, strict=True):
         target = float(phi + 0.2)  # a different swivel angle than the sampled configuration's
@@ -113,7 +113,7 @@ def test_agrees_with_closed_form_at_its_phi():
     """A closed-form solution as q0 is returned unchanged; IPOPT reaches one of the 8 branches at that phi."""
     model = load_model("kuka-iiwa14")
     chain = chain_from_model(model)
-    q, poses, phis = _random_poses(model, 5, seed=9)
+    _, poses, phis = _random_poses(model, 5, seed=9)
     for pose, phi in zip(poses, phis, strict=True):
         result = solve_ipopt(chain, pose, IpoptIKInput(phi=float(phi), closed_form_start=False, starts=16))
         assert result.converged

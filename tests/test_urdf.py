@@ -90,7 +90,9 @@ def test_ipopt_on_the_urdf_chain():
 
 
 def test_sub_chain_and_continuous_joints():
-    text = PANDA_URDF.replace('type="revolute"><parent link="panda_link6"', 'type="continuous"><parent link="panda_link6"')
+    text = PANDA_URDF.replace(
+        'type="revolute"><parent link="panda_link6"', 'type="continuous"><parent link="panda_link6"'
+    )
     chain = chain_from_urdf(text, "panda_link1", "panda_link8")  # joints 2..7: 6 joints
     assert chain.dof == 6 and chain.joint_names[0] == "panda_joint2"
     assert np.isinf(chain.lower[-1]) and np.isinf(chain.upper[-1])
@@ -105,8 +107,14 @@ def test_sub_chain_and_continuous_joints():
         (PANDA_URDF, "panda_link0", "nowhere", "no link 'nowhere'"),
         (PANDA_URDF, "panda_link8", "panda_link0", "does not descend"),
         (PANDA_URDF, "panda_link3", "panda_link8", "6 to 10 revolute joints, got 4"),
-        (PANDA_URDF.replace('type="revolute"><parent link="panda_link3"', 'type="prismatic"><parent link="panda_link3"'),
-         "panda_link0", "panda_link8", "only revolute"),
+        (
+            PANDA_URDF.replace(
+                'type="revolute"><parent link="panda_link3"', 'type="prismatic"><parent link="panda_link3"'
+            ),
+            "panda_link0",
+            "panda_link8",
+            "only revolute",
+        ),
     ],
 )
 def test_rejected(text, base, tip, message):

@@ -78,7 +78,11 @@ def casadi_chain(chain: Chain) -> CasadiChain:
         arm_points = ca.Function(
             "arm_points",
             [q],
-            [world(frames[1], points.shoulder_in_j2), world(frames[3], points.elbow_in_j4), world(frames[5], points.wrist_in_j6)],
+            [
+                world(frames[1], points.shoulder_in_j2),
+                world(frames[3], points.elbow_in_j4),
+                world(frames[5], points.wrist_in_j6),
+            ],
             ["q"],
             ["shoulder", "elbow", "wrist"],
         )

@@ -88,7 +88,8 @@ class Chain:
 
     def sample_bounds(self) -> tuple[FloatArray, FloatArray]:
         """Limits with unlimited sides replaced by +-pi [rad] (for random starts)."""
-        return np.where(np.isfinite(self.lower), self.lower, -np.pi), np.where(np.isfinite(self.upper), self.upper, np.pi)
+        low = np.where(np.isfinite(self.lower), self.lower, -np.pi)
+        return low, np.where(np.isfinite(self.upper), self.upper, np.pi)
 
 
 def axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
@@ -119,7 +120,7 @@ def chain_forward(chain: Chain, q: FloatArray) -> FloatArray:
     transform = chain.fixed[0].copy()
     for i in range(chain.dof):
         transform = transform @ axis_rotation(chain.axes[i], float(q[i] + chain.offsets[i])) @ chain.fixed[i + 1]
-    return transform
+    return np.asarray(transform)
 
 
 def pose_errors(transform_hand_to_world: FloatArray, target: FloatArray) -> tuple[float, float]:

@@ -249,8 +249,9 @@ def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> list[tuple[
         starts.append(("q0", spec.q0))
     if chain.srs and spec.closed_form_start:
         closed = _closed_form_starts(chain, target, spec)
-        if spec.q0 is not None:  # nearest to the caller's guess first
-            closed.sort(key=lambda q: float(np.abs(wrap_into_limits(chain, q) - spec.q0).max()))
+        q0 = spec.q0
+        if q0 is not None:  # nearest to the caller's guess first
+            closed.sort(key=lambda q: float(np.abs(wrap_into_limits(chain, q) - q0).max()))
         starts += [("closed_form", wrap_into_limits(chain, q)) for q in closed]
     starts.append(("centre", chain.centre()))
     rng = np.random.default_rng(spec.seed)
@@ -423,4 +424,3 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         deadline_exceeded=deadline_hit and not found,
         elapsed=time.monotonic() - started,
     )
-

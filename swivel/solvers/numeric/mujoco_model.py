@@ -49,7 +49,7 @@ def chain_mjcf(chain: Chain) -> str:
         ]
         indent += "  "
     lines.append(f'{indent}<site name="{HAND_SITE}" {_placement(chain.fixed[chain.dof])}/>')
-    for i in reversed(range(chain.dof)):
+    for _ in range(chain.dof):
         indent = indent[:-2]
         lines.append(f"{indent}</body>")
     lines += ["  </worldbody>", "</mujoco>"]

@@ -89,7 +89,14 @@ def _joints(root: Element) -> dict[str, _Joint]:
         name = element.get("name") or "?"
         parent, child = element.find("parent"), element.find("child")
         assert parent is not None and child is not None
-        joint = _Joint(name, element.get("type", ""), parent.get("link", ""), child.get("link", ""), _origin(element, name), element)
+        joint = _Joint(
+            name,
+            element.get("type", ""),
+            parent.get("link", ""),
+            child.get("link", ""),
+            _origin(element, name),
+            element,
+        )
         if joint.child in by_child:
             raise InvalidModelError(f"link {joint.child!r} is the child of two joints: the URDF is not a tree")
         by_child[joint.child] = joint
@@ -160,9 +167,13 @@ def chain_from_urdf(urdf: str, base_link: str, tip_link: str) -> Chain:
             fixed[-1] = fixed[-1] @ joint.origin
             continue
         if joint.kind not in ("revolute", "continuous"):
-            raise InvalidModelError(f"joint {joint.name!r} is {joint.kind or 'untyped'}: only revolute chains are supported")
+            raise InvalidModelError(
+                f"joint {joint.name!r} is {joint.kind or 'untyped'}: only revolute chains are supported"
+            )
         axis_element = joint.element.find("axis")
-        axis = _floats(None if axis_element is None else axis_element.get("xyz"), 3, (1.0, 0.0, 0.0), f"joint {joint.name} axis")
+        axis = _floats(
+            None if axis_element is None else axis_element.get("xyz"), 3, (1.0, 0.0, 0.0), f"joint {joint.name} axis"
+        )
         if np.linalg.norm(axis) < 1e-9:
             raise InvalidModelError(f"joint {joint.name!r} has a zero axis")
         fixed[-1] = fixed[-1] @ joint.origin
