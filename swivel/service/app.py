@@ -6,6 +6,7 @@ import numpy as np
 from fastapi import FastAPI
 
 import swivel
+from swivel.api import numeric_routes
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.kinematics.fk import forward_kinematics
@@ -30,9 +31,11 @@ def create_app() -> FastAPI:
     app = FastAPI(title="Swivel", version=swivel.__version__, description=DESCRIPTION)
     install_problem_handlers(app)
     app.include_router(router)
+    app.include_router(numeric_routes.router)
     for model_id in BUILTIN_MODEL_IDS:  # warm the model cache and the compiled kernels up front
         model = load_model(model_id)
         pose = forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose
         solve_at_phi(model, pose, np.zeros(1))
         resolve(model, pose)
+    numeric_routes.warm_up_builtins()
     return app

@@ -1,0 +1,105 @@
+"""``POST /v1/ik/numeric``: IPOPT or mink IK for any chain. Validate, call the core, shape the answer."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from fastapi import APIRouter
+
+from swivel.api import numeric_schemas as ns
+from swivel.api import schemas
+from swivel.api.routes import parse_pose, resolve_model
+from swivel.models import BUILTIN_MODEL_IDS, load_model
+from swivel.solvers.numeric.chain import Chain, chain_from_model
+from swivel.solvers.numeric.ipopt import warm_up
+from swivel.solvers.numeric.result import NumericSolution, check_converged
+from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
+from swivel.solvers.numeric.urdf import chain_from_urdf
+
+router = APIRouter()
+
+_RESPONSES: dict[int | str, dict[str, Any]] = {
+    status: {"model": schemas.Problem, "content": {"application/problem+json": {}}, "description": text}
+    for status, text in (
+        (400, "Malformed JSON"),
+        (404, "Unknown model"),
+        (422, "Invalid input or model, phi on a non-SRS model, not converged (with the best residual), deadline"),
+    )
+}
+
+
+def _chain(ref: str | schemas.BuiltinOverride | schemas.InlineModel | ns.UrdfModel) -> Chain:
+    if isinstance(ref, ns.UrdfModel):
+        return chain_from_urdf(ref.urdf, ref.base_link, ref.tip_link)
+    return chain_from_model(resolve_model(ref))
+
+
+def _solution(solution: NumericSolution) -> ns.NumericSolutionOut:
+    return ns.NumericSolutionOut(
+        q=solution.q.tolist(),
+        within_limits=solution.within_limits,
+        position_error=solution.position_error,
+        orientation_error=solution.orientation_error,
+        phi=solution.phi,
+        status=solution.status,
+        iterations=solution.iterations,
+        start=solution.start,
+    )
+
+
+def warm_up_builtins() -> None:
+    """Build the built-in models' IPOPT solvers up front (about 0.2 s each) so first requests do not pay."""
+    for model_id in BUILTIN_MODEL_IDS:
+        warm_up(chain_from_model(load_model(model_id)))
+
+
+@router.post(
+    "/v1/ik/numeric",
+    response_model=ns.NumericIKResponse,
+    tags=["kinematics"],
+    summary="Numeric IK for any chain: IPOPT (multi-start, phi constraints) or mink (differential IK)",
+    responses=_RESPONSES,
+)
+def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
+    """Joint values reaching ``pose`` within ``tolerance`` (default 1e-6 m and 1e-6 rad) inside the limits.
+
+    ``ipopt`` minimises the weighted pose error with the limits as bounds, from ``q0``, the closed-form
+    solutions (SRS models), the limits' centre and seeded random starts, stopping at the first start that meets
+    the tolerance (``all``: every distinct solution). ``phi`` / ``phi_interval`` constrain the swivel angle
+    (SRS models, same convention as /v1/ik). ``mink`` iterates differential IK from ``q0`` with position and
+    velocity limits. No solution within ``max_time`` or at all: a 422 ``deadline`` / ``not-converged`` problem
+    with ``best``, the smallest residual reached.
+    """  # a sync endpoint: FastAPI runs it in its thread pool, off the event loop
+    chain = _chain(request.model)
+    pose = parse_pose(request.pose)
+    weights = request.weights or ns.Weights()
+    tolerance = request.tolerance or ns.Tolerance()
+    result = solve_numeric(
+        chain,
+        pose,
+        NumericIKInput(
+            method=request.method,
+            q0=None if request.q0 is None else np.asarray(request.q0),
+            position_weight=weights.position,
+            orientation_weight=weights.orientation,
+            reference_weight=weights.reference,
+            margin_weight=weights.margin,
+            posture_weight=weights.posture,
+            phi=request.phi,
+            phi_interval=None if request.phi_interval is None else (request.phi_interval[0], request.phi_interval[1]),
+            position_tolerance=tolerance.position,
+            orientation_tolerance=tolerance.orientation,
+            max_time=request.max_time,
+            starts=request.starts,
+            seed=request.seed,
+            all_solutions=request.all,
+        ),
+    )
+    check_converged(result)
+    return ns.NumericIKResponse(
+        method=result.method,
+        solutions=[_solution(s) for s in result.solutions],
+        starts_tried=result.starts_tried,
+        elapsed=result.elapsed,
+    )

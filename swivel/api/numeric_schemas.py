@@ -1,0 +1,111 @@
+"""Request and response schemas of ``POST /v1/ik/numeric`` (SI units, radians; NaN and Infinity rejected)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
+
+from swivel.api.schemas import ModelRef, Pose, Strict
+from swivel.solvers.numeric.urdf import MAX_URDF_BYTES
+
+#: Server-side cap on ``max_time`` [s]: a request cannot hold a worker longer than this.
+MAX_TIME_CAP = 10.0
+
+
+def _examples(*bodies: Any) -> Any:
+    """``json_schema_extra`` with request examples for /docs (each is exercised by tests/test_numeric_api.py)."""
+    return {"examples": list(bodies)}
+
+
+_IIWA_POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
+
+
+class UrdfModel(Strict):
+    urdf: str = Field(max_length=MAX_URDF_BYTES, description="URDF text (no DOCTYPE or entities)")
+    base_link: str = Field(min_length=1, max_length=256, description="the chain's base link (the world frame)")
+    tip_link: str = Field(min_length=1, max_length=256, description="the chain's tip link (the hand frame)")
+
+
+def _numeric_model_kind(value: object) -> str:
+    if isinstance(value, dict):
+        return "urdf" if "urdf" in value else "dh"
+    return "urdf" if isinstance(value, UrdfModel) else "dh"
+
+
+NumericModelRef = Annotated[
+    Annotated[ModelRef, Tag("dh")] | Annotated[UrdfModel, Tag("urdf")],
+    Discriminator(_numeric_model_kind),
+    Field(
+        description="as for /v1/ik (a built-in id, overrides, an inline DH model), or a URDF chain "
+        '{"urdf", "base_link", "tip_link"} with 6 to 10 revolute joints',
+        examples=["kuka-iiwa14"],
+    ),
+]
+
+
+class Weights(Strict):
+    position: float = Field(1.0, ge=0, description="weight of |p - p*|^2 [1/m^2]")
+    orientation: float = Field(1.0, ge=0, description="weight of the rotation error; 0: position only")
+    reference: float = Field(0.0, ge=0, description="ipopt: weight of |q - q0|^2 [1/rad^2] (needs q0)")
+    margin: float = Field(0.0, ge=0, description="ipopt: weight pulling joints to the middle of their limits")
+    posture: float = Field(1e-3, ge=0, description="mink: posture-task cost (toward q0 or the limits' centre)")
+
+
+class Tolerance(Strict):
+    position: float = Field(1e-6, gt=0, le=0.1, description="success threshold [m]")
+    orientation: float = Field(1e-6, gt=0, le=1.0, description="success threshold [rad] (also on phi)")
+
+
+class NumericIKRequest(Strict):
+    model_config = ConfigDict(
+        json_schema_extra=_examples(
+            {"model": "kuka-iiwa14", "pose": _IIWA_POSE, "method": "ipopt"},
+            {"model": "kuka-iiwa14", "pose": _IIWA_POSE, "method": "ipopt", "phi": 0.5, "all": True},
+            {
+                "model": "kuka-iiwa14",
+                "pose": _IIWA_POSE,
+                "method": "mink",
+                "q0": [0, 0.5, 0, -1.2, 0, 1.0, 0],
+                "tolerance": {"position": 1e-6, "orientation": 1e-6},
+                "max_time": 0.5,
+            },
+        )
+    )
+
+    model: NumericModelRef
+    pose: Pose
+    method: Literal["ipopt", "mink"] = Field(
+        "ipopt", description="ipopt: multi-start optimisation; mink: differential IK iterated from q0"
+    )
+    q0: Annotated[list[float], Field(min_length=1, max_length=10)] | None = Field(
+        None, description="initial guess [rad], one value per joint"
+    )
+    weights: Weights | None = None
+    tolerance: Tolerance | None = None
+    phi: float | None = Field(None, description="ipopt, SRS models: swivel angle [rad] to hold (constraint)")
+    phi_interval: Annotated[list[float], Field(min_length=2, max_length=2)] | None = Field(
+        None, description="ipopt, SRS models: [lo, hi] [rad] the swivel angle must lie in"
+    )
+    max_time: float = Field(1.0, gt=0, le=MAX_TIME_CAP, description=f"deadline [s], at most {MAX_TIME_CAP}")
+    all: bool = Field(False, description="ipopt: run every start and return all distinct solutions")
+    starts: int = Field(8, ge=1, le=64, description="ipopt: largest number of starts")
+    seed: int = Field(0, ge=0, le=2**32 - 1, description="ipopt: seed of the random starts")
+
+
+class NumericSolutionOut(BaseModel):
+    q: list[float] = Field(description="joint values [rad]")
+    within_limits: bool
+    position_error: float = Field(description="|p_FK(q) - p_target| [m]")
+    orientation_error: float = Field(description="angle of R_FK(q)^T R_target [rad]")
+    phi: float | None = Field(description="swivel angle [rad] of q (DH models; null for URDF or a straight arm)")
+    status: str = Field(description="the solver's status (IPOPT's return_status, or mink's converged/...)")
+    iterations: int
+    start: Literal["q0", "closed_form", "centre", "random"] = Field(description="the start it came from")
+
+
+class NumericIKResponse(BaseModel):
+    method: Literal["ipopt", "mink"]
+    solutions: list[NumericSolutionOut] = Field(description="solutions within the tolerance, best first")
+    starts_tried: int
+    elapsed: float = Field(description="solver wall time [s]")

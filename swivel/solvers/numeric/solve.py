@@ -1,0 +1,96 @@
+"""One entry point for numeric IK: pick the method, map the shared options onto its input, solve."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swivel.errors import InvalidInputError
+from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.numeric.chain import Chain
+from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt
+from swivel.solvers.numeric.mink_ik import MinkIKInput, solve_mink
+from swivel.solvers.numeric.result import NumericIKResult, NumericMethod
+
+
+@dataclass(frozen=True)
+class NumericIKInput:
+    """Options shared by the API and the CLI (see :class:`IpoptIKInput` and :class:`MinkIKInput`).
+
+    Attributes:
+        method: ``ipopt`` (multi-start optimisation) or ``mink`` (iterated differential IK from q0).
+        q0: Initial guess [rad] (mink: the start and the posture target).
+        position_weight [1/m^2], orientation_weight: Pose-error weights (orientation 0: position only).
+        reference_weight: ipopt: weight of |q - q0|^2 [1/rad^2]. margin_weight: ipopt: limit-margin weight.
+        posture_weight: mink: posture-task cost.
+        phi [rad], phi_interval [rad]: ipopt on SRS models: swivel-angle target or window.
+        position_tolerance [m], orientation_tolerance [rad]: Success thresholds.
+        max_time: Deadline [s].
+        starts, seed, all_solutions: ipopt multi-start.
+    """
+
+    method: NumericMethod = "ipopt"
+    q0: FloatArray | None = None
+    position_weight: float = 1.0
+    orientation_weight: float = 1.0
+    reference_weight: float = 0.0
+    margin_weight: float = 0.0
+    posture_weight: float = 1e-3
+    phi: float | None = None
+    phi_interval: tuple[float, float] | None = None
+    position_tolerance: float = 1e-6
+    orientation_tolerance: float = 1e-6
+    max_time: float = 1.0
+    starts: int = 8
+    seed: int = 0
+    all_solutions: bool = False
+
+
+def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: NumericIKInput) -> NumericIKResult:
+    """Numeric IK of one target pose (4, 4) [m] by ``spec.method``.
+
+    Raises:
+        InvalidInputError: malformed options, or options the method does not have (phi with mink).
+        NotSRSError: a phi target on a chain that is not SRS.
+    """
+    q0 = None if spec.q0 is None else np.asarray(spec.q0, dtype=float)
+    if spec.method == "ipopt":
+        return solve_ipopt(
+            chain,
+            transform_hand_to_world,
+            IpoptIKInput(
+                q0=q0,
+                position_weight=spec.position_weight,
+                orientation_weight=spec.orientation_weight,
+                reference_weight=spec.reference_weight,
+                margin_weight=spec.margin_weight,
+                phi=spec.phi,
+                phi_interval=spec.phi_interval,
+                position_tolerance=spec.position_tolerance,
+                orientation_tolerance=spec.orientation_tolerance,
+                max_time=spec.max_time,
+                starts=spec.starts,
+                seed=spec.seed,
+                all_solutions=spec.all_solutions,
+            ),
+        )
+    if spec.method == "mink":
+        if spec.phi is not None or spec.phi_interval is not None:
+            raise InvalidInputError("phi and phi_interval apply to method ipopt only (mink has no swivel task)")
+        if spec.all_solutions:
+            raise InvalidInputError("all applies to method ipopt only (mink follows one path from q0)")
+        return solve_mink(
+            chain,
+            transform_hand_to_world,
+            MinkIKInput(
+                q0=q0,
+                position_cost=spec.position_weight,
+                orientation_cost=spec.orientation_weight,
+                posture_cost=spec.posture_weight,
+                position_tolerance=spec.position_tolerance,
+                orientation_tolerance=spec.orientation_tolerance,
+                max_time=spec.max_time,
+            ),
+        )
+    raise InvalidInputError(f"unknown method {spec.method!r}; numeric methods are ipopt and mink")

@@ -1,0 +1,160 @@
+"""POST /v1/ik/numeric on the real uvicorn server: contract, phi, URDF and inline models, problems for bad input,
+unreachable targets and deadlines, and the request examples shown in /docs."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+from swivel import forward_kinematics, load_model, solve_at_phi
+from swivel.models.franka import FRANKA_PANDA_SPEC, franka_panda
+from swivel.solvers.numeric.chain import chain_from_model, pose_errors
+from swivel.solvers.numeric.urdf import chain_urdf
+
+PROBLEM = "application/problem+json"
+IIWA_Q = [0.3, 0.6, -0.4, -1.2, 0.5, 0.9, 0.2]
+URL = "/v1/ik/numeric"
+
+
+def _iiwa_pose():
+    fk = forward_kinematics(load_model("kuka-iiwa14"), np.array(IIWA_Q))
+    return fk.pose[0], float(fk.phi[0])
+
+
+def _problem(response, status, kind):
+    assert response.status_code == status, response.text
+    assert response.headers["content-type"].startswith(PROBLEM)
+    body = response.json()
+    assert body["type"] == f"/problems/{kind}" and body["status"] == status and body["detail"]
+    return body
+
+
+def _check(model, body, pose, tol=1e-6):
+    assert body["solutions"], body
+    for solution in body["solutions"]:
+        assert set(solution) == {
+            "q",
+            "within_limits",
+            "position_error",
+            "orientation_error",
+            "phi",
+            "status",
+            "iterations",
+            "start",
+        }
+        q = np.array(solution["q"])
+        assert solution["within_limits"] and np.all(q >= model.lower) and np.all(q <= model.upper)
+        position, orientation = pose_errors(forward_kinematics(model, q).pose[0], pose)
+        assert position <= tol and orientation <= tol
+
+
+@pytest.mark.parametrize("method", ["ipopt", "mink"])
+def test_contract_and_round_trip(client, method):
+    pose, _ = _iiwa_pose()
+    q0 = (np.array(IIWA_Q) + 0.2).tolist()
+    response = client.post(
+        URL, json={"model": "kuka-iiwa14", "pose": {"matrix": pose.tolist()}, "method": method, "q0": q0}
+    )
+    assert response.status_code == 200, response.text
+    body = response.json()
+    assert body["method"] == method and body["starts_tried"] >= 1 and body["elapsed"] > 0
+    _check(load_model("kuka-iiwa14"), body, pose)
+
+
+def test_phi_target_and_all(client):
+    pose, phi = _iiwa_pose()
+    target = phi + 0.3
+    body = client.post(
+        URL, json={"model": "kuka-iiwa14", "pose": {"matrix": pose.tolist()}, "phi": target, "all": True}
+    ).json()
+    _check(load_model("kuka-iiwa14"), body, pose)
+    # Every closed-form branch inside the limits at that phi is found (they are distinct solutions).
+    closed = solve_at_phi(load_model("kuka-iiwa14"), pose[None], np.array([target]))
+    assert len(body["solutions"]) >= int(closed.within_limits[0].sum()) >= 1
+    for solution in body["solutions"]:
+        assert abs(np.angle(np.exp(1j * (solution["phi"] - target)))) <= 1e-6
+
+
+def test_franka_panda_inline_and_urdf(client):
+    model = franka_panda()
+    pose = forward_kinematics(model, np.array([0.2, -0.3, 0.1, -2.0, 0.2, 1.9, 0.4])).pose[0]
+    body = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}}).json()
+    _check(model, body, pose)
+    urdf = {"urdf": chain_urdf(chain_from_model(model)), "base_link": "base_link", "tip_link": "hand"}
+    body = client.post(URL, json={"model": urdf, "pose": {"matrix": pose.tolist()}, "method": "ipopt"}).json()
+    _check(model, body, pose)
+    assert body["solutions"][0]["phi"] is None
+    # The closed-form routes answer the non-SRS Panda with the existing not-srs problem.
+    _problem(
+        client.post("/v1/ik", json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}}), 422, "not-srs"
+    )
+    # phi has no meaning for a non-SRS chain here either.
+    response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}, "phi": 0.0})
+    _problem(response, 422, "not-srs")
+
+
+def test_unreachable_gives_the_best_residual(client):
+    pose = {"position": [2.0, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
+    for method in ("ipopt", "mink"):
+        body = _problem(
+            client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "method": method}), 422, "not-converged"
+        )
+        assert body["best"]["position_error"] > 0.5 and len(body["best"]["q"]) == 7
+
+
+def test_deadline(client):
+    pose = {"position": [1.5, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
+    start = time.monotonic()
+    response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": pose, "max_time": 0.02, "starts": 64})
+    assert time.monotonic() - start < 0.5
+    body = _problem(response, 422, "deadline")
+    assert body["best"] is None or body["best"]["position_error"] > 0.1
+
+
+@pytest.mark.parametrize(
+    ("change", "kind", "fragment"),
+    [
+        ({"q0": [0.0] * 6}, "validation", "q0 must have 7 values"),
+        ({"method": "newton"}, "validation", "method"),
+        ({"max_time": 60}, "validation", "max_time"),
+        ({"max_time": 0}, "validation", "max_time"),
+        ({"weights": {"position": -1}}, "validation", "weights.position"),
+        ({"tolerance": {"position": 0}}, "validation", "tolerance.position"),
+        ({"method": "mink", "phi": 0.1}, "validation", "ipopt only"),
+        ({"phi_interval": [1.0, 0.0]}, "validation", "phi_interval"),
+        ({"extra": 1}, "validation", "extra"),
+        (
+            {"model": {"urdf": "<!DOCTYPE x [<!ENTITY a 'b'>]><robot/>", "base_link": "a", "tip_link": "b"}},
+            "invalid-model",
+            "DOCTYPE",
+        ),
+        ({"model": "nope"}, "unknown-model", "nope"),
+    ],
+)
+def test_bad_input(client, change, kind, fragment):
+    pose, _ = _iiwa_pose()
+    body = {"model": "kuka-iiwa14", "pose": {"matrix": pose.tolist()}, **change}
+    response = client.post(URL, json=body)
+    status = 404 if kind == "unknown-model" else 422
+    assert fragment in _problem(response, status, kind)["detail"]
+
+
+def test_nan_is_a_validation_problem(client):
+    text = '{"model": "kuka-iiwa14", "pose": {"position": [0.5, 0, 0.5], "quaternion": [0, 1, 0, 0]}, "phi": NaN}'
+    response = client.post(URL, content=text, headers={"content-type": "application/json"})
+    _problem(response, 422, "validation")
+
+
+def test_docs_examples_answer(client):
+    schema = client.get("/openapi.json").json()["components"]["schemas"]["NumericIKRequest"]
+    assert len(schema["examples"]) == 3
+    for example in schema["examples"]:
+        response = client.post(URL, json=example)
+        assert response.status_code == 200, (example, response.text)
+
+
+def test_problem_types_documented(client):
+    for kind in ("not-converged", "deadline"):
+        assert client.get(f"/problems/{kind}").json()["status"] == 422
