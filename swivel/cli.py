@@ -195,6 +195,10 @@ def _print_solutions(model: ArmModel, solutions: list[dict[str, Any]], degrees: 
 
 def cmd_ik(args: argparse.Namespace) -> int:
     model = _model(args.model)
+    if args.method != "closed_form":
+        from swivel.numeric_cli import ik_numeric
+
+        return ik_numeric(args, model, _pose(args))
     require_srs(model)
     pose = _pose(args)[None]
     if args.phi is not None:
@@ -326,6 +330,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ik.add_argument("--prefer-phi", type=float, help="the preferred phi of --objective closest_phi")
     ik.add_argument("--q-ref", type=float, nargs=7, metavar="Q", help="the reference q of --objective closest_q")
+    ik.add_argument(
+        "--method",
+        default="closed_form",
+        choices=["closed_form", "ipopt", "mink"],
+        help="closed_form (default, SRS models), or numeric IK for any model: ipopt or mink",
+    )
+    ik.add_argument("--q0", type=float, nargs="+", metavar="Q", help="ipopt/mink: initial guess")
+    ik.add_argument("--max-time", type=float, default=1.0, help="ipopt/mink: deadline [s] (default 1)")
     ik.set_defaults(func=cmd_ik)
 
     sweep = sub.add_parser("sweep", help="joint angles as functions of phi, with the exact feasible intervals")
