@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 import numpy as np
 
@@ -25,7 +26,7 @@ def ik_numeric(args: argparse.Namespace, model: ArmModel, transform_hand_to_worl
         NumericIKInput(method=args.method, q0=q0, phi=phi, max_time=args.max_time, all_solutions=args.all),
     )
     check_converged(result)
-    solutions = [
+    solutions: list[dict[str, Any]] = [
         {
             "q": _angle_out(s.q, args.degrees),
             "phi": None if s.phi is None else _angle_out(np.array([s.phi]), args.degrees)[0],
