@@ -16,7 +16,9 @@ that optimum, so a start that ends outside the tolerance with preferences on is 
 Starts, in order: ``q0``; for SRS models the closed-form solutions (at ``phi`` when given, else the
 redundancy resolution's optimum per branch); the limits' centre; then seeded uniform random configurations.
 The first start that meets the tolerance ends the search unless ``all_solutions``. The deadline is passed to
-IPOPT's own ``max_wall_time`` (and ``max_cpu_time``) for every start, with what is left of it.
+IPOPT's own ``max_wall_time`` (and ``max_cpu_time``) for every start, with what is left of it. The clock
+starts after the one-time preparation of the chain (:func:`prepare`), which the service does at start-up for
+the built-in models.
 """
 
 from __future__ import annotations
@@ -216,8 +218,26 @@ def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> ca.Function:
     return ca.nlpsol(f"ik_{mode}", "ipopt", _problem(chain, mode).nlp, _ipopt_options(time_limit))
 
 
+@lru_cache(maxsize=256)
+def prepare(chain: Chain) -> None:
+    """One-time work per chain, done before a solve's clock starts: the NLPs, and for DH models the arm points
+    and the compiled closed-form kernels (loaded from numba's disk cache on first use, up to a second)."""
+    _problem(chain, "free")
+    if chain.arm is not None:
+        forward_kinematics(chain.arm, chain.centre())
+        if chain.srs:
+            _problem(chain, "phi")
+            from swivel.solvers.closed_form import solve_at_phi
+            from swivel.solvers.redundancy import resolve
+
+            pose = forward_kinematics(chain.arm, chain.centre()).pose
+            solve_at_phi(chain.arm, pose, np.zeros(1))
+            resolve(chain.arm, pose)
+
+
 def warm_up(chain: Chain) -> None:
-    """Build the solvers a default request uses (so that the first request does not pay for it)."""
+    """:func:`prepare`, and build the solvers a default request uses (so that a first request does not pay)."""
+    prepare(chain)
     for limit in TIME_LADDER[:9]:
         _solver(chain, "free", limit)
 
@@ -347,7 +367,7 @@ def _run(
     limit = _time_limit(deadline - time.monotonic())
     if limit is None:
         return None
-    solver = _solver(chain, mode, limit)
+    solver = _solver(chain, mode, limit)  # built on first use of this limit: about 20 ms, once
     arguments: dict[str, Any] = {"x0": x0, "p": parameters, "lbx": chain.lower, "ubx": chain.upper}
     if mode == "phi":
         arguments["lbg"], arguments["ubg"] = _phi_bounds(spec)
@@ -376,11 +396,12 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         InvalidInputError: malformed options (wrong q0 size, NaN, negative weights, ...).
         NotSRSError: a phi target on a chain that is not SRS.
     """
-    started = time.monotonic()
     spec = (spec or IpoptIKInput()).validated(chain)
     target = np.asarray(transform_hand_to_world, dtype=float)
     if target.shape != (4, 4) or not np.all(np.isfinite(target)):
         raise InvalidInputError(f"the target pose must be a finite 4x4 matrix, got shape {target.shape}")
+    prepare(chain)
+    started = time.monotonic()
     deadline = started + spec.max_time
     mode: PhiMode = "free" if spec.phi is None and spec.phi_interval is None else "phi"
     preferences = spec.reference_weight > 0 or spec.margin_weight > 0

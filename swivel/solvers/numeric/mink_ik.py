@@ -153,11 +153,12 @@ def solve_mink(chain: Chain, transform_hand_to_world: FloatArray, spec: MinkIKIn
     Returns:
         A result with one solution if converged; ``best`` is where the iteration ended (its status says why).
     """
-    started = time.monotonic()
     spec = (spec or MinkIKInput()).validated(chain)
     target = np.asarray(transform_hand_to_world, dtype=float)
     if target.shape != (4, 4) or not np.all(np.isfinite(target)):
         raise InvalidInputError(f"the target pose must be a finite 4x4 matrix, got shape {target.shape}")
+    _limits(chain)  # one-time per chain (the MuJoCo model, mink's limits): before the clock starts
+    started = time.monotonic()
     start_kind: StartKind = "centre" if spec.q0 is None else "q0"
     q = chain.centre() if spec.q0 is None else np.clip(np.asarray(spec.q0, dtype=float), chain.lower, chain.upper)
     model = mujoco_model(chain)
