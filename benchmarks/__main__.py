@@ -15,6 +15,8 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
+from benchmarks.numeric_ik import numeric_rows  # noqa: E402
 from benchmarks.thesis_algorithm import thesis_ik  # noqa: E402
 from swivel import forward_kinematics, load_model, solve_at_phi  # noqa: E402
 from swivel.solvers.redundancy import resolve  # noqa: E402
@@ -194,6 +196,7 @@ def closed_form_rows() -> list[tuple[str, str, str, str]]:
 def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
+    _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
 
 
 if __name__ == "__main__":
