@@ -44,7 +44,7 @@ def test_round_trip_without_closed_form_start(model_id):
         result = solve_ipopt(chain, pose, IpoptIKInput(closed_form_start=False, starts=12, max_time=5.0))
         assert result.converged, result.best
         _assert_solution(chain, pose, result.solutions[0])
-        assert result.solutions[0].start in ("centre", "random")
+        assert result.solutions[0].start in ("library", "centre", "random")
 
 
 def test_franka_panda_round_trip():

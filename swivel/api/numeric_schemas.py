@@ -101,7 +101,7 @@ class NumericSolutionOut(BaseModel):
     phi: float | None = Field(description="swivel angle [rad] of q (DH models; null for URDF or a straight arm)")
     status: str = Field(description="the solver's status (IPOPT's return_status, or mink's converged/...)")
     iterations: int
-    start: Literal["q0", "closed_form", "centre", "random"] = Field(description="the start it came from")
+    start: Literal["q0", "closed_form", "library", "centre", "random"] = Field(description="the start it came from")
 
 
 class NumericIKResponse(BaseModel):

@@ -105,6 +105,27 @@ def axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
     return out
 
 
+def axis_rotations(axis: FloatArray, angles: FloatArray) -> FloatArray:
+    """4x4 rotations (N, 4, 4) about one unit ``axis`` by each of ``angles`` (N,) [rad] (vectorised Rodrigues)."""
+    x, y, z = axis
+    c, s = np.cos(angles), np.sin(angles)
+    v = 1.0 - c
+    out = np.zeros((angles.shape[0], 4, 4))
+    out[:, 0, 0], out[:, 0, 1], out[:, 0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
+    out[:, 1, 0], out[:, 1, 1], out[:, 1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
+    out[:, 2, 0], out[:, 2, 1], out[:, 2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    out[:, 3, 3] = 1.0
+    return out
+
+
+def chain_forward_batch(chain: Chain, q: FloatArray) -> FloatArray:
+    """``transform_hand_to_world`` (N, 4, 4) [m] for configurations ``q`` (N, n) [rad]."""
+    transform = np.broadcast_to(chain.fixed[0], (q.shape[0], 4, 4))
+    for i in range(chain.dof):
+        transform = transform @ axis_rotations(chain.axes[i], q[:, i] + chain.offsets[i]) @ chain.fixed[i + 1]
+    return np.asarray(transform)
+
+
 def validated_q(chain: Chain, q: object, what: str = "q") -> FloatArray:
     """Joint values [rad] of shape (n,), finite, or InvalidInputError naming the expected size."""
     array = np.asarray(q, dtype=float)

@@ -14,7 +14,9 @@ that optimum, so a start that ends outside the tolerance with preferences on is 
 (the preferences then choose *which* exact solution, not how exact it is).
 
 Starts, in order: ``q0``; for SRS models the closed-form solutions (at ``phi`` when given, else the
-redundancy resolution's optimum per branch); the limits' centre; then seeded uniform random configurations.
+redundancy resolution's optimum per branch); the configuration of a library (4,096 Halton points in the
+limits, per chain) whose hand pose is nearest the target; the limits' centre; the next two nearest library
+configurations; then seeded uniform random configurations.
 The first start that meets the tolerance ends the search unless ``all_solutions``. The deadline is passed to
 IPOPT's own ``max_wall_time`` (and ``max_cpu_time``) for every start, with what is left of it. The clock
 starts after the one-time preparation of the chain (:func:`prepare`), which the service does at start-up for
@@ -23,7 +25,10 @@ the built-in models.
 
 from __future__ import annotations
 
+import itertools
+import threading
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Any, Literal
@@ -35,18 +40,25 @@ from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.casadi_chain import casadi_chain
-from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
+from swivel.solvers.numeric.chain import Chain, chain_forward, chain_forward_batch, pose_errors, validated_q
 from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
 
 #: Per-start wall-time limits [s] the solvers are built for: a start gets the largest one that fits in what is
 #: left of the deadline (IPOPT's time limit is fixed when a CasADi solver is created).
 TIME_LADDER = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 30.0)
-#: IPOPT iterations per start.
-MAX_ITERATIONS = 100
+#: IPOPT iterations per start: a converging start needs 5-20 (measured); past that a redundant arm tends to
+#: wander along its null space with the residual already at round-off, so the next start is the better bet.
+#: With the phi constraint convergence is slower (measured: up to ~100 iterations from random starts).
+MAX_ITERATIONS = {"free": 30, "phi": 150}
 #: Two solutions closer than this (max |dq| [rad]) are the same one (``all_solutions``).
 DISTINCT_TOLERANCE = 1e-3
 #: Regularisation of |n| for the phi constraint (straight arm, where phi is undefined).
 _PHI_EPS = 1e-12
+
+#: Seed library (Halton points in the limits): size, and how many of its nearest configurations are tried.
+LIBRARY_SIZE, LIBRARY_STARTS = 4096, 3
+#: Length [m] that weighs orientation against position when choosing the nearest library poses.
+LIBRARY_ROTATION_SCALE = 0.2
 
 PhiMode = Literal["free", "phi"]
 
@@ -188,12 +200,12 @@ def _problem(chain: Chain, mode: PhiMode) -> _Problem:
     return _Problem(nlp=nlp, centre=centre, half=half)
 
 
-def _ipopt_options(time_limit: float) -> dict[str, Any]:
+def _ipopt_options(time_limit: float, mode: PhiMode = "free") -> dict[str, Any]:
     return {
         "print_time": False,
         "ipopt.print_level": 0,
         "ipopt.sb": "yes",  # no banner
-        "ipopt.max_iter": MAX_ITERATIONS,
+        "ipopt.max_iter": MAX_ITERATIONS[mode],
         # Residuals are checked by us afterwards (a start that stopped short just fails); these stop IPOPT once
         # the gradient of the zero-residual least squares is at round-off level (measured: 17 iterations median
         # from the limits' centre on the iiwa, 40 of 40 random poses within 1e-6).
@@ -213,9 +225,13 @@ def _ipopt_options(time_limit: float) -> dict[str, Any]:
 
 
 @lru_cache(maxsize=1024)
-def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> ca.Function:
-    """The IPOPT solver of (chain, mode) with a per-start time limit [s] (built on first use, then cached)."""
-    return ca.nlpsol(f"ik_{mode}", "ipopt", _problem(chain, mode).nlp, _ipopt_options(time_limit))
+def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> tuple[ca.Function, threading.Lock]:
+    """The IPOPT solver of (chain, mode) with a per-start time limit [s] (built on first use, then cached), and
+    a lock: ``stats()`` reports the last call, so a call and its stats must not interleave with another
+    thread's (the service solves in a thread pool)."""
+    return ca.nlpsol(
+        f"ik_{mode}", "ipopt", _problem(chain, mode).nlp, _ipopt_options(time_limit, mode)
+    ), threading.Lock()
 
 
 @lru_cache(maxsize=256)
@@ -263,22 +279,76 @@ def _closed_form_starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) ->
     return [resolution.closest_q[0]] if resolution.reachable[0] else []
 
 
-def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> list[tuple[StartKind, FloatArray]]:
-    starts: list[tuple[StartKind, FloatArray]] = []
-    if spec.q0 is not None:
-        starts.append(("q0", spec.q0))
-    if chain.srs and spec.closed_form_start:
-        closed = _closed_form_starts(chain, target, spec)
-        q0 = spec.q0
-        if q0 is not None:  # nearest to the caller's guess first
-            closed.sort(key=lambda q: float(np.abs(wrap_into_limits(chain, q) - q0).max()))
-        starts += [("closed_form", wrap_into_limits(chain, q)) for q in closed]
-    starts.append(("centre", chain.centre()))
-    rng = np.random.default_rng(spec.seed)
+@dataclass(frozen=True, eq=False)
+class _SeedLibrary:
+    """Seeded random configurations inside the limits and their hand poses: the nearest ones to a target are
+    better first guesses than the limits' centre (fewer IPOPT iterations, fewer failed starts)."""
+
+    q: FloatArray  # (N, n) [rad]
+    position: FloatArray  # (N, 3) [m]
+    rotation: FloatArray  # (N, 3, 3)
+
+
+_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29)
+
+
+def halton(count: int, dimension: int, skip: int = 20) -> FloatArray:
+    """The Halton low-discrepancy sequence in [0, 1)^dimension (points ``skip`` .. ``skip + count - 1``): an
+    even, deterministic cover of the joint space (and unrelated to any random stream a caller samples from)."""
+    index = np.arange(skip + 1, skip + count + 1)
+    out = np.zeros((count, dimension))
+    for d in range(dimension):
+        base, n, scale = _PRIMES[d], index.copy(), 1.0
+        while np.any(n > 0):
+            scale /= base
+            out[:, d] += scale * (n % base)
+            n //= base
+    return out
+
+
+@lru_cache(maxsize=256)
+def _seed_library(chain: Chain) -> _SeedLibrary:
     low, high = chain.sample_bounds()
-    while len(starts) < spec.starts:
-        starts.append(("random", rng.uniform(low, high)))
-    return starts[: spec.starts]
+    q = low + halton(LIBRARY_SIZE, chain.dof) * (high - low)
+    poses = chain_forward_batch(chain, q)
+    return _SeedLibrary(q=q, position=poses[:, :3, 3].copy(), rotation=poses[:, :3, :3].copy())
+
+
+def _nearest_seeds(chain: Chain, target: FloatArray, count: int, position_only: bool) -> list[FloatArray]:
+    """The ``count`` library configurations whose hand poses are nearest to ``target``."""
+    library = _seed_library(chain)
+    distance = np.sum((library.position - target[:3, 3]) ** 2, axis=1)
+    if not position_only:  # 3 - trace(R^T R*) = 2 (1 - cos angle) ~ angle^2, weighted by a hand-sized length
+        distance += LIBRARY_ROTATION_SCALE**2 * (3.0 - np.einsum("nij,ij->n", library.rotation, target[:3, :3]))
+    nearest = np.argpartition(distance, count)[:count] if count < distance.size else np.arange(distance.size)
+    return [library.q[i] for i in nearest[np.argsort(distance[nearest])]]
+
+
+def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tuple[StartKind, FloatArray]]:
+    """The starts in order (module docstring), at most ``spec.starts``; lazy, so that a search that ends early
+    never computes the later ones."""
+
+    def all_starts() -> Iterator[tuple[StartKind, FloatArray]]:
+        if spec.q0 is not None:
+            yield "q0", spec.q0
+        if chain.srs and spec.closed_form_start:
+            closed = [wrap_into_limits(chain, q) for q in _closed_form_starts(chain, target, spec)]
+            q0 = spec.q0
+            if q0 is not None:  # nearest to the caller's guess first
+                closed.sort(key=lambda q: float(np.abs(q - q0).max()))
+            for q in closed:
+                yield "closed_form", q
+        library = _nearest_seeds(chain, target, LIBRARY_STARTS, spec.orientation_weight == 0)
+        yield "library", library[0]
+        yield "centre", chain.centre()
+        for q in library[1:]:
+            yield "library", q
+        rng = np.random.default_rng(spec.seed)
+        low, high = chain.sample_bounds()
+        while True:
+            yield "random", rng.uniform(low, high)
+
+    return itertools.islice(all_starts(), spec.starts)
 
 
 def _parameters(chain: Chain, target: FloatArray, spec: IpoptIKInput, preferences: bool) -> FloatArray:
@@ -367,12 +437,13 @@ def _run(
     limit = _time_limit(deadline - time.monotonic())
     if limit is None:
         return None
-    solver = _solver(chain, mode, limit)  # built on first use of this limit: about 20 ms, once
+    solver, lock = _solver(chain, mode, limit)  # built on first use of this limit: about 20 ms, once
     arguments: dict[str, Any] = {"x0": x0, "p": parameters, "lbx": chain.lower, "ubx": chain.upper}
     if mode == "phi":
         arguments["lbg"], arguments["ubg"] = _phi_bounds(spec)
-    out = solver(**arguments)
-    stats = solver.stats()
+    with lock:
+        out = solver(**arguments)
+        stats = solver.stats()
     return np.asarray(out["x"]).ravel(), str(stats["return_status"]), int(stats["iter_count"])
 
 

@@ -11,7 +11,7 @@ from swivel.errors import DeadlineError, NotConvergedError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain
 
-StartKind = Literal["q0", "closed_form", "centre", "random"]
+StartKind = Literal["q0", "closed_form", "library", "centre", "random"]
 NumericMethod = Literal["ipopt", "mink"]
 
 
@@ -27,7 +27,7 @@ class NumericSolution:
         phi: Swivel angle [rad] of q for DH models (None for URDF chains or a straight arm).
         status: The solver's status (IPOPT's ``return_status``; mink: ``converged``, ``max_iterations`` ...).
         iterations: Solver iterations spent on this solution.
-        start: Which start it came from (``q0``, ``closed_form``, ``centre``, ``random``).
+        start: Which start it came from (``q0``, ``closed_form``, ``library``, ``centre``, ``random``).
         success: Within limits and within the requested tolerances (and phi target, if any).
     """
 
