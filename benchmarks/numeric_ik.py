@@ -168,7 +168,7 @@ def numeric_rows() -> list[Row]:
         rng = np.random.default_rng(SEED)
         poses = forward_kinematics(model, rng.uniform(model.lower, model.upper, (count, 7))).pose
         success, times = _run(chain, poses, _ipopt(chain, closed_form=False))
-        rows.append(_row(f"{label}: IPOPT (centre + random starts)", success, times, "8 starts at most, 1 s"))
+        rows.append(_row(f"{label}: IPOPT (library, centre, random starts)", success, times, "32 starts at most, 1 s"))
         if model.srs is not None:
             success, times = _run(chain, poses, _ipopt(chain, closed_form=True))
             rows.append(_row(f"{label}: IPOPT warm-started by the closed form", success, times))

@@ -89,7 +89,7 @@ class NumericIKRequest(Strict):
     )
     max_time: float = Field(1.0, gt=0, le=MAX_TIME_CAP, description=f"deadline [s], at most {MAX_TIME_CAP}")
     all: bool = Field(False, description="ipopt: run every start and return all distinct solutions")
-    starts: int = Field(8, ge=1, le=64, description="ipopt: largest number of starts")
+    starts: int = Field(32, ge=1, le=64, description="ipopt: largest number of starts")
     seed: int = Field(0, ge=0, le=2**32 - 1, description="ipopt: seed of the random starts")
 
 

@@ -56,7 +56,7 @@ def symbolic_frames(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], ca.SX]:
     return frames, transform
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=128)
 def casadi_chain(chain: Chain) -> CasadiChain:
     """Build (once per chain) the FK, Jacobian and arm-point functions."""
     q = ca.SX.sym("q", chain.dof)

@@ -96,7 +96,7 @@ class IpoptIKInput:
     position_tolerance: float = 1e-6
     orientation_tolerance: float = 1e-6
     max_time: float = 1.0
-    starts: int = 8
+    starts: int = 32
     seed: int = 0
     all_solutions: bool = False
     closed_form_start: bool = True
@@ -154,7 +154,7 @@ def _parameter_size(dof: int) -> int:
     return 3 + 9 + 2 + dof + 2 + 2
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=128)
 def _problem(chain: Chain, mode: PhiMode) -> _Problem:
     """Build the NLP expressions once per (chain, mode)."""
     functions = casadi_chain(chain)
@@ -224,7 +224,7 @@ def _ipopt_options(time_limit: float, mode: PhiMode = "free") -> dict[str, Any]:
     }
 
 
-@lru_cache(maxsize=1024)
+@lru_cache(maxsize=256)
 def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> tuple[ca.Function, threading.Lock]:
     """The IPOPT solver of (chain, mode) with a per-start time limit [s] (built on first use, then cached), and
     a lock: ``stats()`` reports the last call, so a call and its stats must not interleave with another
@@ -306,7 +306,7 @@ def halton(count: int, dimension: int, skip: int = 20) -> FloatArray:
     return out
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=64)
 def _seed_library(chain: Chain) -> _SeedLibrary:
     low, high = chain.sample_bounds()
     q = low + halton(LIBRARY_SIZE, chain.dof) * (high - low)

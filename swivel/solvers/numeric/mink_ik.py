@@ -79,7 +79,7 @@ class MinkIKInput:
         return self
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=128)
 def _limits(chain: Chain) -> list[mink.Limit]:
     """Position and velocity limits of ``chain`` (stateless in mink: built once per chain)."""
     model = mujoco_model(chain)

@@ -56,7 +56,7 @@ def chain_mjcf(chain: Chain) -> str:
     return "\n".join(lines)
 
 
-@lru_cache(maxsize=256)
+@lru_cache(maxsize=128)
 def mujoco_model(chain: Chain) -> mujoco.MjModel:
     """The compiled MuJoCo model of ``chain`` (once per chain; read-only, shared across threads)."""
     return mujoco.MjModel.from_xml_string(chain_mjcf(chain))

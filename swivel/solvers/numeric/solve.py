@@ -42,7 +42,7 @@ class NumericIKInput:
     position_tolerance: float = 1e-6
     orientation_tolerance: float = 1e-6
     max_time: float = 1.0
-    starts: int = 8
+    starts: int = 32
     seed: int = 0
     all_solutions: bool = False
 

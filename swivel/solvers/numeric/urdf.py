@@ -138,7 +138,7 @@ def _limits(joint: _Joint) -> tuple[float, float, float]:
     return lower, upper, velocity
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=16)
 def chain_from_urdf(urdf: str, base_link: str, tip_link: str) -> Chain:
     """The revolute chain from ``base_link`` to ``tip_link`` of a URDF text (cached per text and links).
 
