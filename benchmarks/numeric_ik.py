@@ -73,9 +73,9 @@ def _row(label: str, success: float, times: np.ndarray, note: str = "") -> Row:
     )
 
 
-def _ipopt(chain: Chain, closed_form: bool) -> Callable[[np.ndarray], np.ndarray | None]:
+def _ipopt(chain: Chain, closed_form: bool, presolve: bool = True) -> Callable[[np.ndarray], np.ndarray | None]:
     def solve(pose: np.ndarray) -> np.ndarray | None:
-        result = solve_ipopt(chain, pose, IpoptIKInput(closed_form_start=closed_form))
+        result = solve_ipopt(chain, pose, IpoptIKInput(closed_form_start=closed_form, presolve=presolve))
         return result.solutions[0].q if result.solutions else None
 
     return solve
@@ -168,7 +168,9 @@ def numeric_rows() -> list[Row]:
         rng = np.random.default_rng(SEED)
         poses = forward_kinematics(model, rng.uniform(model.lower, model.upper, (count, 7))).pose
         success, times = _run(chain, poses, _ipopt(chain, closed_form=False))
-        rows.append(_row(f"{label}: IPOPT (library, centre, random starts)", success, times, "32 starts at most, 1 s"))
+        rows.append(_row(f"{label}: ipopt method (Newton presolve + IPOPT)", success, times, "32 starts at most, 1 s"))
+        success, times = _run(chain, poses, _ipopt(chain, closed_form=False, presolve=False))
+        rows.append(_row(f"{label}: IPOPT alone (presolve off)", success, times, "same starts"))
         if model.srs is not None:
             success, times = _run(chain, poses, _ipopt(chain, closed_form=True))
             rows.append(_row(f"{label}: IPOPT warm-started by the closed form", success, times))

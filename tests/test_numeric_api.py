@@ -110,7 +110,7 @@ def test_deadline(client):
     response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": pose, "max_time": 0.02, "starts": 64})
     assert time.monotonic() - start < 0.5
     body = _problem(response, 422, "deadline")
-    assert body["best"] is None or body["best"]["position_error"] > 0.1
+    assert body["best"]["position_error"] > 0.1  # the best residual reached before the deadline
 
 
 @pytest.mark.parametrize(

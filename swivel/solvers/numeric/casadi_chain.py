@@ -24,12 +24,14 @@ class CasadiChain:
         fk: ``q [rad] (n) -> transform_hand_to_world (4x4) [m]``.
         jacobian: ``q -> J (6 x n)``: rows 0-2 map joint rates to the hand's linear velocity [m/s], rows 3-5 to
             its angular velocity [rad/s], both in the world frame.
+        fk_jacobian: ``q -> (transform_hand_to_world, J)`` in one call (one Python round trip per Newton step).
         arm_points: For DH models, ``q -> (shoulder, elbow, wrist)`` [m] in the world (the points the swivel
             angle is defined by, see ``swivel.kinematics.srs``); None for other chains.
     """
 
     fk: ca.Function
     jacobian: ca.Function
+    fk_jacobian: ca.Function
     arm_points: ca.Function | None
 
 
@@ -68,6 +70,7 @@ def casadi_chain(chain: Chain) -> CasadiChain:
         omega = frame[:3, :3] @ ca.DM(chain.axes[i])
         columns.append(ca.vertcat(ca.cross(omega, hand[:3, 3] - frame[:3, 3]), omega))
     jacobian = ca.Function("jacobian", [q], [ca.horzcat(*columns)], ["q"], ["J"])
+    fk_jacobian = ca.Function("fk_jacobian", [q], [hand, ca.horzcat(*columns)], ["q"], ["transform_hand_to_world", "J"])
     arm_points = None
     if chain.arm is not None:
         points = chain.arm.points
@@ -86,4 +89,4 @@ def casadi_chain(chain: Chain) -> CasadiChain:
             ["q"],
             ["shoulder", "elbow", "wrist"],
         )
-    return CasadiChain(fk=fk, jacobian=jacobian, arm_points=arm_points)
+    return CasadiChain(fk=fk, jacobian=jacobian, fk_jacobian=fk_jacobian, arm_points=arm_points)

@@ -1,0 +1,86 @@
+"""Damped Newton (Levenberg-Marquardt) steps on the pose error, clipped to the joint limits: a cheap first try
+for each IPOPT start.
+
+IPOPT costs about 0.6 ms per call before its first iteration and 0.15 ms per iteration (measured on the iiwa);
+a converging Newton step with the CasADi Jacobian costs about 40 us. From a good start (the nearest library
+configuration) a few steps usually meet the tolerance; when they do not (a limit in the way, a singularity, a
+far start), IPOPT takes over from the better of the start and the Newton end point.
+
+Step: ``dq = J^T (J J^T + lambda I)^-1 e`` with ``e`` = (p* - p, log(R* R^T)) in the world frame, the rows
+weighted by sqrt of the pose weights, and ``lambda`` = :data:`DAMPING` * |e|^2 (large far away, vanishing at the
+solution); the step is capped at :data:`MAX_STEP` rad and the result clipped into the limits.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.numeric.casadi_chain import casadi_chain
+from swivel.solvers.numeric.chain import Chain
+
+#: Steps per start at most.
+MAX_STEPS = 20
+#: lambda = DAMPING * |e|^2 (e in m and rad).
+DAMPING = 1e-2
+#: Largest joint step [rad] (max norm).
+MAX_STEP = 0.5
+
+
+def rotation_log(rotation: FloatArray) -> FloatArray:
+    """Rotation vector [rad] (axis * angle, angle in [0, pi]) of a 3x3 rotation."""
+    skew = 0.5 * np.array(
+        [rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]]
+    )
+    sine = float(np.linalg.norm(skew))
+    cosine = 0.5 * (float(np.trace(rotation)) - 1.0)
+    angle = float(np.arctan2(sine, cosine))
+    if sine < 1e-9:
+        if cosine > 0:  # near identity: the vee of the skew part is the rotation vector to second order
+            return skew
+        # near pi: the axis from the symmetric part (R + I) / 2 = a a^T
+        symmetric = 0.5 * (rotation + np.eye(3))
+        axis = symmetric[int(np.argmax(np.diag(symmetric)))]
+        return np.asarray(angle * axis / np.linalg.norm(axis))
+    return np.asarray(skew * (angle / sine))
+
+
+def damped_newton(
+    chain: Chain,
+    target: FloatArray,
+    q0: FloatArray,
+    position_weight: float,
+    orientation_weight: float,
+    position_tolerance: float,
+    orientation_tolerance: float,
+) -> tuple[FloatArray, int]:
+    """Newton steps from ``q0`` [rad] toward ``target`` (4, 4) [m] until within tolerance or :data:`MAX_STEPS`.
+
+    Returns:
+        The last configuration (inside the limits) [rad] and the number of steps taken.
+    """
+    functions = casadi_chain(chain)
+    position_only = orientation_weight == 0
+    rows = slice(0, 3) if position_only else slice(0, 6)
+    scale = np.sqrt(np.array([position_weight] * 3 + [orientation_weight] * 3))[rows]
+    q = np.clip(np.asarray(q0, dtype=float), chain.lower, chain.upper)
+    for step in range(MAX_STEPS + 1):
+        transform, jacobian = functions.fk_jacobian(q)
+        transform, jacobian = np.asarray(transform), np.asarray(jacobian)
+        position_error = target[:3, 3] - transform[:3, 3]
+        rotation_error = rotation_log(target[:3, :3] @ transform[:3, :3].T)
+        if np.linalg.norm(position_error) <= position_tolerance and (
+            position_only or np.linalg.norm(rotation_error) <= orientation_tolerance
+        ):
+            return q, step
+        if step == MAX_STEPS:
+            break
+        error = np.concatenate([position_error, rotation_error])[rows] * scale
+        weighted = jacobian[rows] * scale[:, None]
+        damping = DAMPING * float(error @ error)
+        dq = weighted.T @ np.linalg.solve(weighted @ weighted.T + damping * np.eye(weighted.shape[0]), error)
+        largest = float(np.abs(dq).max())
+        if largest > MAX_STEP:
+            dq *= MAX_STEP / largest
+        q = np.clip(q + dq, chain.lower, chain.upper)
+    return q, MAX_STEPS
