@@ -51,17 +51,22 @@ def _success(chain: Chain, q: np.ndarray | None, pose: np.ndarray) -> bool:
     return inside and position <= TOLERANCE and orientation <= TOLERANCE
 
 
-def _run(chain: Chain, poses: np.ndarray, solve: Callable[[np.ndarray], np.ndarray | None]) -> tuple[float, np.ndarray]:
-    """Success rate and per-pose times [s] of ``solve`` (pose -> q or None)."""
-    solve(poses[0])  # warm-up (solver construction, caches)
-    times = np.empty(len(poses))
-    ok = np.zeros(len(poses), dtype=bool)
+def _run_interleaved(
+    chain: Chain, poses: np.ndarray, solvers: dict[str, Callable[[np.ndarray], np.ndarray | None]]
+) -> dict[str, tuple[float, np.ndarray]]:
+    """Success rate and per-pose times [s] of each solver (pose -> q or None). The solvers take turns on each
+    pose, so that load from other processes on a shared machine falls on all of them alike."""
+    for solve in solvers.values():
+        solve(poses[0])  # warm-up (solver construction, caches)
+    times = {name: np.empty(len(poses)) for name in solvers}
+    ok = {name: np.zeros(len(poses), dtype=bool) for name in solvers}
     for i, pose in enumerate(poses):
-        start = time.perf_counter()
-        q = solve(pose)
-        times[i] = time.perf_counter() - start
-        ok[i] = _success(chain, q, pose)
-    return float(ok.mean()), times
+        for name, solve in solvers.items():
+            start = time.perf_counter()
+            q = solve(pose)
+            times[name][i] = time.perf_counter() - start
+            ok[name][i] = _success(chain, q, pose)
+    return {name: (float(ok[name].mean()), times[name]) for name in solvers}
 
 
 def _row(label: str, success: float, times: np.ndarray, note: str = "") -> Row:
@@ -167,23 +172,28 @@ def numeric_rows() -> list[Row]:
         chain = chain_from_model(model)
         rng = np.random.default_rng(SEED)
         poses = forward_kinematics(model, rng.uniform(model.lower, model.upper, (count, 7))).pose
-        success, times = _run(chain, poses, _ipopt(chain, closed_form=False))
-        rows.append(_row(f"{label}: ipopt method (Newton presolve + IPOPT)", success, times, "32 starts at most, 1 s"))
-        success, times = _run(chain, poses, _ipopt(chain, closed_form=False, presolve=False))
-        rows.append(_row(f"{label}: IPOPT alone (presolve off)", success, times, "same starts"))
+        solvers: dict[str, Callable[[np.ndarray], np.ndarray | None]] = {
+            "ipopt method (Newton presolve + IPOPT)": _ipopt(chain, closed_form=False),
+            "IPOPT alone (presolve off)": _ipopt(chain, closed_form=False, presolve=False),
+        }
+        notes = {
+            "ipopt method (Newton presolve + IPOPT)": "32 starts at most, 1 s",
+            "IPOPT alone (presolve off)": "same starts",
+        }
         if model.srs is not None:
-            success, times = _run(chain, poses, _ipopt(chain, closed_form=True))
-            rows.append(_row(f"{label}: IPOPT warm-started by the closed form", success, times))
-            success, times = _run(chain, poses, _closed_form(spec))  # type: ignore[arg-type]
-            rows.append(_row(f"{label}: closed form + phi optimisation", success, times, "resolve(), max_margin"))
-        success, times = _run(chain, poses, _mink(chain))
-        rows.append(_row(f"{label}: mink from the limits' centre", success, times, "one start, dt 0.5 s"))
-        tracik, note = _tracik(chain)
+            solvers["ipopt method, closed-form starts"] = _ipopt(chain, closed_form=True)
+            solvers["closed form + phi optimisation"] = _closed_form(spec)  # type: ignore[arg-type]
+            notes["closed form + phi optimisation"] = "resolve(), max_margin"
+        solvers["mink from the limits' centre"] = _mink(chain)
+        notes["mink from the limits' centre"] = "one start, dt 0.5 s"
+        tracik, tracik_note = _tracik(chain)
+        if tracik is not None:
+            solvers["TRAC-IK (pytracik)"] = tracik
+            notes["TRAC-IK (pytracik)"] = tracik_note
+        for name, (success, times) in _run_interleaved(chain, poses, solvers).items():
+            rows.append(_row(f"{label}: {name}", success, times, notes.get(name, "")))
         if tracik is None:
-            rows.append((f"{label}: TRAC-IK", "-", "-", note))
-        else:
-            success, times = _run(chain, poses, tracik)
-            rows.append(_row(f"{label}: TRAC-IK (pytracik)", success, times, note))
+            rows.append((f"{label}: TRAC-IK", "-", "-", tracik_note))
     iiwa = chain_from_model(load_model("kuka-iiwa14"))
     rng = np.random.default_rng(SEED + 1)
     jit_poses = forward_kinematics(load_model("kuka-iiwa14"), rng.uniform(iiwa.lower, iiwa.upper, (200, 7))).pose

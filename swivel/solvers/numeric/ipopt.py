@@ -397,6 +397,10 @@ def _phi_of(chain: Chain, q: FloatArray) -> float | None:
     return float(fk.phi[0]) if fk.phi_defined[0] else None
 
 
+def _with_phi(chain: Chain, solution: NumericSolution) -> NumericSolution:
+    return solution if solution.phi is not None else replace(solution, phi=_phi_of(chain, solution.q))
+
+
 def _phi_ok(chain: Chain, phi: float | None, spec: IpoptIKInput) -> bool:
     if spec.phi is None and spec.phi_interval is None:
         return True
@@ -413,10 +417,11 @@ def _phi_ok(chain: Chain, phi: float | None, spec: IpoptIKInput) -> bool:
 def _evaluate(
     chain: Chain, target: FloatArray, spec: IpoptIKInput, q: FloatArray, status: str, iterations: int, start: StartKind
 ) -> NumericSolution:
-    """A solution's residuals from the plain numpy FK (independent of the CasADi graph that produced it)."""
+    """A solution's residuals from the plain numpy FK (independent of the CasADi graph that produced it). phi is
+    computed here only when it is part of the target (:func:`_with_phi` adds it to what is returned)."""
     q = wrap_into_limits(chain, np.clip(q, chain.lower, chain.upper))
     position_error, orientation_error = pose_errors(chain_forward(chain, q), target)
-    phi = _phi_of(chain, q)
+    phi = _phi_of(chain, q) if spec.phi is not None or spec.phi_interval is not None else None
     inside = bool(np.all((q >= chain.lower) & (q <= chain.upper)))
     position_only = spec.orientation_weight == 0
     success = (
@@ -510,12 +515,12 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     newton = spec.presolve and mode == "free" and not preferences
     pending: list[tuple[StartKind, FloatArray, NumericSolution]] = []  # (kind, where IPOPT starts, its residual)
     done = False
-    for index, (kind, x0) in enumerate(starts):
+    for kind, x0 in starts[:NEWTON_SWEEP]:
         if time.monotonic() >= deadline:
             deadline_hit = done = True
             break
         solution = _evaluate(chain, target, spec, x0, "start_met_tolerance", 0, kind)
-        if not solution.success and newton and index < NEWTON_SWEEP and time.monotonic() < deadline:
+        if not solution.success and newton and time.monotonic() < deadline:
             q, steps = damped_newton(
                 chain,
                 target,
@@ -537,14 +542,15 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         if best is None or _rank_key(solution) < _rank_key(best):
             best = solution
         pending.append((kind, x0, solution))
-    # Pass 2: IPOPT from every start that pass 1 left short, in order.
-    for kind, x0, previous in [] if done else pending:
+    # Pass 2: IPOPT from every start that pass 1 left short, then from the remaining starts, in order.
+    later = [(kind, x0, 0) for kind, x0 in starts[NEWTON_SWEEP:]]
+    for kind, x0, previous in [] if done else [(k, x, p.iterations) for k, x, p in pending] + later:
         run = _run(chain, mode, spec, x0, with_preferences, deadline)
         if run is None:
             deadline_hit = True
             break
         q, status, iterations = run
-        solution = _evaluate(chain, target, spec, q, status, previous.iterations + iterations, kind)
+        solution = _evaluate(chain, target, spec, q, status, previous + iterations, kind)
         tried += 1
         if not solution.success and preferences:
             polished = _run(chain, mode, spec, solution.q, without_preferences, deadline)
@@ -561,8 +567,8 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     found.sort(key=_rank_key)
     return NumericIKResult(
         method="ipopt",
-        solutions=tuple(found),
-        best=best,
+        solutions=tuple(_with_phi(chain, s) for s in found),
+        best=None if best is None else _with_phi(chain, best),
         starts_tried=tried,
         deadline_exceeded=deadline_hit and not found,
         elapsed=time.monotonic() - started,
