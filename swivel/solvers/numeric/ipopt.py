@@ -345,7 +345,8 @@ def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tu
         if spec.q0 is not None:
             yield "q0", spec.q0
         if chain.srs and spec.closed_form_start:
-            closed = [wrap_into_limits(chain, q) for q in _closed_form_starts(chain, target, spec)]
+            closed_q = _closed_form_starts(chain, target, spec)
+            closed = list(wrap_into_limits(chain, np.array(closed_q))) if closed_q else []
             q0 = spec.q0
             if q0 is not None:  # nearest to the caller's guess first
                 closed.sort(key=lambda q: float(np.abs(q - q0).max()))
@@ -511,11 +512,11 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         return False
 
     # Pass 1, cheap: each start as it is, then (presolve) damped Newton steps from it, for the first starts.
-    starts = list(_starts(chain, target, spec))
+    starts = _starts(chain, target, spec)  # lazy: pass 2 draws the later (random) starts only if it gets there
     newton = spec.presolve and mode == "free" and not preferences
     pending: list[tuple[StartKind, FloatArray, NumericSolution]] = []  # (kind, where IPOPT starts, its residual)
     done = False
-    for kind, x0 in starts[:NEWTON_SWEEP]:
+    for kind, x0 in itertools.islice(starts, NEWTON_SWEEP):
         if time.monotonic() >= deadline:
             deadline_hit = done = True
             break
@@ -543,8 +544,9 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             best = solution
         pending.append((kind, x0, solution))
     # Pass 2: IPOPT from every start that pass 1 left short, then from the remaining starts, in order.
-    later = [(kind, x0, 0) for kind, x0 in starts[NEWTON_SWEEP:]]
-    for kind, x0, previous in [] if done else [(k, x, p.iterations) for k, x, p in pending] + later:
+    later = ((kind, x0, 0) for kind, x0 in starts)
+    queue = itertools.chain(((k, x, p.iterations) for k, x, p in pending), later)
+    for kind, x0, previous in () if done else queue:
         run = _run(chain, mode, spec, x0, with_preferences, deadline)
         if run is None:
             deadline_hit = True
@@ -565,10 +567,13 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             deadline_hit = not found
             break
     found.sort(key=_rank_key)
+    solutions = tuple(_with_phi(chain, s) for s in found)
+    if best is not None:  # usually one of the solutions: reuse its phi
+        best = next((out for s, out in zip(found, solutions, strict=True) if s is best), None) or _with_phi(chain, best)
     return NumericIKResult(
         method="ipopt",
-        solutions=tuple(_with_phi(chain, s) for s in found),
-        best=None if best is None else _with_phi(chain, best),
+        solutions=solutions,
+        best=best,
         starts_tried=tried,
         deadline_exceeded=deadline_hit and not found,
         elapsed=time.monotonic() - started,
