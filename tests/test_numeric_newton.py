@@ -1,0 +1,45 @@
+"""Damped Newton presolve: the rotation log map, convergence from a near start, limits kept."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from swivel import forward_kinematics, load_model
+from swivel.kinematics.rotations import quaternion_to_matrix
+from swivel.models.franka import franka_panda
+from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors
+from swivel.solvers.numeric.newton import damped_newton, rotation_log
+
+
+def _rotation(vector):
+    angle = np.linalg.norm(vector)
+    axis = vector / angle
+    return quaternion_to_matrix(np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis]))
+
+
+@pytest.mark.parametrize("angle", [1e-10, 1e-5, 0.3, 2.0, np.pi - 1e-4, np.pi])
+def test_rotation_log_inverts_the_exponential(angle):
+    rng = np.random.default_rng(int(angle * 1000))
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    vector = rotation_log(_rotation(angle * axis))
+    np.testing.assert_allclose(_rotation(vector), _rotation(angle * axis), atol=1e-9)
+    assert np.linalg.norm(vector) == pytest.approx(angle, abs=1e-9)
+
+
+@pytest.mark.parametrize("model", [load_model("kuka-iiwa14"), franka_panda()], ids=lambda m: m.name)
+def test_converges_from_a_near_start_inside_the_limits(model):
+    chain = chain_from_model(model)
+    rng = np.random.default_rng(7)
+    converged = 0
+    for q in rng.uniform(model.lower, model.upper, (20, 7)):
+        pose = forward_kinematics(model, q).pose[0]
+        start = np.clip(q + rng.normal(0, 0.1, 7), model.lower, model.upper)
+        solution, steps = damped_newton(chain, pose, start, 1.0, 1.0, 1e-6, 1e-6)
+        assert np.all(solution >= model.lower) and np.all(solution <= model.upper)
+        position, orientation = pose_errors(chain_forward(chain, solution), pose)
+        if position <= 1e-6 and orientation <= 1e-6:
+            converged += 1
+            assert steps <= 20
+    assert converged >= 18  # a limit can block the straight Newton path; IPOPT handles those
