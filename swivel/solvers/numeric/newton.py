@@ -54,7 +54,8 @@ def damped_newton(
     position_tolerance: float,
     orientation_tolerance: float,
 ) -> tuple[FloatArray, int]:
-    """Newton steps from ``q0`` [rad] toward ``target`` (4, 4) [m] until within tolerance or :data:`MAX_STEPS`.
+    """Newton steps from ``q0`` [rad] toward ``target`` (4, 4) [m] until within tolerance (and one more step, kept
+    if it helps: residuals then end near round-off, not just under the tolerance) or :data:`MAX_STEPS`.
 
     Returns:
         The last configuration (inside the limits) [rad] and the number of steps taken.
@@ -64,20 +65,24 @@ def damped_newton(
     rows = slice(0, 3) if position_only else slice(0, 6)
     scale = np.sqrt(np.array([position_weight] * 3 + [orientation_weight] * 3))[rows]
     q = np.clip(np.asarray(q0, dtype=float), chain.lower, chain.upper)
+    met: tuple[FloatArray, float, int] | None = None  # (q, |error|, step) once within tolerance
     for step in range(MAX_STEPS + 1):
         transform, jacobian = functions.fk_jacobian(q)
         transform, jacobian = np.asarray(transform), np.asarray(jacobian)
         position_error = target[:3, 3] - transform[:3, 3]
         rotation_error = rotation_log(target[:3, :3] @ transform[:3, :3].T)
+        error = np.concatenate([position_error, rotation_error])[rows] * scale
+        size = float(np.linalg.norm(error))
+        if met is not None:  # one step past the tolerance: Newton's quadratic convergence, nearly for free
+            return (q, step) if size < met[1] else (met[0], met[2])
         if np.linalg.norm(position_error) <= position_tolerance and (
             position_only or np.linalg.norm(rotation_error) <= orientation_tolerance
         ):
-            return q, step
-        if step == MAX_STEPS:
+            met = (q, size, step)
+        elif step == MAX_STEPS:
             break
-        error = np.concatenate([position_error, rotation_error])[rows] * scale
         weighted = jacobian[rows] * scale[:, None]
-        damping = DAMPING * float(error @ error)
+        damping = DAMPING * size**2
         dq = weighted.T @ np.linalg.solve(weighted @ weighted.T + damping * np.eye(weighted.shape[0]), error)
         largest = float(np.abs(dq).max())
         if largest > MAX_STEP:
