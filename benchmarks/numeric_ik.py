@@ -1,7 +1,8 @@
 """Numeric IK benchmark: IPOPT and mink against TRAC-IK (pytracik) on the same poses, in the same process.
 
 Poses: uniform random configurations inside the limits (fixed seed), so every pose is reachable. Success: a
-configuration inside the limits whose FK (Swivel's, not the solver's) matches the pose to 1e-6 m and 1e-6 rad.
+configuration inside the limits (to 1e-6 rad, for pytracik's float32 limits) whose FK (Swivel's, not the
+solver's) matches the pose to 1e-6 m and 1e-6 rad. The solvers take turns on each pose.
 Times are wall time per pose, one thread. ``SWIVEL_BENCH_POSES`` sets the number of poses (default 1000).
 
 Run alone with ``python -m benchmarks.numeric_ik``; ``make bench`` includes it.
@@ -33,8 +34,10 @@ from swivel.solvers.redundancy import resolve  # noqa: E402
 SEED = 20261214
 TOLERANCE = 1e-6
 #: TRAC-IK's own default timeout [s]; its eps is set below our tolerance so that its answers can pass our check.
-TRACIK_TIMEOUT = 0.005
+TRACIK_TIMEOUTS = (0.005, 0.05)
 TRACIK_EPS = 1e-7
+#: Limit tolerance [rad] of the success check (see _success).
+LIMIT_TOLERANCE = 1e-6
 
 Row = tuple[str, str, str, str]
 
@@ -46,7 +49,9 @@ def pose_count() -> int:
 def _success(chain: Chain, q: np.ndarray | None, pose: np.ndarray) -> bool:
     if q is None or not np.all(np.isfinite(q)):
         return False
-    inside = bool(np.all((q >= chain.lower) & (q <= chain.upper)))
+    # pytracik keeps the URDF limits as float32 (off by up to 1.2e-7 rad) and returns solutions on those: judge
+    # every method's limits to LIMIT_TOLERANCE (ours are inside exactly).
+    inside = bool(np.all((q >= chain.lower - LIMIT_TOLERANCE) & (q <= chain.upper + LIMIT_TOLERANCE)))
     position, orientation = pose_errors(chain_forward(chain, q), pose)
     return inside and position <= TOLERANCE and orientation <= TOLERANCE
 
@@ -94,15 +99,13 @@ def _mink(chain: Chain) -> Callable[[np.ndarray], np.ndarray | None]:
     return solve
 
 
-def _tracik(chain: Chain) -> tuple[Callable[[np.ndarray], np.ndarray | None] | None, str]:
+def _tracik(chain: Chain, timeout: float) -> tuple[Callable[[np.ndarray], np.ndarray | None] | None, str]:
     """TRAC-IK from a URDF of the same chain, seeded at the limits' centre; (None, why) if unavailable."""
     try:
         import pytracik
     except ImportError as exc:
         return None, f"pytracik not importable: {exc}"
-    solver = pytracik.TRAC_IK(
-        "base_link", "hand", chain_urdf(chain), TRACIK_TIMEOUT, TRACIK_EPS, pytracik.SolveType.Speed
-    )
+    solver = pytracik.TRAC_IK("base_link", "hand", chain_urdf(chain), timeout, TRACIK_EPS, pytracik.SolveType.Speed)
     seed = chain.centre()
 
     def solve(pose: np.ndarray) -> np.ndarray | None:
@@ -110,7 +113,7 @@ def _tracik(chain: Chain) -> tuple[Callable[[np.ndarray], np.ndarray | None] | N
         out = np.asarray(pytracik.ik(solver, seed, *pose[:3, 3], x, y, z, w))
         return out[1:] if out[0] >= 0 else None  # out[0]: TRAC-IK's return code (< 0: no solution)
 
-    return solve, f"Speed, timeout {TRACIK_TIMEOUT * 1e3:.0f} ms, eps {TRACIK_EPS:g}"
+    return solve, f"Speed, timeout {timeout * 1e3:.0f} ms, eps {TRACIK_EPS:g}"
 
 
 def _closed_form(model_spec: str) -> Callable[[np.ndarray], np.ndarray | None]:
@@ -186,14 +189,18 @@ def numeric_rows() -> list[Row]:
             notes["closed form + phi optimisation"] = "resolve(), max_margin"
         solvers["mink from the limits' centre"] = _mink(chain)
         notes["mink from the limits' centre"] = "one start, dt 0.5 s"
-        tracik, tracik_note = _tracik(chain)
-        if tracik is not None:
-            solvers["TRAC-IK (pytracik)"] = tracik
-            notes["TRAC-IK (pytracik)"] = tracik_note
+        missing = ""
+        for timeout in TRACIK_TIMEOUTS:
+            tracik, tracik_note = _tracik(chain, timeout)
+            if tracik is None:
+                missing = tracik_note
+                break
+            solvers[f"TRAC-IK (pytracik), {timeout * 1e3:.0f} ms"] = tracik
+            notes[f"TRAC-IK (pytracik), {timeout * 1e3:.0f} ms"] = tracik_note
         for name, (success, times) in _run_interleaved(chain, poses, solvers).items():
             rows.append(_row(f"{label}: {name}", success, times, notes.get(name, "")))
-        if tracik is None:
-            rows.append((f"{label}: TRAC-IK", "-", "-", tracik_note))
+        if missing:
+            rows.append((f"{label}: TRAC-IK", "-", "-", missing))
     iiwa = chain_from_model(load_model("kuka-iiwa14"))
     rng = np.random.default_rng(SEED + 1)
     jit_poses = forward_kinematics(load_model("kuka-iiwa14"), rng.uniform(iiwa.lower, iiwa.upper, (200, 7))).pose
