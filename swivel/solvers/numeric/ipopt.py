@@ -17,15 +17,15 @@ Starts, in order: ``q0``; for SRS models the closed-form solutions (at ``phi`` w
 redundancy resolution's optimum per branch); the configuration of a library (4,096 Halton points in the
 limits, per chain) whose hand pose is nearest the target; the limits' centre; the next five nearest library
 configurations; then seeded uniform random configurations.
-Two passes. First, cheap: each start is checked as it is and, for the first :data:`NEWTON_SWEEP` starts, gets
-up to 20 damped Newton steps (``presolve``; pose targets without phi or preferences). IPOPT's fixed cost per
-call (about 0.6 ms) is many Newton steps' worth, and from a near start those steps usually suffice. Then IPOPT
-from every start the first pass left short (from the better of the start and its Newton end point): limits in
-the way, singular or far starts. The first start that meets the tolerance ends the search unless
-``all_solutions``. The deadline is passed to
-IPOPT's own ``max_wall_time`` (and ``max_cpu_time``) for every start, with what is left of it. The clock
-starts after the one-time preparation of the chain (:func:`prepare`), which the service does at start-up for
-the built-in models.
+
+Two passes. First, cheap: the first :data:`NEWTON_SWEEP` starts are checked as they are, then all get up to 20
+damped Newton steps at once (``presolve``; pose targets without phi or preferences). IPOPT's fixed cost per
+call (about 0.6 ms) is several batched Newton steps' worth, and from near starts those steps usually suffice.
+Then IPOPT from every start the first pass left short (from the better of the start and its Newton end point):
+limits in the way, singular or far starts; then from the later starts. The first start that meets the
+tolerance ends the search unless ``all_solutions``. The deadline is passed to IPOPT's own ``max_wall_time``
+(and ``max_cpu_time``) for every start, with what is left of it. The clock starts after the one-time
+preparation of the chain (:func:`prepare`), which the service does at start-up for the built-in models.
 """
 
 from __future__ import annotations
@@ -44,9 +44,9 @@ import numpy as np
 from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.numeric.casadi_chain import casadi_chain
+from swivel.solvers.numeric.casadi_chain import casadi_chain, mapped_fk_jacobian
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_forward_batch, pose_errors, validated_q
-from swivel.solvers.numeric.newton import damped_newton
+from swivel.solvers.numeric.newton import damped_newton_batch
 from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
 
 #: Per-start wall-time limits [s] the solvers are built for: a start gets the largest one that fits in what is
@@ -252,6 +252,8 @@ def prepare(chain: Chain) -> None:
     """One-time work per chain, done before a solve's clock starts: the NLPs, and for DH models the arm points
     and the compiled closed-form kernels (loaded from numba's disk cache on first use, up to a second)."""
     _problem(chain, "free")
+    for count in range(1, NEWTON_SWEEP + 1):
+        mapped_fk_jacobian(chain, count)
     if chain.arm is not None:
         forward_kinematics(chain.arm, chain.centre())
         if chain.srs:
@@ -511,30 +513,15 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             return not spec.all_solutions
         return False
 
-    # Pass 1, cheap: each start as it is, then (presolve) damped Newton steps from it, for the first starts.
+    # Pass 1, cheap: the first starts as they are (closed-form starts are exact), then (presolve) damped Newton
+    # steps from all of them at once.
     starts = _starts(chain, target, spec)  # lazy: pass 2 draws the later (random) starts only if it gets there
-    newton = spec.presolve and mode == "free" and not preferences
+    first = list(itertools.islice(starts, NEWTON_SWEEP))
     pending: list[tuple[StartKind, FloatArray, NumericSolution]] = []  # (kind, where IPOPT starts, its residual)
     done = False
-    for kind, x0 in itertools.islice(starts, NEWTON_SWEEP):
-        if time.monotonic() >= deadline:
-            deadline_hit = done = True
-            break
+    for kind, x0 in first:
         solution = _evaluate(chain, target, spec, x0, "start_met_tolerance", 0, kind)
-        if not solution.success and newton and time.monotonic() < deadline:
-            q, steps = damped_newton(
-                chain,
-                target,
-                x0,
-                spec.position_weight,
-                spec.orientation_weight,
-                spec.position_tolerance,
-                spec.orientation_tolerance,
-            )
-            stepped = _evaluate(chain, target, spec, q, "newton", steps, kind)
-            if stepped.success or _rank_key(stepped) < _rank_key(solution):
-                x0, solution = q, stepped  # IPOPT goes on from the better of the two
-        if solution.success and not preferences:  # a closed-form or Newton start is often exact already
+        if solution.success and not preferences:
             tried += 1
             if record(solution):
                 done = True
@@ -543,16 +530,40 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         if best is None or _rank_key(solution) < _rank_key(best):
             best = solution
         pending.append((kind, x0, solution))
+    newton = spec.presolve and mode == "free" and not preferences
+    if newton and pending and not done and time.monotonic() < deadline:
+        winner, reached, steps = damped_newton_batch(
+            chain,
+            target,
+            np.array([x0 for _, x0, _ in pending]),
+            spec.position_weight,
+            spec.orientation_weight,
+            spec.position_tolerance,
+            spec.orientation_tolerance,
+        )
+        if winner is not None:
+            solution = _evaluate(chain, target, spec, reached[winner], "newton", steps, pending[winner][0])
+            tried += 1
+            done = record(solution) if solution.success else False
+        if not done:  # IPOPT goes on from the better of each start and its Newton end point
+            updated = []
+            for (kind, x0, previous), q in zip(pending, reached, strict=True):
+                stepped = _evaluate(chain, target, spec, q, "newton", steps, kind)
+                if best is None or _rank_key(stepped) < _rank_key(best):
+                    best = stepped
+                better = _rank_key(stepped) < _rank_key(previous)
+                updated.append((kind, q, stepped) if better else (kind, x0, previous))
+            pending = updated
     # Pass 2: IPOPT from every start that pass 1 left short, then from the remaining starts, in order.
     later = ((kind, x0, 0) for kind, x0 in starts)
     queue = itertools.chain(((k, x, p.iterations) for k, x, p in pending), later)
-    for kind, x0, previous in () if done else queue:
+    for kind, x0, spent in () if done else queue:
         run = _run(chain, mode, spec, x0, with_preferences, deadline)
         if run is None:
             deadline_hit = True
             break
         q, status, iterations = run
-        solution = _evaluate(chain, target, spec, q, status, previous + iterations, kind)
+        solution = _evaluate(chain, target, spec, q, status, spent + iterations, kind)
         tried += 1
         if not solution.success and preferences:
             polished = _run(chain, mode, spec, solution.q, without_preferences, deadline)
