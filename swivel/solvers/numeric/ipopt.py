@@ -517,9 +517,13 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     # steps from all of them at once.
     starts = _starts(chain, target, spec)  # lazy: pass 2 draws the later (random) starts only if it gets there
     first = list(itertools.islice(starts, NEWTON_SWEEP))
-    pending: list[tuple[StartKind, FloatArray, NumericSolution]] = []  # (kind, where IPOPT starts, its residual)
+    # (kind, where IPOPT starts, its residual if known)
+    pending: list[tuple[StartKind, FloatArray, NumericSolution | None]] = []
     done = False
     for kind, x0 in first:
+        if kind not in ("q0", "closed_form"):  # only these can be exact already (Newton checks the rest)
+            pending.append((kind, x0, None))
+            continue
         solution = _evaluate(chain, target, spec, x0, "start_met_tolerance", 0, kind)
         if solution.success and not preferences:
             tried += 1
@@ -545,18 +549,17 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             solution = _evaluate(chain, target, spec, reached[winner], "newton", steps, pending[winner][0])
             tried += 1
             done = record(solution) if solution.success else False
-        if not done:  # IPOPT goes on from the better of each start and its Newton end point
-            updated = []
-            for (kind, x0, previous), q in zip(pending, reached, strict=True):
+        if not done:  # IPOPT goes on from each start's best Newton iterate (the start itself if none was better)
+            updated: list[tuple[StartKind, FloatArray, NumericSolution | None]] = []
+            for (kind, _, _), q in zip(pending, reached, strict=True):
                 stepped = _evaluate(chain, target, spec, q, "newton", steps, kind)
                 if best is None or _rank_key(stepped) < _rank_key(best):
                     best = stepped
-                better = _rank_key(stepped) < _rank_key(previous)
-                updated.append((kind, q, stepped) if better else (kind, x0, previous))
+                updated.append((kind, q, stepped))
             pending = updated
     # Pass 2: IPOPT from every start that pass 1 left short, then from the remaining starts, in order.
     later = ((kind, x0, 0) for kind, x0 in starts)
-    queue = itertools.chain(((k, x, p.iterations) for k, x, p in pending), later)
+    queue = itertools.chain(((k, x, 0 if p is None else p.iterations) for k, x, p in pending), later)
     for kind, x0, spent in () if done else queue:
         run = _run(chain, mode, spec, x0, with_preferences, deadline)
         if run is None:

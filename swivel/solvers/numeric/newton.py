@@ -131,9 +131,9 @@ def damped_newton_batch(
     """Newton steps from several starts ``q0`` (B, n) [rad] at once, until one meets the tolerance.
 
     Returns:
-        ``(index, q, steps)``: the first start (lowest index) that met the tolerance, or None; ``q`` (B, n) the
-        configurations reached (inside the limits; the winner's after one more step when that helped); the
-        number of steps taken.
+        ``(index, q, steps)``: the first start (lowest index) that met the tolerance, or None; ``q`` (B, n) each
+        start's best configuration met (smallest weighted error, inside the limits; the winner's after one more
+        step when that helped); the number of steps taken.
     """
     position_only = orientation_weight == 0
     rows = slice(0, 3) if position_only else slice(0, 6)
@@ -141,23 +141,25 @@ def damped_newton_batch(
     q = np.clip(np.asarray(q0, dtype=float), chain.lower, chain.upper)
     eye = np.eye(3 if position_only else 6)
     met: tuple[int, FloatArray, float] | None = None
+    best_q, best_size = q.copy(), np.full(q.shape[0], np.inf)
     for step in range(MAX_STEPS + 1):
         transform, jacobian = _frames_batch(chain, q)
         position_error = target[:3, 3] - transform[:, :3, 3]
         rotation_error = rotation_logs(target[:3, :3] @ np.swapaxes(transform[:, :3, :3], 1, 2))
         error = np.concatenate([position_error, rotation_error], axis=1)[:, rows] * scale
         size = np.linalg.norm(error, axis=1)
-        if met is not None:  # one step past the tolerance: keep it if it helped
-            index, previous, previous_size = met
-            if size[index] >= previous_size:
-                q[index] = previous
-            return index, q, step
+        improved = size < best_size
+        best_q[improved], best_size[improved] = q[improved], size[improved]
+        if met is not None:  # one step past the tolerance: kept only if it helped (best_q holds the better)
+            return met[0], best_q, step
         ok = np.linalg.norm(position_error, axis=1) <= position_tolerance
         if not position_only:
             ok &= np.linalg.norm(rotation_error, axis=1) <= orientation_tolerance
         if np.any(ok):
             index = int(np.flatnonzero(ok)[0])
             met = (index, q[index].copy(), float(size[index]))
+            if step == MAX_STEPS:
+                return index, best_q, step
         elif step == MAX_STEPS:
             break
         weighted = jacobian[:, rows] * scale[None, :, None]
@@ -167,4 +169,4 @@ def damped_newton_batch(
         largest = np.abs(dq).max(axis=1)
         dq *= np.minimum(1.0, MAX_STEP / np.maximum(largest, 1e-300))[:, None]
         q = np.clip(q + dq, chain.lower, chain.upper)
-    return None, q, MAX_STEPS
+    return None, best_q, MAX_STEPS
