@@ -296,12 +296,17 @@ def _closed_form_starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) ->
 
 @dataclass(frozen=True, eq=False)
 class _SeedLibrary:
-    """Seeded random configurations inside the limits and their hand poses: the nearest ones to a target are
-    better first guesses than the limits' centre (fewer IPOPT iterations, fewer failed starts)."""
+    """Halton configurations inside the limits and their hand poses: the nearest ones to a target are better
+    first guesses than the limits' centre (fewer IPOPT iterations, fewer failed starts).
+
+    The distance ``|p - p*|^2 + s^2 (3 - trace(R^T R*))`` is ``offset - 2 features . (p*, R*)`` + const, one
+    matrix-vector product over the library (s = :data:`LIBRARY_ROTATION_SCALE`).
+    """
 
     q: FloatArray  # (N, n) [rad]
-    position: FloatArray  # (N, 3) [m]
-    rotation: FloatArray  # (N, 3, 3)
+    features: FloatArray  # (N, 12): position, s^2 / 2 * rotation (row-major)
+    offset: FloatArray  # (N,): |position|^2
+    position_features: FloatArray  # (N, 3): position only (position-only targets)
 
 
 _PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29)
@@ -326,15 +331,24 @@ def _seed_library(chain: Chain) -> _SeedLibrary:
     low, high = chain.sample_bounds()
     q = low + halton(LIBRARY_SIZE, chain.dof) * (high - low)
     poses = chain_forward_batch(chain, q)
-    return _SeedLibrary(q=q, position=poses[:, :3, 3].copy(), rotation=poses[:, :3, :3].copy())
+    position = poses[:, :3, 3]
+    rotation = poses[:, :3, :3].reshape(-1, 9)
+    features = np.ascontiguousarray(np.hstack([position, 0.5 * LIBRARY_ROTATION_SCALE**2 * rotation]))
+    return _SeedLibrary(
+        q=q,
+        features=features,
+        offset=np.sum(position**2, axis=1),
+        position_features=np.ascontiguousarray(position),
+    )
 
 
 def _nearest_seeds(chain: Chain, target: FloatArray, count: int, position_only: bool) -> list[FloatArray]:
     """The ``count`` library configurations whose hand poses are nearest to ``target``."""
     library = _seed_library(chain)
-    distance = np.sum((library.position - target[:3, 3]) ** 2, axis=1)
-    if not position_only:  # 3 - trace(R^T R*) = 2 (1 - cos angle) ~ angle^2, weighted by a hand-sized length
-        distance += LIBRARY_ROTATION_SCALE**2 * (3.0 - np.einsum("nij,ij->n", library.rotation, target[:3, :3]))
+    if position_only:
+        distance = library.offset - 2.0 * (library.position_features @ target[:3, 3])
+    else:
+        distance = library.offset - 2.0 * (library.features @ np.concatenate([target[:3, 3], target[:3, :3].ravel()]))
     nearest = np.argpartition(distance, count)[:count] if count < distance.size else np.arange(distance.size)
     return [library.q[i] for i in nearest[np.argsort(distance[nearest])]]
 
@@ -393,17 +407,6 @@ def _phi_bounds(spec: IpoptIKInput) -> tuple[list[float], list[float]]:
     return [-np.inf, float(np.cos(half))], [np.inf, np.inf]
 
 
-def _phi_of(chain: Chain, q: FloatArray) -> float | None:
-    if chain.arm is None:
-        return None
-    fk = forward_kinematics(chain.arm, q)
-    return float(fk.phi[0]) if fk.phi_defined[0] else None
-
-
-def _with_phi(chain: Chain, solution: NumericSolution) -> NumericSolution:
-    return solution if solution.phi is not None else replace(solution, phi=_phi_of(chain, solution.q))
-
-
 def _phi_ok(chain: Chain, phi: float | None, spec: IpoptIKInput) -> bool:
     if spec.phi is None and spec.phi_interval is None:
         return True
@@ -420,11 +423,17 @@ def _phi_ok(chain: Chain, phi: float | None, spec: IpoptIKInput) -> bool:
 def _evaluate(
     chain: Chain, target: FloatArray, spec: IpoptIKInput, q: FloatArray, status: str, iterations: int, start: StartKind
 ) -> NumericSolution:
-    """A solution's residuals from the plain numpy FK (independent of the CasADi graph that produced it). phi is
-    computed here only when it is part of the target (:func:`_with_phi` adds it to what is returned)."""
+    """A solution's residuals from Swivel's own FK (DH models; numpy for URDF chains), independent of the CasADi
+    graph that produced it, and its phi (DH models)."""
     q = wrap_into_limits(chain, np.clip(q, chain.lower, chain.upper))
-    position_error, orientation_error = pose_errors(chain_forward(chain, q), target)
-    phi = _phi_of(chain, q) if spec.phi is not None or spec.phi_interval is not None else None
+    phi = None
+    if chain.arm is not None:  # Swivel's compiled DH FK, which also gives phi
+        fk = forward_kinematics(chain.arm, q)
+        transform = fk.pose[0]
+        phi = float(fk.phi[0]) if fk.phi_defined[0] else None
+    else:
+        transform = chain_forward(chain, q)
+    position_error, orientation_error = pose_errors(transform, target)
     inside = bool(np.all((q >= chain.lower) & (q <= chain.upper)))
     position_only = spec.orientation_weight == 0
     success = (
@@ -581,9 +590,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             deadline_hit = not found
             break
     found.sort(key=_rank_key)
-    solutions = tuple(_with_phi(chain, s) for s in found)
-    if best is not None:  # usually one of the solutions: reuse its phi
-        best = next((out for s, out in zip(found, solutions, strict=True) if s is best), None) or _with_phi(chain, best)
+    solutions = tuple(found)
     return NumericIKResult(
         method="ipopt",
         solutions=solutions,
