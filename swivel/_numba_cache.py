@@ -11,7 +11,12 @@ import hashlib
 import os
 from pathlib import Path
 
-_KERNELS = ("kinematics/kernels.py", "solvers/closed_form_kernel.py", "solvers/redundancy_kernel.py")
+_KERNELS = (
+    "kinematics/kernels.py",
+    "solvers/closed_form_kernel.py",
+    "solvers/redundancy_kernel.py",
+    "solvers/numeric/newton_kernel.py",
+)
 
 
 def _cache_dir() -> str:

@@ -9,7 +9,7 @@ from swivel import forward_kinematics, load_model
 from swivel.kinematics.rotations import quaternion_to_matrix
 from swivel.models.franka import franka_panda
 from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors
-from swivel.solvers.numeric.newton import damped_newton, rotation_log
+from swivel.solvers.numeric.newton import damped_newton, damped_newton_batch, rotation_log
 
 
 def _rotation(vector):
@@ -43,3 +43,37 @@ def test_converges_from_a_near_start_inside_the_limits(model):
             converged += 1
             assert steps <= 20
     assert converged >= 18  # a limit can block the straight Newton path; IPOPT handles those
+
+
+@pytest.mark.parametrize("model", [load_model("kuka-iiwa14"), franka_panda()], ids=lambda m: m.name)
+def test_compiled_batch_picks_the_first_seed_that_converges(model):
+    chain = chain_from_model(model)
+    rng = np.random.default_rng(8)
+    for q in rng.uniform(model.lower, model.upper, (10, 7)):
+        pose = forward_kinematics(model, q).pose[0]
+        far = rng.uniform(model.lower, model.upper, (2, 7))
+        near = np.clip(q + rng.normal(0, 0.05, 7), model.lower, model.upper)
+        seeds = np.vstack([far, near])
+        index, reached, steps = damped_newton_batch(chain, pose, seeds, 1.0, 1.0, 1e-6, 1e-6)
+        assert index is not None and 0 <= index <= 2 and steps <= 21
+        assert np.all(reached >= model.lower) and np.all(reached <= model.upper)
+        position, orientation = pose_errors(chain_forward(chain, reached[index]), pose)
+        assert position <= 1e-6 and orientation <= 1e-6
+        # every other seed's best iterate is no worse than the seed itself
+        for k in range(3):
+            before = pose_errors(chain_forward(chain, seeds[k]), pose)
+            after = pose_errors(chain_forward(chain, reached[k]), pose)
+            assert np.hypot(*after) <= np.hypot(*before) * (1 + 1e-9) + 1e-12
+
+
+def test_compiled_batch_position_only_and_a_half_turn():
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    q = np.array([0.3, 0.6, -0.4, -1.2, 0.5, 0.9, 0.2])
+    pose = forward_kinematics(model, q).pose[0]
+    flipped = pose.copy()
+    flipped[:3, :3] = pose[:3, :3] @ np.diag([-1.0, -1.0, 1.0])  # half a turn about the hand's z axis
+    index, reached, _ = damped_newton_batch(chain, flipped, q[None], 1.0, 1.0, 1e-6, 1e-6)
+    assert np.all(np.isfinite(reached))
+    index, reached, _ = damped_newton_batch(chain, flipped, q[None] + 0.1, 1.0, 0.0, 1e-6, 1e-6)
+    assert index == 0 and pose_errors(chain_forward(chain, reached[0]), flipped)[0] <= 1e-6

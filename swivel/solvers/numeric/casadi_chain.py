@@ -90,10 +90,3 @@ def casadi_chain(chain: Chain) -> CasadiChain:
             ["shoulder", "elbow", "wrist"],
         )
     return CasadiChain(fk=fk, jacobian=jacobian, fk_jacobian=fk_jacobian, arm_points=arm_points)
-
-
-@lru_cache(maxsize=256)
-def mapped_fk_jacobian(chain: Chain, count: int) -> ca.Function:
-    """``fk_jacobian`` mapped over ``count`` configurations: ``q (n x count) -> (4 x 4count, 6 x n count)``, the
-    blocks side by side. One call evaluates them all (the Newton presolve steps several starts at once)."""
-    return casadi_chain(chain).fk_jacobian.map(count)

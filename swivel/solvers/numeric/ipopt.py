@@ -44,7 +44,7 @@ import numpy as np
 from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.numeric.casadi_chain import casadi_chain, mapped_fk_jacobian
+from swivel.solvers.numeric.casadi_chain import casadi_chain
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_forward_batch, pose_errors, validated_q
 from swivel.solvers.numeric.newton import damped_newton_batch
 from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
@@ -252,8 +252,8 @@ def prepare(chain: Chain) -> None:
     """One-time work per chain, done before a solve's clock starts: the NLPs, and for DH models the arm points
     and the compiled closed-form kernels (loaded from numba's disk cache on first use, up to a second)."""
     _problem(chain, "free")
-    for count in range(1, NEWTON_SWEEP + 1):
-        mapped_fk_jacobian(chain, count)
+    seeds = np.tile(chain.centre(), (2, 1))  # compiles (or loads) the Newton kernel
+    damped_newton_batch(chain, chain_forward(chain, seeds[0]), seeds, 1.0, 1.0, 1e-6, 1e-6)
     if chain.arm is not None:
         forward_kinematics(chain.arm, chain.centre())
         if chain.srs:

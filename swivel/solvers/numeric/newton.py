@@ -2,10 +2,11 @@
 for the IPOPT starts.
 
 IPOPT costs about 0.6 ms per call before its first iteration and 0.15 ms per iteration (measured on the iiwa);
-a Newton step costs about 0.1 ms, and :func:`damped_newton_batch` steps several starts at once for about the
-price of one (numpy batches; the time is per-call overhead). From good starts (the nearest library
-configurations) a few steps usually meet the tolerance; when they do not (a limit in the way, a singularity,
-far starts), IPOPT takes over from the better of each start and its Newton end point.
+a compiled Newton step (:func:`damped_newton_batch`, ``newton_kernel``) costs about a microsecond. From good
+starts (the nearest library configurations) a few steps usually meet the tolerance; when they do not (a limit
+in the way, a singularity, far starts), IPOPT takes over from each start's best Newton iterate.
+:func:`damped_newton` is the same step in numpy with the CasADi Jacobian (the reference the kernel is tested
+against).
 
 Step: ``dq = J^T (J J^T + lambda I)^-1 e`` with ``e`` = (p* - p, log(R* R^T)) in the world frame, the rows
 weighted by sqrt of the pose weights, and ``lambda`` = :data:`DAMPING` * |e|^2 (large far away, vanishing at the
@@ -17,8 +18,9 @@ from __future__ import annotations
 import numpy as np
 
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.numeric.casadi_chain import casadi_chain, mapped_fk_jacobian
+from swivel.solvers.numeric.casadi_chain import casadi_chain
 from swivel.solvers.numeric.chain import Chain
+from swivel.solvers.numeric.newton_kernel import newton_batch
 
 #: Steps per start at most.
 MAX_STEPS = 20
@@ -92,33 +94,6 @@ def damped_newton(
     return q, MAX_STEPS
 
 
-def rotation_logs(rotation: FloatArray) -> FloatArray:
-    """Rotation vectors (B, 3) [rad] of rotations (B, 3, 3) (:func:`rotation_log`, vectorised)."""
-    skew = 0.5 * np.stack(
-        [
-            rotation[:, 2, 1] - rotation[:, 1, 2],
-            rotation[:, 0, 2] - rotation[:, 2, 0],
-            rotation[:, 1, 0] - rotation[:, 0, 1],
-        ],
-        axis=-1,
-    )
-    sine = np.linalg.norm(skew, axis=-1)
-    cosine = 0.5 * (np.trace(rotation, axis1=1, axis2=2) - 1.0)
-    angle = np.arctan2(sine, cosine)
-    out = skew * np.where(sine < 1e-9, 1.0, angle / np.maximum(sine, 1e-300))[:, None]
-    for index in np.flatnonzero((sine < 1e-9) & (cosine < 0)):  # near pi: rare, exact scalar branch
-        out[index] = rotation_log(rotation[index])
-    return out
-
-
-def _frames_batch(chain: Chain, q: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Hand poses (B, 4, 4) and geometric Jacobians (B, 6, n) of configurations (B, n), in one CasADi call."""
-    count, n = q.shape
-    transforms, jacobians = mapped_fk_jacobian(chain, count)(q.T)
-    transform = np.asarray(transforms).reshape(4, count, 4).transpose(1, 0, 2)
-    return transform, np.asarray(jacobians).reshape(6, count, n).transpose(1, 0, 2)
-
-
 def damped_newton_batch(
     chain: Chain,
     target: FloatArray,
@@ -128,45 +103,27 @@ def damped_newton_batch(
     position_tolerance: float,
     orientation_tolerance: float,
 ) -> tuple[int | None, FloatArray, int]:
-    """Newton steps from several starts ``q0`` (B, n) [rad] at once, until one meets the tolerance.
+    """Newton steps from each start ``q0`` (B, n) [rad] in turn (compiled), until one meets the tolerance.
 
     Returns:
         ``(index, q, steps)``: the first start (lowest index) that met the tolerance, or None; ``q`` (B, n) each
         start's best configuration met (smallest weighted error, inside the limits; the winner's after one more
-        step when that helped); the number of steps taken.
+        step when that helped; starts after the winner are not stepped and come back clipped into the limits);
+        the steps taken on the winner.
     """
-    position_only = orientation_weight == 0
-    rows = slice(0, 3) if position_only else slice(0, 6)
-    scale = np.sqrt(np.array([position_weight] * 3 + [orientation_weight] * 3))[rows]
-    q = np.clip(np.asarray(q0, dtype=float), chain.lower, chain.upper)
-    eye = np.eye(3 if position_only else 6)
-    met: tuple[int, FloatArray, float] | None = None
-    best_q, best_size = q.copy(), np.full(q.shape[0], np.inf)
-    for step in range(MAX_STEPS + 1):
-        transform, jacobian = _frames_batch(chain, q)
-        position_error = target[:3, 3] - transform[:, :3, 3]
-        rotation_error = rotation_logs(target[:3, :3] @ np.swapaxes(transform[:, :3, :3], 1, 2))
-        error = np.concatenate([position_error, rotation_error], axis=1)[:, rows] * scale
-        size = np.linalg.norm(error, axis=1)
-        improved = size < best_size
-        best_q[improved], best_size[improved] = q[improved], size[improved]
-        if met is not None:  # one step past the tolerance: kept only if it helped (best_q holds the better)
-            return met[0], best_q, step
-        ok = np.linalg.norm(position_error, axis=1) <= position_tolerance
-        if not position_only:
-            ok &= np.linalg.norm(rotation_error, axis=1) <= orientation_tolerance
-        if np.any(ok):
-            index = int(np.flatnonzero(ok)[0])
-            met = (index, q[index].copy(), float(size[index]))
-            if step == MAX_STEPS:
-                return index, best_q, step
-        elif step == MAX_STEPS:
-            break
-        weighted = jacobian[:, rows] * scale[None, :, None]
-        damping = DAMPING * size**2
-        gram = weighted @ np.swapaxes(weighted, 1, 2) + damping[:, None, None] * eye
-        dq = np.einsum("bji,bj->bi", weighted, np.linalg.solve(gram, error[..., None])[..., 0])
-        largest = np.abs(dq).max(axis=1)
-        dq *= np.minimum(1.0, MAX_STEP / np.maximum(largest, 1e-300))[:, None]
-        q = np.clip(q + dq, chain.lower, chain.upper)
-    return None, best_q, MAX_STEPS
+    seeds = np.ascontiguousarray(q0, dtype=float)
+    best_q = np.clip(seeds, chain.lower, chain.upper)  # seeds after the winner are not visited: they stay as given
+    index, steps = newton_batch(
+        chain.fixed,
+        chain.axes,
+        chain.offsets,
+        chain.lower,
+        chain.upper,
+        np.ascontiguousarray(target, dtype=float),
+        seeds,
+        np.array([position_weight, orientation_weight]),
+        np.array([position_tolerance, orientation_tolerance]),
+        np.array([MAX_STEPS, DAMPING, MAX_STEP], dtype=float),
+        best_q,
+    )
+    return (None if index < 0 else int(index)), best_q, int(steps)
