@@ -1,7 +1,7 @@
 """Numeric IK for any revolute chain (6 to 10 joints; DH models or URDF): IPOPT via CasADi, and mink's
 differential IK on a MuJoCo model of the chain. Modules: ``chain`` (the representation), ``casadi_chain``
-(FK and Jacobian as CasADi functions), ``ipopt``, ``mujoco_model``, ``mink_ik``, ``urdf``, ``result``,
-``solve`` (method dispatch)."""
+(FK and Jacobian as CasADi functions), ``seeds`` (start library), ``newton`` and ``newton_kernel`` (the
+presolve), ``ipopt``, ``mujoco_model``, ``mink_ik``, ``urdf``, ``result``, ``solve`` (method dispatch)."""
 
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_from_model, pose_errors
 from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt

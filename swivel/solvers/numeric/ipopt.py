@@ -45,9 +45,10 @@ from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.casadi_chain import casadi_chain
-from swivel.solvers.numeric.chain import Chain, chain_forward, chain_forward_batch, pose_errors, validated_q
+from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
 from swivel.solvers.numeric.newton import damped_newton_batch
 from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
+from swivel.solvers.numeric.seeds import nearest_seeds
 
 #: Per-start wall-time limits [s] the solvers are built for: a start gets the largest one that fits in what is
 #: left of the deadline (IPOPT's time limit is fixed when a CasADi solver is created).
@@ -61,10 +62,8 @@ DISTINCT_TOLERANCE = 1e-3
 #: Regularisation of |n| for the phi constraint (straight arm, where phi is undefined).
 _PHI_EPS = 1e-12
 
-#: Seed library (Halton points in the limits): size, and how many of its nearest configurations are tried.
-LIBRARY_SIZE, LIBRARY_STARTS = 4096, 6
-#: Length [m] that weighs orientation against position when choosing the nearest library poses.
-LIBRARY_ROTATION_SCALE = 0.2
+#: How many of the seed library's nearest configurations are tried (``swivel.solvers.numeric.seeds``).
+LIBRARY_STARTS = 6
 
 #: Starts that get damped Newton steps before any IPOPT call (measured: the first 6 library seeds' Newton steps
 #: reach 1e-6 for 98% of random reachable poses on the iiwa and the Panda).
@@ -294,65 +293,6 @@ def _closed_form_starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) ->
     return [resolution.closest_q[0]] if resolution.reachable[0] else []
 
 
-@dataclass(frozen=True, eq=False)
-class _SeedLibrary:
-    """Halton configurations inside the limits and their hand poses: the nearest ones to a target are better
-    first guesses than the limits' centre (fewer IPOPT iterations, fewer failed starts).
-
-    The distance ``|p - p*|^2 + s^2 (3 - trace(R^T R*))`` is ``offset - 2 features . (p*, R*)`` + const, one
-    matrix-vector product over the library (s = :data:`LIBRARY_ROTATION_SCALE`).
-    """
-
-    q: FloatArray  # (N, n) [rad]
-    features: FloatArray  # (N, 12): position, s^2 / 2 * rotation (row-major)
-    offset: FloatArray  # (N,): |position|^2
-    position_features: FloatArray  # (N, 3): position only (position-only targets)
-
-
-_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23, 29)
-
-
-def halton(count: int, dimension: int, skip: int = 20) -> FloatArray:
-    """The Halton low-discrepancy sequence in [0, 1)^dimension (points ``skip`` .. ``skip + count - 1``): an
-    even, deterministic cover of the joint space (and unrelated to any random stream a caller samples from)."""
-    index = np.arange(skip + 1, skip + count + 1)
-    out = np.zeros((count, dimension))
-    for d in range(dimension):
-        base, n, scale = _PRIMES[d], index.copy(), 1.0
-        while np.any(n > 0):
-            scale /= base
-            out[:, d] += scale * (n % base)
-            n //= base
-    return out
-
-
-@lru_cache(maxsize=64)
-def _seed_library(chain: Chain) -> _SeedLibrary:
-    low, high = chain.sample_bounds()
-    q = low + halton(LIBRARY_SIZE, chain.dof) * (high - low)
-    poses = chain_forward_batch(chain, q)
-    position = poses[:, :3, 3]
-    rotation = poses[:, :3, :3].reshape(-1, 9)
-    features = np.ascontiguousarray(np.hstack([position, 0.5 * LIBRARY_ROTATION_SCALE**2 * rotation]))
-    return _SeedLibrary(
-        q=q,
-        features=features,
-        offset=np.sum(position**2, axis=1),
-        position_features=np.ascontiguousarray(position),
-    )
-
-
-def _nearest_seeds(chain: Chain, target: FloatArray, count: int, position_only: bool) -> list[FloatArray]:
-    """The ``count`` library configurations whose hand poses are nearest to ``target``."""
-    library = _seed_library(chain)
-    if position_only:
-        distance = library.offset - 2.0 * (library.position_features @ target[:3, 3])
-    else:
-        distance = library.offset - 2.0 * (library.features @ np.concatenate([target[:3, 3], target[:3, :3].ravel()]))
-    nearest = np.argpartition(distance, count)[:count] if count < distance.size else np.arange(distance.size)
-    return [library.q[i] for i in nearest[np.argsort(distance[nearest])]]
-
-
 def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tuple[StartKind, FloatArray]]:
     """The starts in order (module docstring), at most ``spec.starts``; lazy, so that a search that ends early
     never computes the later ones."""
@@ -368,7 +308,7 @@ def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tu
                 closed.sort(key=lambda q: float(np.abs(q - q0).max()))
             for q in closed:
                 yield "closed_form", q
-        library = _nearest_seeds(chain, target, LIBRARY_STARTS, spec.orientation_weight == 0)
+        library = nearest_seeds(chain, target, LIBRARY_STARTS, spec.orientation_weight == 0)
         yield "library", library[0]
         yield "centre", chain.centre()
         for q in library[1:]:
