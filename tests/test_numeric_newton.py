@@ -77,3 +77,21 @@ def test_compiled_batch_position_only_and_a_half_turn():
     assert np.all(np.isfinite(reached))
     index, reached, _ = damped_newton_batch(chain, flipped, q[None] + 0.1, 1.0, 0.0, 1e-6, 1e-6)
     assert index == 0 and pose_errors(chain_forward(chain, reached[0]), flipped)[0] <= 1e-6
+
+
+def test_compiled_kernel_takes_the_same_steps_as_the_numpy_reference():
+    model = franka_panda()
+    chain = chain_from_model(model)
+    rng = np.random.default_rng(9)
+    compared = 0
+    for q in rng.uniform(model.lower, model.upper, (10, 7)):
+        pose = forward_kinematics(model, q).pose[0]
+        start = np.clip(q + rng.normal(0, 0.2, 7), model.lower, model.upper)
+        reference, reference_steps = damped_newton(chain, pose, start, 1.0, 0.5, 1e-6, 1e-6)
+        index, reached, steps = damped_newton_batch(chain, pose, start[None], 1.0, 0.5, 1e-6, 1e-6)
+        if index is None:  # the same 20 steps without meeting the tolerance: the best iterate vs the last
+            continue
+        assert steps == reference_steps
+        np.testing.assert_allclose(reached[0], reference, atol=1e-9)
+        compared += 1
+    assert compared >= 7
