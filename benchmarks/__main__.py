@@ -16,6 +16,8 @@ from collections.abc import Callable  # noqa: E402
 import numpy as np  # noqa: E402
 
 from benchmarks import trajectories  # noqa: E402
+from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
+from benchmarks.numeric_ik import numeric_rows  # noqa: E402
 from benchmarks.thesis_algorithm import thesis_ik  # noqa: E402
 from swivel import forward_kinematics, load_model, solve_at_phi  # noqa: E402
 from swivel.solvers.redundancy import resolve  # noqa: E402
@@ -197,6 +199,7 @@ def main() -> None:
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
     trajectory_rows = trajectories.waypoint_rows() + trajectories.point_to_point_rows() + trajectories.cartesian_rows()
     _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
+    _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
 
 
 if __name__ == "__main__":

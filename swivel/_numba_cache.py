@@ -16,6 +16,7 @@ _KERNELS = (
     "solvers/closed_form_kernel.py",
     "solvers/redundancy_kernel.py",
     "trajectories/sampling_kernel.py",
+    "solvers/numeric/newton_kernel.py",
 )
 
 

@@ -68,3 +68,18 @@ class TooLargeError(InvalidInputError):
         super().__init__(f"{what}: {count} exceeds the cap of {cap}")
         self.count = count
         self.cap = cap
+
+
+class NotConvergedError(SwivelError):
+    """A numeric IK solve found no configuration within the tolerance (and the limits, and phi).
+
+    ``best`` describes the smallest residual reached (q [rad], position_error [m], orientation_error [rad]).
+    """
+
+    def __init__(self, message: str, best: dict[str, object] | None = None) -> None:
+        super().__init__(message)
+        self.best = best
+
+
+class DeadlineError(NotConvergedError):
+    """A numeric IK solve ran out of its time budget (``max_time``) before meeting the tolerance."""

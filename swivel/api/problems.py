@@ -12,9 +12,11 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from swivel.errors import (
+    DeadlineError,
     InfeasibleError,
     InvalidInputError,
     InvalidModelError,
+    NotConvergedError,
     NotSRSError,
     PathError,
     SwivelError,
@@ -95,10 +97,19 @@ KINDS = {
             "API keys are configured and the request carries no valid `Authorization: Bearer <key>`.",
         ),
         ProblemKind(
+            "not-converged",
+            "Numeric IK did not converge",
+            422,
+            "No start of the numeric solver reached the tolerance inside the joint limits (the pose may be out of "
+            "reach); `best` gives the smallest residual reached.",
+        ),
+        ProblemKind(
             "deadline",
             "Deadline exceeded",
             504,
-            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT); retry with less work.",
+            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT), or a numeric IK solve "
+            "used up its `max_time` before reaching the tolerance (then `best` gives the smallest residual reached "
+            "so far); retry with less work or more time.",
         ),
         ProblemKind("not-ready", "Not ready", 503, "The service is still loading models and compiling its kernels."),
         ProblemKind(
@@ -144,6 +155,10 @@ def _slug_for(error: SwivelError) -> str:
         return "infeasible"
     if isinstance(error, PathError):
         return "path-blocked"
+    if isinstance(error, DeadlineError):
+        return "deadline"
+    if isinstance(error, NotConvergedError):
+        return "not-converged"
     if isinstance(error, InvalidModelError):
         return "invalid-model"
     if isinstance(error, TooLargeError):
@@ -179,6 +194,8 @@ def install_problem_handlers(app: FastAPI) -> None:
             extra["closest"] = error.closest
         if isinstance(error, PathError):
             extra.update(fraction=error.fraction, pose=error.pose)
+        if isinstance(error, NotConvergedError):
+            extra["best"] = error.best
         return problem_response(_slug_for(error), str(error), request, **extra)
 
     @app.exception_handler(RequestValidationError)

@@ -14,6 +14,7 @@ from fastapi import FastAPI
 from starlette.middleware.cors import CORSMiddleware
 
 import swivel
+from swivel.api import numeric_routes
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.api.trajectory_routes import router as trajectory_router
@@ -56,6 +57,7 @@ def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
         rest, unit = np.zeros(model.dof), np.ones(model.dof)
         sample_joint_trajectory(plan_waypoints([rest, rest + 0.01], limits_for(model, unit, unit, unit)), 10.0)
         warmed.append(model_id)
+    numeric_routes.warm_up_builtins()  # the IPOPT solvers of the built-ins
 
 
 @asynccontextmanager
@@ -90,6 +92,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_problem_handlers(app)
     app.include_router(router)
     app.include_router(trajectory_router)
+    app.include_router(numeric_routes.router)
     app.include_router(probes.router)
     install_contract(app)
     configure_access_log(settings.log_level)
