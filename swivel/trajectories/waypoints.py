@@ -123,8 +123,10 @@ class _Search:
         if not self.holds_velocity(i, joint):
             values[i, joint] = old_value
             return False
-        before, after = self.segment_duration(i - 1), self.segment_duration(i)
-        if before + after < self.durations[i - 1] + self.durations[i] - 1e-12:
+        current = self.durations[i - 1] + self.durations[i] - 1e-12
+        before = self.segment_duration(i - 1)
+        after = self.segment_duration(i) if before < current else float("inf")  # no gain possible: skip
+        if before + after < current:
             self.durations[i - 1], self.durations[i] = before, after
             return True
         values[i, joint] = old_value
