@@ -4,13 +4,15 @@ differential IK on a MuJoCo model of the chain. Modules: ``chain`` (the represen
 presolve), ``ipopt``, ``mujoco_model``, ``mink_ik``, ``urdf``, ``result``, ``solve`` (method dispatch)."""
 
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_from_model, pose_errors
-from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt
+from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, solve_ipopt
 from swivel.solvers.numeric.mink_ik import MinkIKInput, differential_step, solve_mink
-from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, check_converged
+from swivel.solvers.numeric.result import AxisErrors, NumericIKResult, NumericSolution, check_converged
 from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 from swivel.solvers.numeric.urdf import chain_from_urdf, chain_urdf
 
 __all__ = [
+    "AxisErrors",
+    "AxisTolerance",
     "Chain",
     "IpoptIKInput",
     "MinkIKInput",

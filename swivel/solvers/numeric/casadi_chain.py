@@ -58,6 +58,36 @@ def symbolic_frames(chain: Chain, q: ca.SX) -> tuple[list[ca.SX], ca.SX]:
     return frames, transform
 
 
+#: Below this 1 - cos(angle) the rotation-vector scale angle / sin(angle) is its series (error < 1e-17).
+_SERIES_BELOW = 1e-4
+#: 1 - cos(angle) is capped at 2 - this (angle about pi - 1.4e-5 rad): angle / sin(angle) stays finite at pi.
+_NEAR_PI = 1e-10
+
+
+def symbolic_rotation_vector(rotation: ca.SX) -> ca.SX:
+    """The rotation vector (axis times angle [rad]) of a 3x3 SX rotation, smooth through the identity.
+
+    ``w = angle / sin(angle) * vee((R - R^T) / 2)`` with ``cos(angle) = (trace R - 1) / 2``. The scale is a
+    function of ``x = 1 - cos(angle)`` only: its series ``1 + x/3 + 2x^2/15 + 2x^3/35`` below
+    :data:`_SERIES_BELOW` (so the value and its first and second derivatives are finite and exact at the
+    identity), ``acos(1 - x) / sqrt(2x - x^2)`` above. Accuracy (measured against scipy's rotation vector):
+    round-off (< 1e-15 rad) up to 2 rad; toward pi the vee part shrinks like sin(angle) and its round-off is
+    amplified, an error of about ``1e-16 / (pi - angle)^2`` rad (3e-14 at 3 rad, 6e-11 at 3.14 rad, 3e-9 at
+    pi - 1e-4); within about 1.4e-5 rad of pi (:data:`_NEAR_PI`) the scale is capped and the vector is wrong
+    (too short; 0 at exactly pi, where w and -w are the same rotation anyway). The derivatives grow like
+    ``1 / (pi - angle)`` there. Solvers must therefore judge their results with an exact rotation vector
+    (``swivel.solvers.numeric.chain.rotation_vector``).
+    """
+    vee = 0.5 * ca.vertcat(
+        rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]
+    )
+    x = 1 - 0.5 * (rotation[0, 0] + rotation[1, 1] + rotation[2, 2] - 1)
+    x = ca.fmin(ca.fmax(x, 0), 2 - _NEAR_PI)
+    series = 1 + x / 3 + 2 * x**2 / 15 + 2 * x**3 / 35
+    exact = ca.acos(1 - x) / ca.sqrt(2 * x - x**2)  # if_else drops this branch's NaN at x = 0
+    return ca.if_else(x < _SERIES_BELOW, series, exact) * vee
+
+
 @lru_cache(maxsize=128)
 def casadi_chain(chain: Chain) -> CasadiChain:
     """Build (once per chain) the FK, Jacobian and arm-point functions."""

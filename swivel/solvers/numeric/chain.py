@@ -11,8 +11,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Literal
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from swivel.errors import InvalidInputError, InvalidModelError
 from swivel.kinematics.model import ArmModel
@@ -152,6 +154,33 @@ def pose_errors(transform_hand_to_world: FloatArray, target: FloatArray) -> tupl
     sine = 0.5 * float(np.linalg.norm([skew[2, 1], skew[0, 2], skew[1, 0]]))
     cosine = 0.5 * (float(np.trace(relative)) - 1.0)
     return position, float(np.arctan2(sine, cosine))  # atan2: exact near 0 where acos loses half the digits
+
+
+def rotation_vector(rotation: FloatArray) -> FloatArray:
+    """The rotation vector (axis times angle [rad], angle in [0, pi]) of a rotation matrix (3, 3): exact to
+    round-off at every angle, including near 0 and pi (scipy's quaternion route)."""
+    return np.asarray(Rotation.from_matrix(rotation).as_rotvec())
+
+
+def axis_errors(
+    transform_hand_to_world: FloatArray, target: FloatArray, frame: Literal["target", "world"]
+) -> tuple[FloatArray, FloatArray]:
+    """Per-axis pose errors of ``transform_hand_to_world`` (the FK) from ``target``, both (4, 4) [m].
+
+    Args:
+        transform_hand_to_world: The reached hand pose.
+        target: The target hand pose.
+        frame: ``target``: position error R*^T (p - p*) and the rotation vector of R*^T R, both in the target's
+            hand frame; ``world``: p - p* and the rotation vector of R R*^T, both in the world frame.
+
+    Returns:
+        Position error (3,) [m] and orientation error (3,) [rad].
+    """
+    rotation, target_rotation = transform_hand_to_world[:3, :3], target[:3, :3]
+    position = transform_hand_to_world[:3, 3] - target[:3, 3]
+    if frame == "target":
+        return target_rotation.T @ position, rotation_vector(target_rotation.T @ rotation)
+    return position, rotation_vector(rotation @ target_rotation.T)
 
 
 @lru_cache(maxsize=256)

@@ -8,6 +8,19 @@ Problem, for a target ``transform_hand_to_world`` T* = (R*, p*)::
            phi(q) = phi*  or  |phi(q) - phi_c| <= h_phi               (SRS models, swivel angle as in
                                                                        swivel.kinematics.swivel_angle)
 
+Per-axis tolerances (:class:`AxisTolerance`) replace the pose residual by inequality constraints::
+
+    min_q  w_ref |q - q_ref|^2 + w_margin sum_j ((q_j - c_j) / h_j)^2 + w_reg |q - q_start|^2
+    s.t.   |e_i(q)| <= t_i,  |w_i(q)| <= r_i   (i = x, y, z; infinite bounds leave an axis free)
+           lower <= q <= upper,  phi as above
+
+with e the position error and w the orientation error's rotation vector, both in the target's hand frame
+(e = R*^T (p - p*), w = log(R*^T R)) or in the world (R* e and R* w: p - p* and log(R R*^T)); w_reg
+(:data:`REGULARISER`) keeps the problem well posed where the boxes leave freedom, pulling toward each start. The
+NLP's rotation vector is ``swivel.solvers.numeric.casadi_chain.symbolic_rotation_vector`` (smooth at the
+identity, its accuracy near pi stated there); success is judged with the exact one, against the boxes and the
+limits, not the full-pose tolerance. The Newton presolve is skipped in this mode (it solves the full pose).
+
 ``||R - R*||_F^2 / 2 = 2 (1 - cos theta)`` is smooth and behaves like theta^2. A reachable target has a
 zero-residual optimum, where IPOPT's Newton steps converge quadratically; the preference terms would bias
 that optimum, so a start that ends outside the tolerance with preferences on is polished once with them off
@@ -44,10 +57,17 @@ import numpy as np
 from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.numeric.casadi_chain import casadi_chain
-from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
+from swivel.solvers.numeric.casadi_chain import casadi_chain, symbolic_rotation_vector
+from swivel.solvers.numeric.chain import Chain, axis_errors, chain_forward, pose_errors, validated_q
 from swivel.solvers.numeric.newton import damped_newton_batch
-from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind, wrap_into_limits
+from swivel.solvers.numeric.result import (
+    AxisErrors,
+    AxisFrame,
+    NumericIKResult,
+    NumericSolution,
+    StartKind,
+    wrap_into_limits,
+)
 from swivel.solvers.numeric.seeds import nearest_seeds
 
 #: Per-start wall-time limits [s] the solvers are built for: a start gets the largest one that fits in what is
@@ -56,7 +76,8 @@ TIME_LADDER = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.
 #: IPOPT iterations per start: a converging start needs 5-20 (measured); past that a redundant arm tends to
 #: wander along its null space with the residual already at round-off, so the next start is the better bet.
 #: With the phi constraint convergence is slower (measured: up to ~100 iterations from random starts).
-MAX_ITERATIONS = {"free": 30, "phi": 150}
+#: Per-axis boxes (constraints instead of a zero-residual least squares) converge more slowly too.
+MAX_ITERATIONS = {"free": 30, "phi": 150, "axis": 100, "axis_phi": 150}
 #: Two solutions closer than this (max |dq| [rad]) are the same one (``all_solutions``).
 DISTINCT_TOLERANCE = 1e-3
 #: Regularisation of |n| for the phi constraint (straight arm, where phi is undefined).
@@ -69,7 +90,53 @@ LIBRARY_STARTS = 6
 #: reach 1e-6 for 98% of random reachable poses on the iiwa and the Panda).
 NEWTON_SWEEP = 8
 
-PhiMode = Literal["free", "phi"]
+#: Weight w_reg [1/rad^2] of |q - q_start|^2 in the per-axis mode (the only cost term without preferences).
+REGULARISER = 1e-6
+#: The NLP's boxes are this fraction narrower than the requested ones, so that IPOPT's constraint round-off
+#: (at most ``constr_viol_tol``) cannot push a solution outside a requested box.
+BOX_MARGIN = 1e-3
+#: Absolute slack [m or rad] of the success check on each box (FK round-off between CasADi and numpy).
+BOX_SLACK = 1e-12
+
+Mode = Literal["free", "phi", "axis", "axis_phi"]
+
+
+@dataclass(frozen=True)
+class AxisTolerance:
+    """Per-axis tolerances: boxes on the pose error's components, honoured as IPOPT inequality constraints.
+
+    Attributes:
+        position: Bounds (tx, ty, tz) [m] on |e_i|, e = p_FK - p_target expressed in ``frame``; None: each the
+            scalar ``position_tolerance``. ``math.inf`` (or any large value) leaves an axis free.
+        orientation: Bounds (rx, ry, rz) [rad] on |w_i|, w the rotation vector of R_target^T R_FK (``target``)
+            or R_FK R_target^T (``world``); None: each the scalar ``orientation_tolerance``. ``math.inf`` (or
+            anything >= pi) leaves an axis free, e.g. ``(1e-6, 1e-6, inf)``: any rotation about the tool z axis.
+        frame: ``target`` (the target's hand frame) or ``world``.
+    """
+
+    position: tuple[float, float, float] | None = None
+    orientation: tuple[float, float, float] | None = None
+    frame: AxisFrame = "target"
+
+    def resolved(self, position_tolerance: float, orientation_tolerance: float) -> AxisTolerance:
+        """These tolerances with defaults filled in and checked (InvalidInputError)."""
+        if self.frame not in ("target", "world"):
+            raise InvalidInputError(f"axis_tolerance frame must be 'target' or 'world', got {self.frame!r}")
+        bounds = []
+        for name, given, default in (
+            ("position", self.position, position_tolerance),
+            ("orientation", self.orientation, orientation_tolerance),
+        ):
+            values = (default,) * 3 if given is None else tuple(float(v) for v in given)
+            if len(values) != 3 or not all(v > 0 for v in values):  # NaN fails v > 0 too
+                raise InvalidInputError(f"axis_tolerance {name} must be 3 values > 0 (inf: free), got {given}")
+            bounds.append((values[0], values[1], values[2]))
+        return replace(self, position=bounds[0], orientation=bounds[1])
+
+    def boxes(self) -> FloatArray:
+        """The six bounds (position [m], orientation [rad]), shape (6,) (after :meth:`resolved`)."""
+        assert self.position is not None and self.orientation is not None
+        return np.array([*self.position, *self.orientation])
 
 
 @dataclass(frozen=True)
@@ -93,7 +160,10 @@ class IpoptIKInput:
         all_solutions: Run every start and return every distinct solution instead of the first.
         closed_form_start: Seed SRS models with the closed-form solutions.
         presolve: Try damped Newton steps (``swivel.solvers.numeric.newton``) from each start before IPOPT
-            (pose targets without phi or preferences only); IPOPT then runs only if they fall short.
+            (pose targets without phi, preferences or per-axis tolerances only); IPOPT then runs only if they
+            fall short.
+        axis_tolerance: Per-axis boxes as constraints (see :class:`AxisTolerance`); the pose weights and the
+            full-pose tolerance then do not apply (the scalar tolerances are the boxes' defaults).
     """
 
     q0: FloatArray | None = None
@@ -112,6 +182,7 @@ class IpoptIKInput:
     all_solutions: bool = False
     closed_form_start: bool = True
     presolve: bool = True
+    axis_tolerance: AxisTolerance | None = None
 
     def validated(self, chain: Chain) -> IpoptIKInput:
         """This input checked against ``chain`` (InvalidInputError / NotSRSError with a precise message)."""
@@ -149,7 +220,17 @@ class IpoptIKInput:
             lo, hi = self.phi_interval
             if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi <= lo + 2 * np.pi):
                 raise InvalidInputError(f"phi_interval must be finite with lo <= hi <= lo + 2 pi, got {[lo, hi]}")
-        return replace(self, q0=q0, reference_q=reference if reference is not None else q0)
+        axis = None
+        if self.axis_tolerance is not None:
+            axis = self.axis_tolerance.resolved(self.position_tolerance, self.orientation_tolerance)
+        return replace(self, q0=q0, reference_q=reference if reference is not None else q0, axis_tolerance=axis)
+
+    def mode(self) -> Mode:
+        """Which NLP this input needs."""
+        phi = self.phi is not None or self.phi_interval is not None
+        if self.axis_tolerance is not None:
+            return "axis_phi" if phi else "axis"
+        return "phi" if phi else "free"
 
 
 @dataclass(frozen=True, eq=False)
@@ -162,13 +243,15 @@ class _Problem:
 
 
 def _parameter_size(dof: int) -> int:
-    # p* (3), R* (9, column-major), w_p, w_o, q_ref (n), w_ref, w_margin, cos phi_c, sin phi_c
-    return 3 + 9 + 2 + dof + 2 + 2
+    # p* (3), R* (9, column-major), w_p, w_o, q_ref (n), w_ref, w_margin, cos phi_c, sin phi_c,
+    # q_start (n), w_reg, M (9, column-major: the per-axis errors' frame, I for target and R* for world)
+    return 3 + 9 + 2 + dof + 2 + 2 + dof + 1 + 9
 
 
 @lru_cache(maxsize=128)
-def _problem(chain: Chain, mode: PhiMode) -> _Problem:
-    """Build the NLP expressions once per (chain, mode)."""
+def _problem(chain: Chain, mode: Mode) -> _Problem:
+    """Build the NLP expressions once per (chain, mode); g is the phi pair (phi modes), then the six per-axis
+    errors (axis modes)."""
     functions = casadi_chain(chain)
     n = chain.dof
     q = ca.SX.sym("q", n)
@@ -178,6 +261,8 @@ def _problem(chain: Chain, mode: PhiMode) -> _Problem:
     q_ref = p[14 : 14 + n]
     w_ref, w_margin = p[14 + n], p[15 + n]
     cos_c, sin_c = p[16 + n], p[17 + n]
+    q_start, w_reg = p[18 + n : 18 + 2 * n], p[18 + 2 * n]
+    frame = ca.reshape(p[19 + 2 * n : 28 + 2 * n], 3, 3)
     hand = functions.fk(q)
     position_error = hand[:3, 3] - position_target
     rotation_error = hand[:3, :3] - rotation_target
@@ -190,9 +275,11 @@ def _problem(chain: Chain, mode: PhiMode) -> _Problem:
         + 0.5 * w_o * ca.sumsqr(rotation_error)
         + w_ref * ca.sumsqr(q - q_ref)
         + w_margin * margin
+        + w_reg * ca.sumsqr(q - q_start)
     )
     nlp: dict[str, ca.SX] = {"x": q, "p": p, "f": cost}
-    if mode == "phi":
+    constraints = []
+    if mode in ("phi", "axis_phi"):
         assert chain.arm is not None and functions.arm_points is not None
         shoulder, elbow, wrist = functions.arm_points(q)
         m = wrist - shoulder
@@ -208,12 +295,26 @@ def _problem(chain: Chain, mode: PhiMode) -> _Problem:
         norm = ca.sqrt(x_c**2 + y_c**2 + _PHI_EPS)
         # sin and cos of (phi - phi_c). No fallback reference here (SW parallel to up): such solutions are
         # checked afterwards with the exact convention and fail the phi test if they disagree.
-        nlp["g"] = ca.vertcat(y_c / norm, x_c / norm)
+        constraints += [y_c / norm, x_c / norm]
+    if mode in ("axis", "axis_phi"):
+        # Target-frame errors; the world frame's are R* times them (log(R R*^T) = R* log(R*^T R) R*^T's vee).
+        rotation_target_t = rotation_target.T
+        constraints += [
+            frame @ (rotation_target_t @ position_error),
+            frame @ symbolic_rotation_vector(rotation_target_t @ hand[:3, :3]),
+        ]
+    if constraints:
+        nlp["g"] = ca.vertcat(*constraints)
     return _Problem(nlp=nlp, centre=centre, half=half)
 
 
-def _ipopt_options(time_limit: float, mode: PhiMode = "free") -> dict[str, Any]:
+def _ipopt_options(time_limit: float, mode: Mode = "free") -> dict[str, Any]:
+    axis = {  # boxes: IPOPT's default constr_viol_tol (1e-4) would be wider than the boxes
+        "ipopt.constr_viol_tol": 1e-12,
+        "ipopt.acceptable_constr_viol_tol": 1e-10,
+    }
     return {
+        **(axis if mode in ("axis", "axis_phi") else {}),
         "print_time": False,
         "ipopt.print_level": 0,
         "ipopt.sb": "yes",  # no banner
@@ -237,7 +338,7 @@ def _ipopt_options(time_limit: float, mode: PhiMode = "free") -> dict[str, Any]:
 
 
 @lru_cache(maxsize=256)
-def _solver(chain: Chain, mode: PhiMode, time_limit: float) -> tuple[ca.Function, threading.Lock]:
+def _solver(chain: Chain, mode: Mode, time_limit: float) -> tuple[ca.Function, threading.Lock]:
     """The IPOPT solver of (chain, mode) with a per-start time limit [s] (built on first use, then cached), and
     a lock: ``stats()`` reports the last call, so a call and its stats must not interleave with another
     thread's (the service solves in a thread pool)."""
@@ -251,12 +352,14 @@ def prepare(chain: Chain) -> None:
     """One-time work per chain, done before a solve's clock starts: the NLPs, and for DH models the arm points
     and the compiled closed-form kernels (loaded from numba's disk cache on first use, up to a second)."""
     _problem(chain, "free")
+    _problem(chain, "axis")
     seeds = np.tile(chain.centre(), (2, 1))  # compiles (or loads) the Newton kernel
     damped_newton_batch(chain, chain_forward(chain, seeds[0]), seeds, 1.0, 1.0, 1e-6, 1e-6)
     if chain.arm is not None:
         forward_kinematics(chain.arm, chain.centre())
         if chain.srs:
             _problem(chain, "phi")
+            _problem(chain, "axis_phi")
             from swivel.solvers.closed_form import solve_at_phi
             from swivel.solvers.redundancy import resolve
 
@@ -308,7 +411,8 @@ def _starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tu
                 closed.sort(key=lambda q: float(np.abs(q - q0).max()))
             for q in closed:
                 yield "closed_form", q
-        library = nearest_seeds(chain, target, LIBRARY_STARTS, spec.orientation_weight == 0)
+        free_rotation = spec.axis_tolerance is not None and bool(np.any(spec.axis_tolerance.boxes()[3:] >= np.pi))
+        library = nearest_seeds(chain, target, LIBRARY_STARTS, spec.orientation_weight == 0 or free_rotation)
         yield "library", library[0]
         yield "centre", chain.centre()
         for q in library[1:]:
@@ -327,16 +431,42 @@ def _parameters(chain: Chain, target: FloatArray, spec: IpoptIKInput, preference
         phi_centre = 0.5 * (spec.phi_interval[0] + spec.phi_interval[1])
     phi_centre = 0.0 if phi_centre is None else phi_centre
     q_ref = spec.reference_q if spec.reference_q is not None else np.zeros(chain.dof)
+    axis = spec.axis_tolerance
+    weights = [0.0, 0.0] if axis is not None else [spec.position_weight, spec.orientation_weight]
+    frame = target[:3, :3] if axis is not None and axis.frame == "world" else np.eye(3)
     return np.concatenate(
         [
             target[:3, 3],
             target[:3, :3].ravel(order="F"),
-            [spec.position_weight, spec.orientation_weight],
+            weights,
             q_ref,
             [spec.reference_weight if preferences else 0.0, spec.margin_weight if preferences else 0.0],
             [np.cos(phi_centre), np.sin(phi_centre)],
+            np.zeros(chain.dof),  # q_start: set per start (_from_start)
+            [REGULARISER if axis is not None else 0.0],
+            frame.ravel(order="F"),
         ]
     )
+
+
+def _from_start(parameters: FloatArray, dof: int, x0: FloatArray) -> FloatArray:
+    """``parameters`` with q_start = x0 (the per-axis mode's regulariser pulls toward the start)."""
+    out = parameters.copy()
+    out[18 + dof : 18 + 2 * dof] = x0
+    return out
+
+
+def _constraint_bounds(spec: IpoptIKInput, mode: Mode) -> tuple[list[float], list[float]]:
+    """lbg, ubg: the phi pair's, then the boxes (narrowed by :data:`BOX_MARGIN`; inf stays free)."""
+    lower: list[float] = []
+    upper: list[float] = []
+    if mode in ("phi", "axis_phi"):
+        lower, upper = _phi_bounds(spec)
+    if spec.axis_tolerance is not None:
+        boxes = spec.axis_tolerance.boxes() * (1 - BOX_MARGIN)
+        lower += (-boxes).tolist()
+        upper += boxes.tolist()
+    return lower, upper
 
 
 def _phi_bounds(spec: IpoptIKInput) -> tuple[list[float], list[float]]:
@@ -376,12 +506,18 @@ def _evaluate(
     position_error, orientation_error = pose_errors(transform, target)
     inside = bool(np.all((q >= chain.lower) & (q <= chain.upper)))
     position_only = spec.orientation_weight == 0
-    success = (
-        inside
-        and position_error <= spec.position_tolerance
-        and (position_only or orientation_error <= spec.orientation_tolerance)
-        and _phi_ok(chain, phi, spec)
-    )
+    errors = None
+    if spec.axis_tolerance is not None:
+        position, orientation = axis_errors(transform, target, spec.axis_tolerance.frame)
+        outside = np.abs(np.concatenate([position, orientation])) - spec.axis_tolerance.boxes()
+        violation = float(np.maximum(outside, 0.0).sum())
+        errors = AxisErrors(position, orientation, spec.axis_tolerance.frame, violation)
+        pose_ok = bool(np.all(outside <= BOX_SLACK))
+    else:
+        pose_ok = position_error <= spec.position_tolerance and (
+            position_only or orientation_error <= spec.orientation_tolerance
+        )
+    success = inside and pose_ok and _phi_ok(chain, phi, spec)
     return NumericSolution(
         q=q,
         within_limits=inside,
@@ -392,6 +528,7 @@ def _evaluate(
         iterations=iterations,
         start=start,
         success=success,
+        axis_errors=errors,
     )
 
 
@@ -401,24 +538,27 @@ def _time_limit(remaining: float) -> float | None:
 
 
 def _run(
-    chain: Chain, mode: PhiMode, spec: IpoptIKInput, x0: FloatArray, parameters: FloatArray, deadline: float
+    chain: Chain, mode: Mode, spec: IpoptIKInput, x0: FloatArray, parameters: FloatArray, deadline: float
 ) -> tuple[FloatArray, str, int] | None:
     """One IPOPT solve from ``x0``; None if too little time is left to start it."""
     limit = _time_limit(deadline - time.monotonic())
     if limit is None:
         return None
     solver, lock = _solver(chain, mode, limit)  # built on first use of this limit: about 20 ms, once
+    if spec.axis_tolerance is not None:
+        parameters = _from_start(parameters, chain.dof, x0)
     arguments: dict[str, Any] = {"x0": x0, "p": parameters, "lbx": chain.lower, "ubx": chain.upper}
-    if mode == "phi":
-        arguments["lbg"], arguments["ubg"] = _phi_bounds(spec)
+    if mode != "free":
+        arguments["lbg"], arguments["ubg"] = _constraint_bounds(spec, mode)
     with lock:
         out = solver(**arguments)
         stats = solver.stats()
     return np.asarray(out["x"]).ravel(), str(stats["return_status"]), int(stats["iter_count"])
 
 
-def _rank_key(solution: NumericSolution) -> tuple[bool, float]:
-    return (not solution.success, solution.position_error + solution.orientation_error)
+def _rank_key(solution: NumericSolution) -> tuple[bool, float, float]:
+    violation = 0.0 if solution.axis_errors is None else solution.axis_errors.violation
+    return (not solution.success, violation, solution.position_error + solution.orientation_error)
 
 
 def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIKInput | None = None) -> NumericIKResult:
@@ -427,7 +567,8 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     Args:
         chain: The chain (``chain_from_model(model)`` or a URDF chain).
         transform_hand_to_world: Target pose (4, 4) [m] with an exact rotation (``swivel.pose_from_matrix``).
-        spec: Weights, tolerances, phi, deadline and start options (defaults: full pose, 1e-6 m / 1e-6 rad, 1 s).
+        spec: Weights, tolerances (full pose, or per-axis boxes), phi, deadline and start options (defaults: full
+            pose, 1e-6 m / 1e-6 rad, 1 s).
 
     Returns:
         The solutions meeting the tolerance (best first; the first found unless ``all_solutions``), the best
@@ -444,7 +585,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     prepare(chain)
     started = time.monotonic()
     deadline = started + spec.max_time
-    mode: PhiMode = "free" if spec.phi is None and spec.phi_interval is None else "phi"
+    mode = spec.mode()
     preferences = spec.reference_weight > 0 or spec.margin_weight > 0
     with_preferences = _parameters(chain, target, spec, preferences=True)
     without_preferences = _parameters(chain, target, spec, preferences=False) if preferences else with_preferences
@@ -483,7 +624,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         if best is None or _rank_key(solution) < _rank_key(best):
             best = solution
         pending.append((kind, x0, solution))
-    newton = spec.presolve and mode == "free" and not preferences
+    newton = spec.presolve and mode == "free" and not preferences  # never for per-axis boxes
     if newton and pending and not done and time.monotonic() < deadline:
         winner, reached, steps = damped_newton_batch(
             chain,

@@ -15,6 +15,26 @@ StartKind = Literal["q0", "closed_form", "library", "centre", "random"]
 NumericMethod = Literal["ipopt", "mink"]
 
 
+AxisFrame = Literal["target", "world"]
+
+
+@dataclass(frozen=True)
+class AxisErrors:
+    """Per-axis pose errors of a solution (see ``swivel.solvers.numeric.chain.axis_errors``).
+
+    Attributes:
+        position: Components of p_FK - p_target [m] in ``frame``, shape (3,).
+        orientation: Rotation vector [rad] of R_target^T R_FK (``target``) or R_FK R_target^T (``world``), (3,).
+        frame: ``target`` (the target's hand frame) or ``world``.
+        violation: Sum over the six components of how far each lies outside its box (0 inside) [m + rad].
+    """
+
+    position: FloatArray
+    orientation: FloatArray
+    frame: AxisFrame
+    violation: float
+
+
 @dataclass(frozen=True)
 class NumericSolution:
     """One configuration a solver reached, with residuals from the plain numpy FK.
@@ -28,7 +48,9 @@ class NumericSolution:
         status: The solver's status (IPOPT's ``return_status``; mink: ``converged``, ``max_iterations`` ...).
         iterations: Solver iterations spent on this solution.
         start: Which start it came from (``q0``, ``closed_form``, ``library``, ``centre``, ``random``).
-        success: Within limits and within the requested tolerances (and phi target, if any).
+        success: Within limits and within the requested tolerances (and phi target, if any); with per-axis
+            tolerances, within the boxes instead of the full-pose tolerance.
+        axis_errors: The per-axis errors when per-axis tolerances were requested (ipopt), else None.
     """
 
     q: FloatArray
@@ -40,6 +62,7 @@ class NumericSolution:
     iterations: int
     start: StartKind
     success: bool
+    axis_errors: AxisErrors | None = None
 
 
 @dataclass(frozen=True)
@@ -89,7 +112,13 @@ def best_of(result: NumericIKResult) -> dict[str, object] | None:
         "within_limits": best.within_limits,
         "phi": best.phi,
         "status": best.status,
+        "axis_errors": None if best.axis_errors is None else axis_errors_data(best.axis_errors),
     }
+
+
+def axis_errors_data(errors: AxisErrors) -> dict[str, object]:
+    """Per-axis errors as plain data (position [m], orientation [rad], frame)."""
+    return {"position": errors.position.tolist(), "orientation": errors.orientation.tolist(), "frame": errors.frame}
 
 
 def check_converged(result: NumericIKResult) -> None:
@@ -102,6 +131,13 @@ def check_converged(result: NumericIKResult) -> None:
         if best is None
         else f"the best residual reached is {best.position_error:.3g} m and {best.orientation_error:.3g} rad"
         + ("" if best.within_limits else " (outside the joint limits)")
+        + (
+            ""
+            if best is None or best.axis_errors is None
+            else f"; per axis ({best.axis_errors.frame} frame) {np.round(best.axis_errors.position, 6).tolist()} m "
+            f"and {np.round(best.axis_errors.orientation, 6).tolist()} rad, "
+            f"{best.axis_errors.violation:.3g} outside the boxes"
+        )
     )
     if result.deadline_exceeded:
         raise DeadlineError(

@@ -9,7 +9,7 @@ import numpy as np
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain
-from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt
+from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, solve_ipopt
 from swivel.solvers.numeric.mink_ik import MinkIKInput, solve_mink
 from swivel.solvers.numeric.result import NumericIKResult, NumericMethod
 
@@ -28,6 +28,7 @@ class NumericIKInput:
         position_tolerance [m], orientation_tolerance [rad]: Success thresholds.
         max_time: Deadline [s].
         starts, seed, all_solutions: ipopt multi-start.
+        axis_tolerance: ipopt: per-axis boxes [m, rad] as constraints instead of the full-pose tolerance.
     """
 
     method: NumericMethod = "ipopt"
@@ -45,13 +46,15 @@ class NumericIKInput:
     starts: int = 32
     seed: int = 0
     all_solutions: bool = False
+    axis_tolerance: AxisTolerance | None = None
 
 
 def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: NumericIKInput) -> NumericIKResult:
     """Numeric IK of one target pose (4, 4) [m] by ``spec.method``.
 
     Raises:
-        InvalidInputError: malformed options, or options the method does not have (phi with mink).
+        InvalidInputError: malformed options, or options the method does not have (phi or axis_tolerance with
+            mink).
         NotSRSError: a phi target on a chain that is not SRS.
     """
     q0 = None if spec.q0 is None else np.asarray(spec.q0, dtype=float)
@@ -73,6 +76,7 @@ def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: Numer
                 starts=spec.starts,
                 seed=spec.seed,
                 all_solutions=spec.all_solutions,
+                axis_tolerance=spec.axis_tolerance,
             ),
         )
     if spec.method == "mink":
@@ -80,6 +84,10 @@ def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: Numer
             raise InvalidInputError("phi and phi_interval apply to method ipopt only (mink has no swivel task)")
         if spec.all_solutions:
             raise InvalidInputError("all applies to method ipopt only (mink follows one path from q0)")
+        if spec.axis_tolerance is not None:
+            raise InvalidInputError(
+                "axis_tolerance applies to method ipopt only (mink's frame task has no per-axis constraints)"
+            )
         return solve_mink(
             chain,
             transform_hand_to_world,
