@@ -43,7 +43,9 @@ def _check(model, body, pose, tol=1e-6):
             "status",
             "iterations",
             "start",
+            "axis_errors",
         }
+        assert solution["axis_errors"] is None
         q = np.array(solution["q"])
         assert solution["within_limits"] and np.all(q >= model.lower) and np.all(q <= model.upper)
         position, orientation = pose_errors(forward_kinematics(model, q).pose[0], pose)
@@ -123,6 +125,12 @@ def test_deadline(client):
         ({"weights": {"position": -1}}, "validation", "weights.position"),
         ({"tolerance": {"position": 0}}, "validation", "tolerance.position"),
         ({"method": "mink", "phi": 0.1}, "validation", "ipopt only"),
+        ({"method": "mink", "axis_tolerance": {"orientation": [1e-6, 1e-6, None]}}, "validation", "ipopt only"),
+        ({"axis_tolerance": {"position": [-1e-3, 1e-3, 1e-3]}}, "validation", "axis_tolerance.position"),
+        ({"axis_tolerance": {"orientation": [0, 1e-3, 1e-3]}}, "validation", "axis_tolerance.orientation"),
+        ({"axis_tolerance": {"position": [1e-3, 1e-3]}}, "validation", "axis_tolerance.position"),
+        ({"axis_tolerance": {"frame": "tool"}}, "validation", "axis_tolerance.frame"),
+        ({"axis_tolerance": {"extra": 1}}, "validation", "extra"),
         ({"phi_interval": [1.0, 0.0]}, "validation", "phi_interval"),
         ({"extra": 1}, "validation", "extra"),
         (
@@ -149,7 +157,7 @@ def test_nan_is_a_validation_problem(client):
 
 def test_docs_examples_answer(client):
     schema = client.get("/openapi.json").json()["components"]["schemas"]["NumericIKRequest"]
-    assert len(schema["examples"]) == 3
+    assert len(schema["examples"]) == 4
     for example in schema["examples"]:
         response = client.post(URL, json=example)
         assert response.status_code == 200, (example, response.text)
@@ -158,3 +166,35 @@ def test_docs_examples_answer(client):
 def test_problem_types_documented(client):
     for kind, status in (("not-converged", 422), ("deadline", 504)):
         assert client.get(f"/problems/{kind}").json()["status"] == status
+
+
+def test_axis_tolerance_symmetric_tool(client):
+    """Any rotation about the tool z axis: each solution's per-axis errors are reported and hold against FK."""
+    model = load_model("kuka-iiwa14")
+    pose, _ = _iiwa_pose()
+    spin = np.eye(4)
+    spin[:2, :2] = [[np.cos(1.2), -np.sin(1.2)], [np.sin(1.2), np.cos(1.2)]]
+    target = pose @ spin
+    boxes = {"position": [1e-6, 1e-6, 1e-6], "orientation": [1e-6, 1e-6, None], "frame": "target"}
+    request = {"model": "kuka-iiwa14", "pose": {"matrix": target.tolist()}, "axis_tolerance": boxes}
+    response = client.post(URL, json=request)
+    assert response.status_code == 200, response.text
+    body = response.json()
+    assert body["solutions"]
+    for solution in body["solutions"]:
+        hand = forward_kinematics(model, np.array(solution["q"])).pose[0]
+        errors = solution["axis_errors"]
+        assert errors["frame"] == "target" and solution["within_limits"]
+        position = target[:3, :3].T @ (hand[:3, 3] - target[:3, 3])
+        np.testing.assert_allclose(errors["position"], position, atol=1e-12)
+        assert np.abs(position).max() <= 1e-6 and np.abs(errors["orientation"][:2]).max() <= 1e-6
+        assert hand[:3, 2] @ target[:3, 2] >= np.cos(1.5e-6)  # the z axes agree
+
+
+def test_axis_tolerance_unreachable_gives_the_best_boxes(client):
+    pose = {"position": [2.0, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
+    boxes = {"position": [1e-3, 1e-3, 1e-3], "orientation": [1e-3, 1e-3, 1e-3], "frame": "world"}
+    response = client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "axis_tolerance": boxes, "starts": 3})
+    body = _problem(response, 422, "not-converged")
+    assert "outside the boxes" in body["detail"]
+    assert body["best"]["axis_errors"]["frame"] == "world" and abs(body["best"]["axis_errors"]["position"][0]) > 0.5

@@ -1,5 +1,5 @@
 """IPOPT IK: round trips on random reachable poses, limits, phi targets and intervals, agreement with the
-closed form, unreachable targets, deadlines, a non-SRS arm (Franka Panda)."""
+closed form, unreachable targets, deadlines, a non-SRS arm (Franka Panda), per-axis tolerances."""
 
 from __future__ import annotations
 
@@ -7,13 +7,15 @@ import time
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from swivel import InvalidInputError, NotSRSError, forward_kinematics, load_model, solve_at_phi
 from swivel.errors import DeadlineError, NotConvergedError
 from swivel.models.franka import franka_panda
 from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors
-from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt
+from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, _solver, solve_ipopt
 from swivel.solvers.numeric.result import check_converged
+from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 from tests.conftest import angle_difference
 
 TOL = 1e-6
@@ -202,3 +204,134 @@ def test_seeded_starts_are_deterministic():
     a = solve_ipopt(chain, poses[0], IpoptIKInput(seed=3))
     b = solve_ipopt(chain, poses[0], IpoptIKInput(seed=3))
     np.testing.assert_array_equal(a.solutions[0].q, b.solutions[0].q)
+
+
+# Per-axis tolerances (boxes as constraints).
+
+AXIS_TOL = 1e-6
+
+
+def _spin_z(angle):
+    """4x4 rotation about z by ``angle`` [rad]."""
+    out = np.eye(4)
+    out[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
+    return out
+
+
+def _rotvec(rotation):
+    return Rotation.from_matrix(rotation).as_rotvec()
+
+
+def test_axis_tolerance_symmetric_tool():
+    """Free rotation about the tool z axis: the hand's z axis and position match the target's to the boxes while
+    the rotation about z is whatever IPOPT reached (the targets are spun about z, so the exact pose is not what
+    the boxes ask for)."""
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    _, poses, _ = _random_poses(model, 5, seed=21)
+    boxes = AxisTolerance(position=(AXIS_TOL,) * 3, orientation=(AXIS_TOL, AXIS_TOL, np.inf))
+    spins = []
+    for k, pose in enumerate(poses):
+        target = pose @ _spin_z(0.7 * k - 1.4)
+        result = solve_ipopt(chain, target, IpoptIKInput(axis_tolerance=boxes, closed_form_start=False, max_time=5))
+        assert result.converged, result.best
+        solution = result.solutions[0]
+        hand = chain_forward(chain, solution.q)
+        assert solution.within_limits and np.all(solution.q >= chain.lower) and np.all(solution.q <= chain.upper)
+        # Independent check (scipy, target frame): position and the x, y rotation-vector components in the boxes.
+        position = target[:3, :3].T @ (hand[:3, 3] - target[:3, 3])
+        rotvec = _rotvec(target[:3, :3].T @ hand[:3, :3])
+        assert np.abs(position).max() <= AXIS_TOL and np.abs(rotvec[:2]).max() <= AXIS_TOL
+        tilt = np.arccos(np.clip(hand[:3, 2] @ target[:3, 2], -1, 1))  # angle between the z axes
+        assert tilt <= np.hypot(AXIS_TOL, AXIS_TOL) * (1 + 1e-6)
+        errors = solution.axis_errors
+        assert errors is not None and errors.frame == "target" and errors.violation == 0
+        np.testing.assert_allclose(errors.position, position, atol=1e-15)
+        np.testing.assert_allclose(errors.orientation, rotvec, atol=1e-12)
+        spins.append(abs(rotvec[2]))
+    assert max(spins) > 0.1  # the rotation about z was left free, not forced to the target's
+
+
+def test_axis_tolerance_world_frame_free_along_a_direction():
+    """Free position along world x (e.g. a path direction), everything else held: y, z and the orientation hold."""
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    _, poses, _ = _random_poses(model, 3, seed=22)
+    boxes = AxisTolerance(position=(np.inf, AXIS_TOL, AXIS_TOL), orientation=(AXIS_TOL,) * 3, frame="world")
+    for pose in poses:
+        target = pose.copy()
+        target[0, 3] += 0.05
+        result = solve_ipopt(chain, target, IpoptIKInput(axis_tolerance=boxes, max_time=5))
+        assert result.converged, result.best
+        hand = chain_forward(chain, result.solutions[0].q)
+        assert np.abs(hand[1:3, 3] - target[1:3, 3]).max() <= AXIS_TOL
+        rotvec = _rotvec(hand[:3, :3] @ target[:3, :3].T)  # world frame
+        assert np.abs(rotvec).max() <= AXIS_TOL
+        np.testing.assert_allclose(result.solutions[0].axis_errors.orientation, rotvec, atol=1e-12)
+
+
+def test_axis_tolerance_with_phi():
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    _, poses, phis = _random_poses(model, 2, seed=23)
+    boxes = AxisTolerance(orientation=(AXIS_TOL, AXIS_TOL, np.inf))
+    for pose, phi in zip(poses, phis, strict=True):
+        target = pose @ _spin_z(0.5)
+        result = solve_ipopt(
+            chain, target, IpoptIKInput(axis_tolerance=boxes, phi=float(phi), closed_form_start=False, max_time=5)
+        )
+        assert result.converged, result.best
+        solution = result.solutions[0]
+        assert abs(angle_difference(forward_kinematics(model, solution.q).phi[0], phi)) <= TOL
+        assert solution.axis_errors is not None and np.abs(solution.axis_errors.position).max() <= TOL
+
+
+def test_axis_tolerance_infeasible_box_reports_best():
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    pose = np.eye(4)
+    pose[:3, 3] = [2.0, 0.0, 0.5]  # out of reach
+    boxes = AxisTolerance(position=(1e-3,) * 3, orientation=(1e-3,) * 3)
+    result = solve_ipopt(chain, pose, IpoptIKInput(axis_tolerance=boxes, starts=3))
+    assert not result.converged and not result.deadline_exceeded
+    assert result.best is not None and result.best.axis_errors is not None
+    assert result.best.axis_errors.violation > 0.5
+    with pytest.raises(NotConvergedError, match="outside the boxes") as caught:
+        check_converged(result)
+    assert caught.value.best["axis_errors"]["frame"] == "target"
+    assert len(caught.value.best["axis_errors"]["position"]) == 3
+
+
+def test_axis_tolerance_solver_is_cached():
+    """Per (chain, mode, time limit), like the other modes: a second request builds nothing."""
+    model = load_model("kuka-iiwa14")
+    chain = chain_from_model(model)
+    _, poses, _ = _random_poses(model, 2, seed=24)
+    spec = IpoptIKInput(axis_tolerance=AxisTolerance(orientation=(AXIS_TOL, AXIS_TOL, np.inf)), max_time=5)
+    solve_ipopt(chain, poses[0] @ _spin_z(1.0), spec)
+    built = _solver.cache_info().misses
+    solve_ipopt(chain, poses[1] @ _spin_z(1.0), spec)
+    assert _solver.cache_info().misses == built
+
+
+@pytest.mark.parametrize(
+    "boxes",
+    [
+        AxisTolerance(position=(-1e-3, 1e-3, 1e-3)),
+        AxisTolerance(orientation=(0.0, 1e-3, 1e-3)),
+        AxisTolerance(orientation=(np.nan, 1e-3, 1e-3)),
+        AxisTolerance(position=(1e-3, 1e-3)),
+        AxisTolerance(frame="tool"),
+    ],
+)
+def test_axis_tolerance_bad_input(boxes):
+    chain = chain_from_model(load_model("kuka-iiwa14"))
+    with pytest.raises(InvalidInputError, match="axis_tolerance"):
+        solve_ipopt(chain, np.eye(4), IpoptIKInput(axis_tolerance=boxes))
+
+
+def test_axis_tolerance_not_for_mink():
+    chain = chain_from_model(load_model("kuka-iiwa14"))
+    spec = NumericIKInput(method="mink", axis_tolerance=AxisTolerance())
+    with pytest.raises(InvalidInputError, match="ipopt only"):
+        solve_numeric(chain, np.eye(4), spec)

@@ -12,7 +12,7 @@ from swivel.api import schemas
 from swivel.api.routes import parse_pose, resolve_model
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model
-from swivel.solvers.numeric.ipopt import warm_up
+from swivel.solvers.numeric.ipopt import AxisTolerance, warm_up
 from swivel.solvers.numeric.result import NumericSolution, check_converged
 from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 from swivel.solvers.numeric.urdf import chain_from_urdf
@@ -35,7 +35,22 @@ def _chain(ref: str | schemas.BuiltinOverride | schemas.InlineModel | ns.UrdfMod
     return chain_from_model(resolve_model(ref))
 
 
+def _axis_tolerance(given: ns.AxisTolerance | None) -> AxisTolerance | None:
+    """The request's boxes for the core (null entries: free, i.e. infinite)."""
+    if given is None:
+        return None
+
+    def bounds(values: list[float | None] | None) -> tuple[float, float, float] | None:
+        if values is None:
+            return None
+        x, y, z = (np.inf if v is None else v for v in values)
+        return (x, y, z)
+
+    return AxisTolerance(position=bounds(given.position), orientation=bounds(given.orientation), frame=given.frame)
+
+
 def _solution(solution: NumericSolution) -> ns.NumericSolutionOut:
+    errors = solution.axis_errors
     return ns.NumericSolutionOut(
         q=solution.q.tolist(),
         within_limits=solution.within_limits,
@@ -45,6 +60,11 @@ def _solution(solution: NumericSolution) -> ns.NumericSolutionOut:
         status=solution.status,
         iterations=solution.iterations,
         start=solution.start,
+        axis_errors=None
+        if errors is None
+        else ns.AxisErrorsOut(
+            position=errors.position.tolist(), orientation=errors.orientation.tolist(), frame=errors.frame
+        ),
     )
 
 
@@ -67,7 +87,10 @@ def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
     ``ipopt`` minimises the weighted pose error with the limits as bounds, from ``q0``, the closed-form
     solutions (SRS models), the limits' centre and seeded random starts, stopping at the first start that meets
     the tolerance (``all``: every distinct solution). ``phi`` / ``phi_interval`` constrain the swivel angle
-    (SRS models, same convention as /v1/ik). ``mink`` iterates differential IK from ``q0`` with position and
+    (SRS models, same convention as /v1/ik). ``axis_tolerance`` (ipopt) replaces the full-pose tolerance by
+    per-axis boxes on the position error [m] and the orientation error's rotation vector [rad], in the target's
+    hand frame or the world, as constraints (null: a free axis, e.g. any rotation about the tool z axis); each
+    solution then reports its ``axis_errors``. ``mink`` iterates differential IK from ``q0`` with position and
     velocity limits. No solution within ``max_time`` or at all: a 422 ``deadline`` / ``not-converged`` problem
     with ``best``, the smallest residual reached.
     """  # a sync endpoint: FastAPI runs it in its thread pool, off the event loop
@@ -94,6 +117,7 @@ def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
             starts=request.starts,
             seed=request.seed,
             all_solutions=request.all,
+            axis_tolerance=_axis_tolerance(request.axis_tolerance),
         ),
     )
     check_converged(result)

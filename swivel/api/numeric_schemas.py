@@ -57,6 +57,23 @@ class Tolerance(Strict):
     orientation: float = Field(1e-6, gt=0, le=1.0, description="success threshold [rad] (also on phi)")
 
 
+AxisBound = Annotated[float, Field(gt=0)] | None
+
+
+class AxisTolerance(Strict):
+    position: Annotated[list[AxisBound], Field(min_length=3, max_length=3)] | None = Field(
+        None,
+        description="bounds [tx, ty, tz] [m] on |p_FK - p_target| per axis of `frame`; null entry: free; "
+        "omitted: each tolerance.position",
+    )
+    orientation: Annotated[list[AxisBound], Field(min_length=3, max_length=3)] | None = Field(
+        None,
+        description="bounds [rx, ry, rz] [rad] on the rotation vector of R_target^T R_FK (frame target) or "
+        "R_FK R_target^T (frame world) per axis; null entry or >= pi: free; omitted: each tolerance.orientation",
+    )
+    frame: Literal["target", "world"] = Field("target", description="the target's hand frame, or the world frame")
+
+
 class NumericIKRequest(Strict):
     model_config = ConfigDict(
         json_schema_extra=_examples(
@@ -69,6 +86,12 @@ class NumericIKRequest(Strict):
                 "q0": [0, 0.5, 0, -1.2, 0, 1.0, 0],
                 "tolerance": {"position": 1e-6, "orientation": 1e-6},
                 "max_time": 0.5,
+            },
+            {
+                "model": "kuka-iiwa14",
+                "pose": _IIWA_POSE,
+                "method": "ipopt",
+                "axis_tolerance": {"position": [1e-6, 1e-6, 1e-6], "orientation": [1e-6, 1e-6, None]},
             },
         )
     )
@@ -91,6 +114,18 @@ class NumericIKRequest(Strict):
     all: bool = Field(False, description="ipopt: run every start and return all distinct solutions")
     starts: int = Field(32, ge=1, le=64, description="ipopt: largest number of starts")
     seed: int = Field(0, ge=0, le=2**32 - 1, description="ipopt: seed of the random starts")
+    axis_tolerance: AxisTolerance | None = Field(
+        None,
+        description="ipopt: per-axis boxes as constraints instead of the full-pose tolerance (weights.position "
+        "and weights.orientation then do not apply); e.g. orientation [1e-6, 1e-6, null]: any rotation about the "
+        "tool z axis",
+    )
+
+
+class AxisErrorsOut(BaseModel):
+    position: list[float] = Field(description="p_FK - p_target [m] in `frame`")
+    orientation: list[float] = Field(description="rotation vector [rad] of the orientation error in `frame`")
+    frame: Literal["target", "world"]
 
 
 class NumericSolutionOut(BaseModel):
@@ -102,6 +137,9 @@ class NumericSolutionOut(BaseModel):
     status: str = Field(description="the solver's status (IPOPT's return_status, or mink's converged/...)")
     iterations: int
     start: Literal["q0", "closed_form", "library", "centre", "random"] = Field(description="the start it came from")
+    axis_errors: AxisErrorsOut | None = Field(
+        None, description="the per-axis errors when axis_tolerance was given (each within its bound), else null"
+    )
 
 
 class NumericIKResponse(BaseModel):
