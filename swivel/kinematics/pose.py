@@ -13,6 +13,9 @@ from swivel.kinematics.rotations import (
 )
 
 
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+
 def pose_from_matrix(matrix: object, what: str = "pose") -> FloatArray:
     """A validated ``transform_hand_to_world`` (4, 4) from a 4x4 homogeneous matrix [m] (or a batch (..., 4, 4)).
 
@@ -26,7 +29,7 @@ def pose_from_matrix(matrix: object, what: str = "pose") -> FloatArray:
         raise InvalidInputError(f"{what} matrix must be 4x4, got shape {array.shape}")
     if not np.all(np.isfinite(array)):
         raise InvalidInputError(f"{what} matrix contains a non-finite number (NaN or Infinity)")
-    if not np.allclose(array[..., 3, :], [0.0, 0.0, 0.0, 1.0], atol=1e-9):
+    if np.any(np.abs(array[..., 3, :] - _LAST_ROW) > 1e-9):
         raise InvalidInputError(f"{what} matrix last row must be [0, 0, 0, 1], got {array[..., 3, :].tolist()}")
     out = array.copy()
     out[..., :3, :3] = validated_rotation(array[..., :3, :3], f"{what} rotation")
