@@ -12,7 +12,6 @@ from swivel.kinematics.rotations import (
     validated_rotation,
 )
 
-
 _LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
