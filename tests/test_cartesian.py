@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from swivel import PathError, forward_kinematics, load_model
 from swivel.trajectories import CartesianLimits, PhiPolicy, limits_for, plan_cartesian
@@ -107,3 +109,47 @@ def test_unreachable_path_says_where():
 def test_repeated_pose_is_rejected():
     with pytest.raises(Exception, match="poses 0 and 1 are the same"):
         pose_path(np.stack([START.pose[0], START.pose[0]]))
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    st.sampled_from(["human-arm-left", "kuka-iiwa14"]),
+    st.integers(0, 2**31 - 1),
+    st.sampled_from(["closest_q", "max_margin", "fixed"]),
+    st.sampled_from(["linear", "none"]),
+)
+def test_random_paths_are_followed_exactly_or_refused_with_a_place(model_id, seed, kind, interpolation):
+    model = load_model(model_id)
+    limits = limits_for(model, [2.0] * 7, [10.0] * 7, [100.0] * 7)
+    rng = np.random.default_rng(seed)
+    q0 = rng.uniform(model.lower + 0.15 * (model.upper - model.lower), model.upper - 0.15 * (model.upper - model.lower))
+    start = forward_kinematics(model, q0)
+    end = start.pose[0].copy()
+    end[:3, 3] += rng.normal(size=3) * 0.05
+    policy = PhiPolicy(kind, phi=float(start.phi[0])) if kind == "fixed" else PhiPolicy(kind)
+    try:
+        trajectory = plan_cartesian(
+            model, np.stack([start.pose[0], end]), limits, interpolation, policy, q0=q0, sample_rate=200
+        )
+    except PathError as error:
+        assert 0.0 <= error.fraction <= 1.0 and np.array(error.pose).shape == (4, 4)
+        return
+    fk = forward_kinematics(model, trajectory.samples.q)
+    np.testing.assert_allclose(fk.pose, trajectory.hand_poses, atol=1e-9)
+    assert np.all((trajectory.samples.q >= model.lower - 1e-9) & (trajectory.samples.q <= model.upper + 1e-9))
+    np.testing.assert_allclose(trajectory.hand_poses[[0, -1]], [start.pose[0], end], atol=1e-9)
+
+
+def test_a_wrist_gimbal_crossing_is_followed_continuously():
+    # theta6 from +0.3 to -0.3 rad: the configuration's wrist-branch label flips at theta6 = 0, its joints do not.
+    iiwa = load_model("kuka-iiwa14")
+    q_start = np.array([0.3, 0.7, 0.2, -1.3, 0.4, 0.3, 0.2])
+    q_end = q_start.copy()
+    q_end[5] = -0.3
+    poses = forward_kinematics(iiwa, np.stack([q_start, q_end])).pose
+    limits = limits_for(iiwa, None, [5.0] * 7, [50.0] * 7)
+    trajectory = plan_cartesian(iiwa, poses, limits, phi_policy=PhiPolicy("closest_q"), q0=q_start, sample_rate=500)
+    q = trajectory.samples.q
+    np.testing.assert_allclose(q[[0, -1]], [q_start, q_end], atol=1e-3)
+    assert np.all(np.abs(np.diff(q, axis=0)) <= limits.velocity * np.diff(trajectory.samples.t)[:, None] * 1.01 + 1e-9)
+    np.testing.assert_allclose(forward_kinematics(iiwa, q).pose, trajectory.hand_poses, atol=1e-9)

@@ -1,6 +1,7 @@
 """Cartesian paths: every sample an exact closed-form IK solution of a path point, with a phi policy.
 
-Planning in three steps. (1) A dense grid along the path (GRID_SPACING apart) is solved on one branch,
+Planning in three steps. (1) A dense grid along the path (GRID_SPACING apart) is solved continuously (each
+point on the branch nearest the previous one, so a crossing of a wrist or shoulder gimbal is followed),
 phi chosen by the policy; the grid gives q(s) and its derivatives along the path parameter s and shows
 where the path is unreachable, blocked or crosses a singularity. (2) The path speed s(t) of each section
 is a time-optimal jerk-limited ruckig motion in one dimension, with bounds on sd, sdd, sddd chosen so
@@ -29,6 +30,7 @@ from swivel.solvers.redundancy import Objective, resolve
 from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.path import PosePath, pose_path
 from swivel.trajectories.samples import Samples, check_limits, sample_times
+from swivel.trajectories.sampling_kernel import follow_branches, nearest_branches
 from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
 from swivel.trajectories.waypoints import plan_states
 
@@ -82,7 +84,9 @@ class CartesianTrajectory:
         waypoint_times: Instant [s] at which each given pose is reached.
         phi: Swivel angle [rad] per sample.
         hand_poses: ``transform_hand_to_world`` per sample (the path point), (K, 4, 4).
-        branch: Index of the closed-form branch followed (``BRANCHES`` order).
+        branch: Index of the closed-form branch at the start (``BRANCHES`` order). The motion is continuous in
+            joint space; through a wrist or shoulder gimbal (theta6 or theta2 through 0) the branch label of
+            the configuration flips while its joint values do not jump.
         length: Path length [m of path parameter].
     """
 
@@ -154,16 +158,22 @@ def _optimised_phi(
     coarse = np.concatenate([part for _, part in coarse_parts])
     objective = Objective("closest_q", q=tuple(q0)) if policy.kind == "closest_q" and q0 is not None else Objective()
     resolution = resolve(model, path.at(coarse), objective, sequence=policy.kind == "closest_q")
-    branch = int(resolution.best_branch[0])
     reasons = {"unreachable": "the pose is out of reach", "infeasible": "the joint limits exclude every phi"}
     for k, state in enumerate(resolution.status):
         if state != "ok":
             raise _fail(path, float(coarse[k]), reasons[state])
-        if not np.isfinite(resolution.best_cost[k, branch]):
+    # Each point's optimum on the branch that continues the previous one (its label may flip at a gimbal).
+    chosen = np.empty(coarse.size, dtype=np.int64)
+    follow_branches(
+        np.where(np.isfinite(resolution.best_cost)[..., None], resolution.best_q, np.inf),
+        int(resolution.best_branch[0]),
+        chosen,
+    )
+    branch = int(chosen[0])
+    for k in range(coarse.size):
+        if not np.isfinite(resolution.best_cost[k, chosen[k]]):
             raise _fail(path, float(coarse[k]), "the joint limits exclude every phi on the branch followed")
-        if policy.kind == "closest_q" and resolution.best_branch[k] != branch:
-            raise _fail(path, float(coarse[k]), "the arm would have to switch branch")
-    coarse_phi = np.unwrap(resolution.best_phi[:, branch])
+    coarse_phi = np.unwrap(resolution.best_phi[np.arange(coarse.size), chosen])
     phi = np.empty(s.size)
     offset = 0
     for index, part in coarse_parts:
@@ -234,16 +244,20 @@ def _follow(
     phi: FloatArray,
     section_count: int,
 ) -> _Grid:
-    """The grid solved on ``branch`` at ``phi``, or PathError where it cannot be followed."""
+    """The grid solved at ``phi`` from ``branch``, each point on the branch nearest the previous one, or
+    PathError where it cannot be followed."""
     solution = solve_at_phi(model, poses, phi)
+    branches = np.empty(s.size, dtype=np.int64)
+    follow_branches(solution.q, branch, branches)
+    rows = np.arange(s.size)
     for flags, message in (
         (~solution.reachable, "the pose is out of reach"),
         (solution.elbow_singular, "the arm is straight (the swivel angle is undefined: a singular crossing)"),
-        (~solution.within_limits[:, branch], "the joint limits block the branch followed"),
+        (~solution.within_limits[rows, branches], "the joint limits block the branch followed"),
     ):
         if flags.any():
             raise _fail(path, float(s[int(np.argmax(flags))]), message)
-    q = np.unwrap(solution.q[:, branch], axis=0)
+    q = np.unwrap(solution.q[rows, branches], axis=0)
     step = np.abs(np.diff(q, axis=0)).max(axis=1)
     step[section[1:] != section[:-1]] = 0.0  # section ends repeat the same pose
     if np.any(step > JUMP):
@@ -458,7 +472,10 @@ def plan_cartesian(
             for joint in range(model.dof):
                 target[rows, joint] = np.interp(s[rows], grid.s[grid_rows], values[grid_rows, joint])
     report(0.7)
-    raw = solve_at_phi(model, hand_poses, phi).q[:, branch]
+    solutions = solve_at_phi(model, hand_poses, phi).q
+    nearest = np.empty(times.size, dtype=np.int64)
+    nearest_branches(solutions, q_guess, nearest)
+    raw = solutions[np.arange(times.size), nearest]
     q = raw + 2 * np.pi * np.round((q_guess - raw) / (2 * np.pi))  # the grid's unwrapped representation
     d1, d2, d3 = derivatives
     samples = Samples(

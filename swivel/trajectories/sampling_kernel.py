@@ -1,5 +1,7 @@
 """Compiled sampling of constant-jerk phase profiles (numba): one pass over samples and joints."""
 
+import math
+
 from numba import njit
 
 
@@ -59,3 +61,39 @@ def position_range_phases(phase_start, durations, jerk, position, velocity, acce
                     hi = max(hi, value)
         low[joint] = lo
         high[joint] = hi
+
+
+@njit(cache=True, nogil=True)
+def follow_branches(q, start, branches):
+    """Fill ``branches`` (N,) with, at each row of q (N, 8, dof), the branch nearest (in wrapped joint
+    distance) to the previous row's choice, from ``start``: a continuous motion through a wrist or shoulder
+    gimbal (the middle joint of a triple through 0) changes its branch label, not its joint values."""
+    two_pi = 2.0 * math.pi
+    branches[0] = start
+    for k in range(1, q.shape[0]):
+        previous = branches[k - 1]
+        best, best_distance = previous, math.inf
+        for b in range(q.shape[1]):
+            distance = 0.0
+            for j in range(q.shape[2]):
+                d = (q[k, b, j] - q[k - 1, previous, j] + math.pi) % two_pi - math.pi
+                distance += d * d
+            if distance < best_distance:
+                best, best_distance = b, distance
+        branches[k] = best
+
+
+@njit(cache=True, nogil=True)
+def nearest_branches(q, reference, branches):
+    """Fill ``branches`` (K,) with the branch of q (K, 8, dof) nearest each row of ``reference`` (K, dof)."""
+    two_pi = 2.0 * math.pi
+    for k in range(q.shape[0]):
+        best, best_distance = 0, math.inf
+        for b in range(q.shape[1]):
+            distance = 0.0
+            for j in range(q.shape[2]):
+                d = (q[k, b, j] - reference[k, j] + math.pi) % two_pi - math.pi
+                distance += d * d
+            if distance < best_distance:
+                best, best_distance = b, distance
+        branches[k] = best
