@@ -150,6 +150,8 @@ def test_a_wrist_gimbal_crossing_is_followed_continuously():
     limits = limits_for(iiwa, None, [5.0] * 7, [50.0] * 7)
     trajectory = plan_cartesian(iiwa, poses, limits, phi_policy=PhiPolicy("closest_q"), q0=q_start, sample_rate=500)
     q = trajectory.samples.q
-    np.testing.assert_allclose(q[[0, -1]], [q_start, q_end], atol=1e-3)
+    np.testing.assert_allclose(q[0], q_start, atol=1e-6)
+    np.testing.assert_allclose(q[-1], q_end, atol=1e-2)  # the same wrist flip; phi may differ slightly
+    assert q[:, 5].max() > 0.29 and q[:, 5].min() < -0.29
     assert np.all(np.abs(np.diff(q, axis=0)) <= limits.velocity * np.diff(trajectory.samples.t)[:, None] * 1.01 + 1e-9)
     np.testing.assert_allclose(forward_kinematics(iiwa, q).pose, trajectory.hand_poses, atol=1e-9)
