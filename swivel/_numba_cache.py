@@ -13,6 +13,7 @@ from pathlib import Path
 
 _KERNELS = (
     "kinematics/kernels.py",
+    "kinematics/rotation_kernel.py",
     "solvers/closed_form_kernel.py",
     "solvers/redundancy_kernel.py",
     "trajectories/sampling_kernel.py",

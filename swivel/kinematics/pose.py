@@ -5,14 +5,44 @@ from __future__ import annotations
 import numpy as np
 
 from swivel.errors import InvalidInputError
+from swivel.kinematics.rotation_kernel import (
+    POSE_LAST_ROW,
+    POSE_NOT_FINITE,
+    POSE_NOT_ORTHONORMAL,
+    POSE_OK,
+    check_poses,
+)
 from swivel.kinematics.rotations import (
+    ORTHONORMAL_TOLERANCE,
     FloatArray,
     quaternion_to_matrix,
     validated_quaternion,
-    validated_rotation,
 )
 
-_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+def _checked_matrices(array: FloatArray, what: str, indexed: bool) -> FloatArray:
+    """Validated copies of the transforms (N, 4, 4); the first invalid one raises, named by index if
+    ``indexed`` (``poses[17] rotation ...``)."""
+    flat = np.ascontiguousarray(array, dtype=float)
+    out = np.empty_like(flat)
+    codes, deviation = np.empty(flat.shape[0], dtype=np.int64), np.empty(flat.shape[0])
+    check_poses(flat, ORTHONORMAL_TOLERANCE, out, codes, deviation)
+    bad = np.flatnonzero(codes != POSE_OK)
+    if bad.size:
+        k = int(bad[0])
+        name = f"{what}[{k}]" if indexed else what
+        code = codes[k]
+        if code == POSE_NOT_FINITE:
+            raise InvalidInputError(f"{name} matrix contains a non-finite number (NaN or Infinity)")
+        if code == POSE_LAST_ROW:
+            raise InvalidInputError(f"{name} matrix last row must be [0, 0, 0, 1], got {flat[k, 3].tolist()}")
+        if code == POSE_NOT_ORTHONORMAL:
+            raise InvalidInputError(
+                f"{name} rotation is not orthonormal: max |R^T R - I| = {deviation[k]:.3g} "
+                f"(tolerance {ORTHONORMAL_TOLERANCE:g})"
+            )
+        raise InvalidInputError(f"{name} rotation is a reflection (determinant -1), not a rotation")
+    return out
 
 
 def pose_from_matrix(matrix: object, what: str = "pose") -> FloatArray:
@@ -26,13 +56,7 @@ def pose_from_matrix(matrix: object, what: str = "pose") -> FloatArray:
     array = np.asarray(matrix, dtype=float)
     if array.shape[-2:] != (4, 4):
         raise InvalidInputError(f"{what} matrix must be 4x4, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise InvalidInputError(f"{what} matrix contains a non-finite number (NaN or Infinity)")
-    if np.any(np.abs(array[..., 3, :] - _LAST_ROW) > 1e-9):
-        raise InvalidInputError(f"{what} matrix last row must be [0, 0, 0, 1], got {array[..., 3, :].tolist()}")
-    out = array.copy()
-    out[..., :3, :3] = validated_rotation(array[..., :3, :3], f"{what} rotation")
-    return out
+    return _checked_matrices(array.reshape(-1, 4, 4), what, indexed=False).reshape(array.shape)
 
 
 def pose_from_position_quaternion(position: object, quaternion: object, what: str = "pose") -> FloatArray:
@@ -54,12 +78,7 @@ def poses_from_matrices(matrices: object, what: str = "poses") -> FloatArray:
     array = np.asarray(matrices, dtype=float)
     if array.ndim != 3 or array.shape[1:] != (4, 4):
         raise InvalidInputError(f"{what} must have shape (N, 4, 4), got {array.shape}")
-    try:
-        return pose_from_matrix(array, what)
-    except InvalidInputError:
-        for index in range(array.shape[0]):
-            pose_from_matrix(array[index], f"{what}[{index}]")
-        raise
+    return _checked_matrices(array, what, indexed=True)
 
 
 def poses_from_positions_quaternions(positions: object, quaternions: object, what: str = "poses") -> FloatArray:

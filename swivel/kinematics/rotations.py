@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swivel.errors import InvalidInputError
+from swivel.kinematics.rotation_kernel import project_rotations
 
 FloatArray = NDArray[np.float64]
 
@@ -106,17 +107,18 @@ def validated_rotation(rotation: FloatArray, what: str = "rotation") -> FloatArr
     r = np.asarray(rotation, dtype=float)
     if not np.all(np.isfinite(r)):
         raise InvalidInputError(f"{what} contains a non-finite number (NaN or Infinity)")
-    deviation = np.abs(np.swapaxes(r, -1, -2) @ r - np.eye(3)).max(axis=(-2, -1))
+    flat = np.ascontiguousarray(r.reshape(-1, 3, 3))
+    out, deviation, determinant = np.empty_like(flat), np.empty(flat.shape[0]), np.empty(flat.shape[0])
+    project_rotations(flat, out, deviation, determinant)
     worst = float(np.max(deviation)) if deviation.size else 0.0
     if worst > ORTHONORMAL_TOLERANCE:
         raise InvalidInputError(
             f"{what} is not orthonormal: max |R^T R - I| = {worst:.3g} (tolerance {ORTHONORMAL_TOLERANCE:g})"
         )
-    if np.any(np.linalg.det(r) < 0):
+    if np.any(determinant < 0):
         raise InvalidInputError(f"{what} is a reflection (determinant -1), not a rotation")
-    # Project onto SO(3) so that residuals are measured against an exact rotation.
-    u, _, vt = np.linalg.svd(r)
-    return np.asarray(u @ vt)
+    # The nearest exact rotation (the polar factor), so that residuals are measured against an exact rotation.
+    return out.reshape(r.shape)
 
 
 def validated_quaternion(quaternion: FloatArray, what: str = "quaternion") -> FloatArray:
