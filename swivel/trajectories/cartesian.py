@@ -4,10 +4,11 @@ Planning in three steps. (1) A dense grid along the path (GRID_SPACING apart) is
 point on the branch nearest the previous one, so a crossing of a wrist or shoulder gimbal is followed),
 phi chosen by the policy; the grid gives q(s) and its derivatives along the path parameter s and shows
 where the path is unreachable, blocked or crosses a singularity. (2) The path speed s(t) of each section
-is a time-optimal jerk-limited ruckig motion in one dimension, with bounds on sd, sdd, sddd chosen so
-that qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd stay inside the
-joint limits everywhere on the section (conservative: one set of bounds per section). (3) Each sample
-time is mapped to s, the hand pose there is solved exactly at the interpolated phi.
+is a jerk-limited motion in one dimension through sub-sections of SUBSECTION_LENGTH, each with bounds on
+sd, sdd, sddd chosen so that qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd
+stay inside the joint limits everywhere on it (conservative within a sub-section), joined without stopping
+by the multi-waypoint planner. (3) Each sample time is mapped to s, the hand pose there is solved exactly at
+the interpolated phi, on the branch nearest the grid's configuration.
 With ``linear`` interpolation each straight piece is a section (the hand stops at each given pose, a
 corner); with ``none`` the poses are one dense path travelled without stopping.
 """
