@@ -6,6 +6,7 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 from fastapi import APIRouter, Depends, Response
+from pydantic import BaseModel
 
 from swivel.api import schemas
 from swivel.api.limits import check_count, max_batch_poses
@@ -45,6 +46,12 @@ ERRORS: dict[int | str, dict[str, Any]] = {
         (422, "Invalid input, invalid model, not SRS, unreachable or infeasible pose"),
     )
 }
+
+
+def json_response(body: BaseModel, exclude_none: bool = False) -> Response:
+    """``body`` as JSON, serialised by the model itself: the route's ``response_model`` still documents it,
+    and FastAPI's second validation pass over a response we built is skipped (the hot single-pose routes)."""
+    return Response(body.model_dump_json(exclude_none=exclude_none), media_type="application/json")
 
 
 def resolve_model(ref: str | schemas.BuiltinOverride | schemas.InlineModel) -> ArmModel:
@@ -231,20 +238,22 @@ def get_model(model_id: str) -> schemas.ModelDetail:
     summary="Forward kinematics",
     responses=ERRORS,
 )
-async def fk(request: schemas.FKRequest) -> schemas.FKResponse:  # async: one pose, ~0.1 ms (see ik)
+async def fk(request: schemas.FKRequest) -> Response:  # async: one pose, ~0.1 ms (see ik)
     """Hand pose, shoulder/elbow/wrist/hand points [m] and swivel angle phi [rad] for joint values q [rad]."""
     model = resolve_model(request.model)
     result = forward_kinematics(model, request.q)
-    return schemas.FKResponse(
-        pose=pose_out(result.pose[0]),
-        points=schemas.Points(
-            shoulder=result.shoulder[0].tolist(),
-            elbow=result.elbow[0].tolist(),
-            wrist=result.wrist[0].tolist(),
-            hand=result.hand[0].tolist(),
-        ),
-        phi=float(result.phi[0]) if result.phi_defined[0] else None,
-        phi_reference="fallback" if result.phi_fallback[0] else "up",
+    return json_response(
+        schemas.FKResponse(
+            pose=pose_out(result.pose[0]),
+            points=schemas.Points(
+                shoulder=result.shoulder[0].tolist(),
+                elbow=result.elbow[0].tolist(),
+                wrist=result.wrist[0].tolist(),
+                hand=result.hand[0].tolist(),
+            ),
+            phi=float(result.phi[0]) if result.phi_defined[0] else None,
+            phi_reference="fallback" if result.phi_fallback[0] else "up",
+        )
     )
 
 
@@ -258,7 +267,7 @@ async def fk(request: schemas.FKRequest) -> schemas.FKResponse:  # async: one po
 )
 # async, on the event loop: one pose is ~0.2-1 ms of CPU, less than the thread-pool hop costs under load.
 # Unbounded work (batches, sweeps) stays in sync handlers, which FastAPI runs in the thread pool.
-async def ik(request: schemas.IKRequest) -> schemas.IKResponse:
+async def ik(request: schemas.IKRequest) -> Response:
     """With ``phi``: all eight branches (shoulder, elbow, wrist) reaching ``pose`` with the elbow at ``phi``; with
     ``respect_limits`` (default) only those inside the joint limits (an empty list is a valid answer).
 
@@ -273,16 +282,20 @@ async def ik(request: schemas.IKRequest) -> schemas.IKResponse:
         result = solve_at_phi(model, pose, np.array([request.phi]))
         check_reachable(model, result)
         indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not request.respect_limits]
-        return schemas.IKResponse(solutions=[solution_of(model, result, 0, b) for b in indices])
+        solutions = [solution_of(model, result, 0, b) for b in indices]
+        return json_response(schemas.IKResponse(solutions=solutions), exclude_none=True)
     resolution = resolve(model, pose, objective_of(request.objective))
     check_reachable(model, resolution)
     check_feasible(model, resolution)
-    return schemas.IKResponse(
-        solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
-        feasible_phi=[
-            schemas.FeasiblePhi(branch=_branch(b), intervals=[list(i) for i in resolution.intervals_of(0)[b]])
-            for b in range(len(BRANCHES))
-        ],
+    return json_response(
+        schemas.IKResponse(
+            solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
+            feasible_phi=[
+                schemas.FeasiblePhi(branch=_branch(b), intervals=[list(i) for i in resolution.intervals_of(0)[b]])
+                for b in range(len(BRANCHES))
+            ],
+        ),
+        exclude_none=True,
     )
 
 
