@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import logging
 import re
+import secrets
 import sys
 import time
-import uuid
 from typing import Any
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -31,6 +32,11 @@ def configure_access_log(level: str) -> None:
     access_logger.setLevel(level.upper())
 
 
+# New ids: a random per-process prefix and a counter (32 hex digits, unique without a syscall per request).
+_ID_PREFIX = secrets.token_hex(10)
+_ID_COUNTER = itertools.count()
+
+
 def request_id_of(headers: list[tuple[bytes, bytes]]) -> str:
     """The client's id when it is sane, else a new random one."""
     for name, value in headers:
@@ -39,7 +45,7 @@ def request_id_of(headers: list[tuple[bytes, bytes]]) -> str:
             if _SANE.fullmatch(text):
                 return text
             break
-    return uuid.uuid4().hex
+    return f"{_ID_PREFIX}{next(_ID_COUNTER):012x}"
 
 
 def route_template(scope: Scope) -> str:
