@@ -308,13 +308,15 @@ def _plan_request(spec: Any) -> tuple[str, Any]:
 def cmd_plan(args: argparse.Namespace) -> int:
     from swivel.api.trajectory_routes import plan_cartesian_request, plan_joint_request
     from swivel.plots import trajectory_plot
-    from swivel.trajectories import Samples, limits_for
     from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
 
     kind, request = _plan_request(_read_json(args.spec, "spec"))
     out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
     if out_format not in FORMATS:
         raise CLIError(f"--format must be one of {', '.join(FORMATS)}, got {out_format!r}")
+    image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
+    if image_format is not None and image_format not in PLOT_MEDIA_TYPES:
+        raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
     show_progress = sys.stderr.isatty() and not args.quiet
     bar = None
     if show_progress:
@@ -326,31 +328,23 @@ def cmd_plan(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.update(round(100 * fraction) - bar.n)
 
-    if kind == "joint":
-        model, response = plan_joint_request(request)
-    else:
-        model, response = plan_cartesian_request(request, progress)
+    planned = plan_joint_request(request) if kind == "joint" else plan_cartesian_request(request, progress)
     progress(1.0)
     if bar is not None:
         bar.close()
-    samples = response.samples
-    arrays = Samples(*(np.asarray(getattr(samples, name)) for name in ("t", "q", "qd", "qdd", "qddd")))
+    response, names = planned.response, planned.model.joint_names
     if out_format == "csv":
-        text = to_csv(response.joint_names, arrays, degrees=args.degrees, derivatives=args.derivatives)
+        text = to_csv(names, planned.samples, degrees=args.degrees, derivatives=args.derivatives)
     elif out_format == "mot":
-        text = to_mot(response.joint_names, arrays, title=model.name)
+        text = to_mot(names, planned.samples, title=planned.model.name)
     else:
         text = to_json(response.model_dump(exclude_none=True))
     _write(args.output, text.encode())
-    if args.plot:
-        image_format = Path(args.plot).suffix.lstrip(".").lower()
-        if image_format not in PLOT_MEDIA_TYPES:
-            raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
-        limits = limits_for(model, request.limits.velocity, request.limits.acceleration, request.limits.jerk)
-        _write(args.plot, trajectory_plot(response.joint_names, arrays, limits, image_format))
+    if image_format is not None:
+        _write(args.plot, trajectory_plot(names, planned.samples, planned.limits, image_format))
     if args.output:
         print(
-            f"{kind} trajectory: {response.duration:.4f} s, {len(samples.t)} samples -> {args.output}",
+            f"{kind} trajectory: {response.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
             file=sys.stderr,
         )
     return 0

@@ -6,8 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from swivel import PathError, forward_kinematics, load_model
+from swivel.kinematics.rotations import rotation_angle
 from swivel.trajectories import CartesianLimits, PhiPolicy, limits_for, plan_cartesian
-from swivel.trajectories.path import pose_path, rotation_angle
+from swivel.trajectories.path import pose_path
 
 ARM = load_model("human-arm-left")
 LIMITS = limits_for(ARM, [2.0] * 7, [10.0] * 7, [100.0] * 7)

@@ -1,4 +1,4 @@
-"""Damped Newton presolve: the rotation log map, convergence from a near start, limits kept."""
+"""Damped Newton presolve: the rotation log map (chain.rotation_vector), convergence from a near start, limits kept."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import pytest
 from swivel import forward_kinematics, load_model
 from swivel.kinematics.rotations import quaternion_to_matrix
 from swivel.models.franka import franka_panda
-from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors
-from swivel.solvers.numeric.newton import damped_newton, damped_newton_batch, rotation_log
+from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors, rotation_vector
+from swivel.solvers.numeric.newton import damped_newton, damped_newton_batch
 
 
 def _rotation(vector):
@@ -23,7 +23,7 @@ def test_rotation_log_inverts_the_exponential(angle):
     rng = np.random.default_rng(int(angle * 1000))
     axis = rng.normal(size=3)
     axis /= np.linalg.norm(axis)
-    vector = rotation_log(_rotation(angle * axis))
+    vector = rotation_vector(_rotation(angle * axis))
     np.testing.assert_allclose(_rotation(vector), _rotation(angle * axis), atol=1e-9)
     assert np.linalg.norm(vector) == pytest.approx(angle, abs=1e-9)
 

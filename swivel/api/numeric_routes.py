@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from fastapi import APIRouter
 
 from swivel.api import numeric_schemas as ns
 from swivel.api import schemas
-from swivel.api.routes import parse_pose, resolve_model
+from swivel.api.routes import error_responses, parse_pose, resolve_model
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model
 from swivel.solvers.numeric.ipopt import AxisTolerance, warm_up
@@ -19,14 +17,9 @@ from swivel.solvers.numeric.urdf import chain_from_urdf
 
 router = APIRouter()
 
-_RESPONSES: dict[int | str, dict[str, Any]] = {
-    status: {"model": schemas.Problem, "content": {"application/problem+json": {}}, "description": text}
-    for status, text in (
-        (400, "Malformed JSON"),
-        (404, "Unknown model"),
-        (422, "Invalid input or model, phi on a non-SRS model, not converged (with the best residual), deadline"),
-    )
-}
+_RESPONSES = error_responses(
+    "Invalid input or model, phi on a non-SRS model, not converged (with the best residual), deadline"
+)
 
 
 def _chain(ref: str | schemas.BuiltinOverride | schemas.InlineModel | ns.UrdfModel) -> Chain:
@@ -91,7 +84,7 @@ def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
     per-axis boxes on the position error [m] and the orientation error's rotation vector [rad], in the target's
     hand frame or the world, as constraints (null: a free axis, e.g. any rotation about the tool z axis); each
     solution then reports its ``axis_errors``. ``mink`` iterates differential IK from ``q0`` with position and
-    velocity limits. No solution within ``max_time`` or at all: a 422 ``deadline`` / ``not-converged`` problem
+    velocity limits. No solution within ``max_time`` or at all: a 504 ``deadline`` / 422 ``not-converged`` problem
     with ``best``, the smallest residual reached.
     """  # a sync endpoint: FastAPI runs it in its thread pool, off the event loop
     chain = _chain(request.model)

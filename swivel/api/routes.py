@@ -38,14 +38,16 @@ from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 router = APIRouter()
 
-ERRORS: dict[int | str, dict[str, Any]] = {
-    status: {"model": schemas.Problem, "content": {"application/problem+json": {}}, "description": text}
-    for status, text in (
-        (400, "Malformed JSON"),
-        (404, "Unknown model"),
-        (422, "Invalid input, invalid model, not SRS, unreachable or infeasible pose"),
-    )
-}
+
+def error_responses(unprocessable: str) -> dict[int | str, dict[str, Any]]:
+    """The problem answers a route documents in OpenAPI; ``unprocessable`` says what its 422 covers."""
+    return {
+        status: {"model": schemas.Problem, "content": {"application/problem+json": {}}, "description": text}
+        for status, text in ((400, "Malformed JSON"), (404, "Unknown model"), (422, unprocessable))
+    }
+
+
+ERRORS = error_responses("Invalid input, invalid model, not SRS, unreachable or infeasible pose")
 
 
 def json_response(body: BaseModel, exclude_none: bool = False) -> Response:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from fastapi import APIRouter
@@ -42,13 +43,24 @@ def _limits(model: ArmModel, spec: ts.JointLimitsSpec) -> KinematicLimits:
     return limits_for(model, spec.velocity, spec.acceleration, spec.jerk)
 
 
-def plan_joint_request(request: ts.JointTrajectoryRequest) -> tuple[ArmModel, ts.TrajectoryResponse]:
-    """Plan and sample a joint-space request; returns the model too (the CLI names columns by it)."""
+@dataclass(frozen=True)
+class Planned:
+    """A planned request: the answer, plus what the CLI writes files and plots from (no second pass)."""
+
+    model: ArmModel
+    limits: KinematicLimits
+    samples: Samples
+    response: ts.TrajectoryResponse
+
+
+def plan_joint_request(request: ts.JointTrajectoryRequest) -> Planned:
+    """Plan and sample a joint-space request."""
     model = resolve_model(request.model)
+    limits = _limits(model, request.limits)
     start, target = request.start or ts.StateSpec(), request.target or ts.StateSpec()
     trajectory = plan_waypoints(
         request.waypoints,
-        _limits(model, request.limits),
+        limits,
         start_velocity=start.velocity,
         start_acceleration=start.acceleration,
         target_velocity=target.velocity,
@@ -61,21 +73,23 @@ def plan_joint_request(request: ts.JointTrajectoryRequest) -> tuple[ArmModel, ts
         fk = forward_kinematics(model, samples.q)
         phi = fk.phi if "phi" in request.include and model.srs is not None else None
         hand = fk.pose if "hand_pose" in request.include else None
-    return model, ts.TrajectoryResponse(
+    response = ts.TrajectoryResponse(
         duration=trajectory.duration,
         waypoint_times=trajectory.waypoint_times.tolist(),
         joint_names=model.joint_names,
         samples=_samples_out(samples, phi, hand),
         stop_and_go_duration=trajectory.stop_and_go_duration,
     )
+    return Planned(model, limits, samples, response)
 
 
 def plan_cartesian_request(
     request: ts.CartesianTrajectoryRequest, progress: Callable[[float], None] | None = None
-) -> tuple[ArmModel, ts.TrajectoryResponse]:
+) -> Planned:
     """Plan and sample a Cartesian request."""
     model = resolve_model(request.model)
     require_srs(model)
+    limits = _limits(model, request.limits)
     spec = request.phi_policy
     policy = PhiPolicy(
         kind=spec.type,
@@ -86,7 +100,7 @@ def plan_cartesian_request(
     trajectory = plan_cartesian(
         model,
         parse_poses(request.poses),
-        _limits(model, request.limits),
+        limits,
         interpolation=request.interpolation,
         phi_policy=policy,
         q0=request.q0,
@@ -94,7 +108,7 @@ def plan_cartesian_request(
         sample_rate=request.sample_rate,
         progress=progress,
     )
-    return model, ts.TrajectoryResponse(
+    response = ts.TrajectoryResponse(
         duration=trajectory.duration,
         waypoint_times=trajectory.waypoint_times.tolist(),
         joint_names=model.joint_names,
@@ -105,6 +119,7 @@ def plan_cartesian_request(
         ),
         branch=trajectory.branch,
     )
+    return Planned(model, limits, trajectory.samples, response)
 
 
 @router.post("/v1/trajectories/joint", response_model=ts.TrajectoryResponse, responses=ERRORS)
@@ -115,7 +130,7 @@ def joint_trajectory(request: ts.JointTrajectoryRequest) -> ts.TrajectoryRespons
     returned. A waypoint outside the position limits, or a limit that is not positive and finite, is a 422
     naming the waypoint and joint.
     """
-    return plan_joint_request(request)[1]
+    return plan_joint_request(request).response
 
 
 @router.post("/v1/trajectories/cartesian", response_model=ts.TrajectoryResponse, responses=ERRORS)
@@ -123,4 +138,4 @@ def cartesian_trajectory(request: ts.CartesianTrajectoryRequest) -> ts.Trajector
     """A hand path (straight lines with slerped orientation, or a dense pose list) with a phi policy; every
     sample is an exact closed-form IK solution of a path point. A path the arm cannot follow is a 422
     ``path-blocked`` problem giving where along the path (``fraction``, ``pose``) and why."""
-    return plan_cartesian_request(request)[1]
+    return plan_cartesian_request(request).response

@@ -9,7 +9,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swivel.errors import InvalidInputError
-from swivel.kinematics.rotation_kernel import project_rotations
 
 FloatArray = NDArray[np.float64]
 
@@ -97,28 +96,15 @@ def matrix_to_quaternion(rotation: FloatArray) -> FloatArray:
     return q
 
 
-def validated_rotation(rotation: FloatArray, what: str = "rotation") -> FloatArray:
-    """Check that ``rotation`` (..., 3, 3) is a proper rotation and return its nearest exact rotation.
-
-    Raises:
-        InvalidInputError: non-finite entries, deviation from orthonormality above
-            :data:`ORTHONORMAL_TOLERANCE`, or a reflection (det < 0).
-    """
-    r = np.asarray(rotation, dtype=float)
-    if not np.all(np.isfinite(r)):
-        raise InvalidInputError(f"{what} contains a non-finite number (NaN or Infinity)")
-    flat = np.ascontiguousarray(r.reshape(-1, 3, 3))
-    out, deviation, determinant = np.empty_like(flat), np.empty(flat.shape[0]), np.empty(flat.shape[0])
-    project_rotations(flat, out, deviation, determinant)
-    worst = float(np.max(deviation)) if deviation.size else 0.0
-    if worst > ORTHONORMAL_TOLERANCE:
-        raise InvalidInputError(
-            f"{what} is not orthonormal: max |R^T R - I| = {worst:.3g} (tolerance {ORTHONORMAL_TOLERANCE:g})"
-        )
-    if np.any(determinant < 0):
-        raise InvalidInputError(f"{what} is a reflection (determinant -1), not a rotation")
-    # The nearest exact rotation (the polar factor), so that residuals are measured against an exact rotation.
-    return out.reshape(r.shape)
+def rotation_angle(start: FloatArray, end: FloatArray) -> FloatArray:
+    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3): atan2 of the sine and cosine
+    parts, accurate near 0 and pi (arccos of the trace alone loses half the digits near 0)."""
+    relative = np.einsum("...ji,...jk->...ik", start, end)
+    cosine = (np.trace(relative, axis1=-2, axis2=-1) - 1) / 2
+    skew = relative - np.swapaxes(relative, -1, -2)
+    sine = np.sqrt(skew[..., 0, 1] ** 2 + skew[..., 0, 2] ** 2 + skew[..., 1, 2] ** 2) / 2
+    angle: FloatArray = np.arctan2(sine, cosine)
+    return angle
 
 
 def validated_quaternion(quaternion: FloatArray, what: str = "quaternion") -> FloatArray:

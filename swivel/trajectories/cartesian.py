@@ -163,7 +163,8 @@ def _optimised_phi(
     for k, state in enumerate(resolution.status):
         if state != "ok":
             raise _fail(path, float(coarse[k]), reasons[state])
-    # Each point's optimum on the branch that continues the previous one (its label may flip at a gimbal).
+    # Each point's optimum on the branch that continues the previous one (its label may flip at a gimbal);
+    # infeasible branches get infinite q, whose NaN distances are never the nearest.
     chosen = np.empty(coarse.size, dtype=np.int64)
     follow_branches(
         np.where(np.isfinite(resolution.best_cost)[..., None], resolution.best_q, np.inf),

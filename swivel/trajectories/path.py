@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from swivel.errors import InvalidInputError
-from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion, quaternion_to_matrix
+from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion, quaternion_to_matrix, rotation_angle
 
 ROTATION_LENGTH = 0.1  # [m/rad] how much path length one radian of hand rotation counts for
 
@@ -63,17 +63,6 @@ def _slerp(start: FloatArray, end: FloatArray, u: FloatArray) -> FloatArray:
     w1 = np.where(small, u, np.sin(u * angle) / sin)
     q = w0[:, None] * q0 + w1[:, None] * q1
     return quaternion_to_matrix(q / np.linalg.norm(q, axis=-1, keepdims=True))
-
-
-def rotation_angle(start: FloatArray, end: FloatArray) -> FloatArray:
-    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3); atan2 of the sine and
-    cosine parts, accurate near 0 and pi (arccos of the trace alone loses half the digits near 0)."""
-    relative = np.einsum("...ji,...jk->...ik", start, end)
-    cosine = (np.trace(relative, axis1=-2, axis2=-1) - 1) / 2
-    skew = relative - np.swapaxes(relative, -1, -2)
-    sine = np.sqrt(skew[..., 0, 1] ** 2 + skew[..., 0, 2] ** 2 + skew[..., 1, 2] ** 2) / 2
-    angle: FloatArray = np.arctan2(sine, cosine)
-    return angle
 
 
 def pose_path(poses: FloatArray) -> PosePath:

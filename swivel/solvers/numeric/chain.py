@@ -18,7 +18,7 @@ from scipy.spatial.transform import Rotation
 
 from swivel.errors import InvalidInputError, InvalidModelError
 from swivel.kinematics.model import ArmModel
-from swivel.kinematics.rotations import FloatArray
+from swivel.kinematics.rotations import FloatArray, rotation_angle
 
 #: Accepted numbers of joints.
 MIN_JOINTS, MAX_JOINTS = 6, 10
@@ -149,11 +149,7 @@ def chain_forward(chain: Chain, q: FloatArray) -> FloatArray:
 def pose_errors(transform_hand_to_world: FloatArray, target: FloatArray) -> tuple[float, float]:
     """Position error [m] and orientation error [rad] (angle of ``R^T R_target``) between two poses."""
     position = float(np.linalg.norm(transform_hand_to_world[:3, 3] - target[:3, 3]))
-    relative = transform_hand_to_world[:3, :3].T @ target[:3, :3]
-    skew = relative - relative.T
-    sine = 0.5 * float(np.linalg.norm([skew[2, 1], skew[0, 2], skew[1, 0]]))
-    cosine = 0.5 * (float(np.trace(relative)) - 1.0)
-    return position, float(np.arctan2(sine, cosine))  # atan2: exact near 0 where acos loses half the digits
+    return position, float(rotation_angle(transform_hand_to_world[:3, :3], target[:3, :3]))
 
 
 def rotation_vector(rotation: FloatArray) -> FloatArray:

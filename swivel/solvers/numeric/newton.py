@@ -19,7 +19,7 @@ import numpy as np
 
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.casadi_chain import casadi_chain
-from swivel.solvers.numeric.chain import Chain
+from swivel.solvers.numeric.chain import Chain, rotation_vector
 from swivel.solvers.numeric.newton_kernel import newton_batch
 
 #: Steps per start at most.
@@ -28,24 +28,6 @@ MAX_STEPS = 20
 DAMPING = 1e-2
 #: Largest joint step [rad] (max norm).
 MAX_STEP = 0.5
-
-
-def rotation_log(rotation: FloatArray) -> FloatArray:
-    """Rotation vector [rad] (axis * angle, angle in [0, pi]) of a 3x3 rotation."""
-    skew = 0.5 * np.array(
-        [rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]]
-    )
-    sine = float(np.linalg.norm(skew))
-    cosine = 0.5 * (float(np.trace(rotation)) - 1.0)
-    angle = float(np.arctan2(sine, cosine))
-    if sine < 1e-9:
-        if cosine > 0:  # near identity: the vee of the skew part is the rotation vector to second order
-            return skew
-        # near pi: the axis from the symmetric part (R + I) / 2 = a a^T
-        symmetric = 0.5 * (rotation + np.eye(3))
-        axis = symmetric[int(np.argmax(np.diag(symmetric)))]
-        return np.asarray(angle * axis / np.linalg.norm(axis))
-    return np.asarray(skew * (angle / sine))
 
 
 def damped_newton(
@@ -73,7 +55,7 @@ def damped_newton(
         transform, jacobian = functions.fk_jacobian(q)
         transform, jacobian = np.asarray(transform), np.asarray(jacobian)
         position_error = target[:3, 3] - transform[:3, 3]
-        rotation_error = rotation_log(target[:3, :3] @ transform[:3, :3].T)
+        rotation_error = rotation_vector(target[:3, :3] @ transform[:3, :3].T)
         error = np.concatenate([position_error, rotation_error])[rows] * scale
         size = float(np.linalg.norm(error))
         if met is not None:  # one step past the tolerance: Newton's quadratic convergence, nearly for free

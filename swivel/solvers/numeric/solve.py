@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -49,6 +49,9 @@ class NumericIKInput:
     axis_tolerance: AxisTolerance | None = None
 
 
+_SPEC_FIELDS = {f.name for f in fields(NumericIKInput)}
+
+
 def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: NumericIKInput) -> NumericIKResult:
     """Numeric IK of one target pose (4, 4) [m] by ``spec.method``.
 
@@ -59,26 +62,9 @@ def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: Numer
     """
     q0 = None if spec.q0 is None else np.asarray(spec.q0, dtype=float)
     if spec.method == "ipopt":
-        return solve_ipopt(
-            chain,
-            transform_hand_to_world,
-            IpoptIKInput(
-                q0=q0,
-                position_weight=spec.position_weight,
-                orientation_weight=spec.orientation_weight,
-                reference_weight=spec.reference_weight,
-                margin_weight=spec.margin_weight,
-                phi=spec.phi,
-                phi_interval=spec.phi_interval,
-                position_tolerance=spec.position_tolerance,
-                orientation_tolerance=spec.orientation_tolerance,
-                max_time=spec.max_time,
-                starts=spec.starts,
-                seed=spec.seed,
-                all_solutions=spec.all_solutions,
-                axis_tolerance=spec.axis_tolerance,
-            ),
-        )
+        # Every IpoptIKInput option of the same name comes from the shared spec (q0 as an array).
+        shared = {f.name: getattr(spec, f.name) for f in fields(IpoptIKInput) if f.name in _SPEC_FIELDS}
+        return solve_ipopt(chain, transform_hand_to_world, IpoptIKInput(**{**shared, "q0": q0}))
     if spec.method == "mink":
         if spec.phi is not None or spec.phi_interval is not None:
             raise InvalidInputError("phi and phi_interval apply to method ipopt only (mink has no swivel task)")
