@@ -281,9 +281,21 @@ def plan_waypoints(
     velocity[-1] = _state_array(target_velocity, dof, "target_velocity", limits.velocity)
     acceleration[-1] = _state_array(target_acceleration, dof, "target_acceleration", limits.acceleration)
     planner = SegmentPlanner(limits)
-    plan = plan_states(
-        [planner] * (count - 1), points, velocity, acceleration, optimise, search_steps, search_passes, search_time
-    )
+    if count == 2:  # point to point: one ruckig motion, nothing to choose (and no search set-up to pay for)
+        try:
+            segment = planner.segment(
+                (points[0], velocity[0], acceleration[0]), (points[1], velocity[1], acceleration[1])
+            )
+        except PositionLimitError as error:
+            raise InvalidInputError(
+                f"no jerk-limited motion from waypoint 0 to 1 stays inside the position limits of joints "
+                f"{[j + 1 for j in error.joints]} with the given start/target states"
+            ) from error
+        plan = StatePlan((segment,), velocity, acceleration, segment.duration)
+    else:
+        plan = plan_states(
+            [planner] * (count - 1), points, velocity, acceleration, optimise, search_steps, search_passes, search_time
+        )
     return JointTrajectory(
         segments=plan.segments,
         waypoint_times=plan.waypoint_times,
