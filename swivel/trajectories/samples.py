@@ -9,6 +9,7 @@ import numpy as np
 from swivel.errors import InvalidInputError, SwivelError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import DERIVATIVE_TOLERANCE, POSITION_TOLERANCE, KinematicLimits
+from swivel.trajectories.sampling_kernel import first_violation
 from swivel.trajectories.segments import evaluate
 from swivel.trajectories.waypoints import JointTrajectory
 
@@ -50,9 +51,10 @@ def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float
         )
     grid = np.arange(count) / sample_rate
     grid = grid[grid < duration - TIME_MERGE]
-    marks = np.asarray(waypoint_times, dtype=float)
-    near = np.min(np.abs(grid[:, None] - marks[None, :]), axis=1) <= TIME_MERGE if grid.size else grid.astype(bool)
-    return np.unique(np.concatenate([grid[~near], marks, [duration]]))
+    marks = np.sort(np.asarray(waypoint_times, dtype=float))
+    after = np.clip(np.searchsorted(marks, grid), 0, marks.size - 1)  # the nearest marks are after and after - 1
+    gap = np.minimum(np.abs(marks[after] - grid), np.abs(grid - marks[np.maximum(after - 1, 0)]))
+    return np.unique(np.concatenate([grid[gap > TIME_MERGE], marks, [duration]]))
 
 
 def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float) -> Samples:
@@ -77,21 +79,22 @@ def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float) -> 
 def check_limits(samples: Samples, limits: KinematicLimits) -> None:
     """Raise TrajectoryLimitError if any sample leaves the position, velocity, acceleration or jerk limits
     (beyond POSITION_TOLERANCE [rad] / DERIVATIVE_TOLERANCE relative)."""
-    if not all(np.all(np.isfinite(v)) for v in (samples.q, samples.qd, samples.qdd, samples.qddd)):
+    bounds = np.stack([limits.velocity, limits.acceleration, limits.jerk])
+    kind, k, joint = first_violation(
+        samples.q,
+        samples.qd,
+        samples.qdd,
+        samples.qddd,
+        limits.lower,
+        limits.upper,
+        bounds,
+        POSITION_TOLERANCE,
+        DERIVATIVE_TOLERANCE,
+    )
+    if kind == 0:
         raise TrajectoryLimitError("the trajectory has non-finite samples")
-    low = samples.q < limits.lower - POSITION_TOLERANCE
-    high = samples.q > limits.upper + POSITION_TOLERANCE
-    checks = [("position", low | high)]
-    for what, values, bound in (
-        ("velocity", samples.qd, limits.velocity),
-        ("acceleration", samples.qdd, limits.acceleration),
-        ("jerk", samples.qddd, limits.jerk),
-    ):
-        checks.append((what, np.abs(values) > bound * (1 + DERIVATIVE_TOLERANCE)))
-    for what, bad in checks:
-        if bad.any():
-            k, joint = (int(x) for x in np.argwhere(bad)[0])
-            raise TrajectoryLimitError(
-                f"sample at t = {samples.t[k]:.6f} s leaves the {what} limit of joint {joint + 1} "
-                f"({limits.names[joint]})"
-            )
+    if kind > 0:
+        what = ("position", "velocity", "acceleration", "jerk")[kind - 1]
+        raise TrajectoryLimitError(
+            f"sample at t = {samples.t[k]:.6f} s leaves the {what} limit of joint {joint + 1} ({limits.names[joint]})"
+        )

@@ -97,3 +97,27 @@ def nearest_branches(q, reference, branches):
             if distance < best_distance:
                 best, best_distance = b, distance
         branches[k] = best
+
+
+@njit(cache=True, nogil=True)
+def first_violation(q, qd, qdd, qddd, lower, upper, bounds, position_tolerance, relative_tolerance):
+    """The first limit a sampled trajectory leaves, as (kind, sample, joint); kind -1 when none, 0 for a
+    non-finite value, 1 position, 2 velocity, 3 acceleration, 4 jerk (``bounds`` (3, dof): v, a, j), checked in
+    that order of kinds, each over samples then joints."""
+    rows, dof = q.shape
+    for values in (q, qd, qdd, qddd):
+        for k in range(rows):
+            for j in range(dof):
+                if not math.isfinite(values[k, j]):
+                    return 0, k, j
+    for k in range(rows):
+        for j in range(dof):
+            if q[k, j] < lower[j] - position_tolerance or q[k, j] > upper[j] + position_tolerance:
+                return 1, k, j
+    for kind in range(3):
+        values = qd if kind == 0 else (qdd if kind == 1 else qddd)
+        for k in range(rows):
+            for j in range(dof):
+                if abs(values[k, j]) > bounds[kind, j] * (1.0 + relative_tolerance):
+                    return kind + 2, k, j
+    return -1, 0, 0
