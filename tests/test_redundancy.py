@@ -85,17 +85,36 @@ def test_best_solution_is_exact_and_within_limits(spec, seed):
     assert resolution.best_cost[0, best] <= min(resolution.best_cost[0]) + 1e-12  # ties go to the earlier branch
 
 
-def test_max_margin_beats_every_grid_point():
-    model = load_model("kuka-iiwa14")
-    fk = _random_pose(model, 5)
-    resolution = resolve(model, fk.pose)
-    best = resolution.best_branch[0]
+def _grid_margins(model, pose):
+    """max_margin's objective on GRID for every branch (-inf outside the limits)."""
     half = 0.5 * (model.upper - model.lower)
-    grid = solve_at_phi(model, np.repeat(fk.pose, GRID.size, 0), GRID)
+    grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
     depends_on_phi = [0, 1, 2, 4, 5, 6]  # the elbow angle is the same for every phi and is left out
     margins = np.min((np.minimum(grid.q - model.lower, model.upper - grid.q) / half)[..., depends_on_phi], axis=-1)
-    margins = np.where(grid.within_limits, margins, -np.inf)
-    assert -resolution.best_cost[0, best] >= margins.max() - 1e-9
+    return np.where(grid.within_limits, margins, -np.inf)
+
+
+# Poses (rows of 4,000 configurations drawn with seed 7) whose cell of the former coarse grid held two local
+# maxima: a local refinement ended on the lower one, up to 0.047 below the best.
+HARD_IIWA_ROWS = [1578, 1768, 2495, 3079]
+
+
+@pytest.mark.parametrize(
+    ("spec", "seed", "row"),
+    [(spec, seed, 0) for spec in MODELS for seed in range(3)] + [("kuka-iiwa14", 7, row) for row in HARD_IIWA_ROWS],
+)
+def test_max_margin_of_every_branch_beats_every_grid_point(spec, seed, row):
+    model = load_model(spec)
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(model.lower, model.upper, (max(row + 1, 1), 7))[row]
+    pose = forward_kinematics(model, q).pose
+    resolution = resolve(model, pose)
+    margins = _grid_margins(model, pose)
+    for branch in range(8):
+        if np.isfinite(margins[:, branch]).any():
+            assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-9, branch
+        else:  # no grid point inside: at most a sliver, which the exact intervals may still hold
+            assert not np.isfinite(resolution.best_cost[0, branch]) or resolution.interval_count[0, branch] > 0
 
 
 def test_closest_phi_is_exact():

@@ -93,7 +93,8 @@ def triple_consistent(m, triple_scalars):
 def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, theta, work):
     """Joint variables (3,) of root ``root`` (0: t2 = base + x, 1: base - x) of ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``.
 
-    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer. Returns True at a gimbal (axis 3 along axis 1), where the
+    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[1, 0, :2]`` receives cos t1, sin t1 for
+    :func:`triple_rates`). Returns True at a gimbal (axis 3 along axis 1), where the
     coupled rotation is shared so that both outer joints sit equally deep inside their limits. Three atan2 per
     call: the sines and cosines of the angles come from the same vectors, not from trigonometric calls.
     """
@@ -147,6 +148,7 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
         else:
             k10 = value
     t3 = math.atan2(k10, k00)
+    work[1, 0, 0], work[1, 0, 1] = c1, s1
     th1 = t1 - joints[OFFSET, first]
     th2 = t2 - joints[OFFSET, first + 1]
     th3 = t3 - joints[OFFSET, first + 2]
@@ -161,6 +163,30 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
         th3 = sign * (sigma - th1)
     theta[0], theta[1], theta[2] = th1, th2, th3
     return singular
+
+
+@njit(cache=True, inline="always")
+def triple_rates(m, m_rate, p1, cos_t1, sin_t1, rates):
+    """Joint rates dt/dphi (3,) of a triple solution of ``m`` moving at ``m_rate`` = dm/dphi.
+
+    The angular velocity of the triple, vee(m' m^T), is t1' z1 + t2' z2 + t3' z3 with the joint axes z1 = e_z,
+    z2 = Rz(t1) P1 e_z, z3 = m e_z; Cramer's rule solves for the rates. Returns False near a gimbal (z1 and z3
+    parallel), where the rates are unbounded.
+    """
+    wx = m_rate[2, 0] * m[1, 0] + m_rate[2, 1] * m[1, 1] + m_rate[2, 2] * m[1, 2]
+    wy = m_rate[0, 0] * m[2, 0] + m_rate[0, 1] * m[2, 1] + m_rate[0, 2] * m[2, 2]
+    wz = m_rate[1, 0] * m[0, 0] + m_rate[1, 1] * m[0, 1] + m_rate[1, 2] * m[0, 2]
+    z2x = cos_t1 * p1[0, 2] - sin_t1 * p1[1, 2]
+    z2y = sin_t1 * p1[0, 2] + cos_t1 * p1[1, 2]
+    z2z = p1[2, 2]
+    z3x, z3y, z3z = m[0, 2], m[1, 2], m[2, 2]
+    det = z2x * z3y - z2y * z3x
+    if abs(det) < 1e-9:
+        return False
+    rates[0] = (wx * (z2y * z3z - z2z * z3y) + wy * (z2z * z3x - z2x * z3z) + wz * det) / det
+    rates[1] = (wx * z3y - wy * z3x) / det
+    rates[2] = (wy * z2x - wx * z2y) / det
+    return True
 
 
 # ------------------------------------------------------------------------------------------ set-up
@@ -262,6 +288,14 @@ def affine_at(affine, sin_phi, cos_phi, out):
     for i in range(3):
         for j in range(3):
             out[i, j] = affine[0, i, j] * sin_phi + affine[1, i, j] * cos_phi + affine[2, i, j]
+
+
+@njit(cache=True, inline="always")
+def affine_rate_at(affine, sin_phi, cos_phi, out):
+    """d/dphi of :func:`affine_at`."""
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = affine[0, i, j] * cos_phi - affine[1, i, j] * sin_phi
 
 
 @njit(cache=True, inline="always")

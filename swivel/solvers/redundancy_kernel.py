@@ -42,11 +42,13 @@ from swivel.solvers.closed_form_kernel import (
     TRIPLE_SCALARS,
     UPPER,
     affine_at,
+    affine_rate_at,
     branch_index,
     elbow_setup,
     pose_setup,
     representative,
     triple_angles,
+    triple_rates,
     wrap_to_pi,
 )
 
@@ -56,8 +58,10 @@ MAX_BREAKPOINTS = 80
 #: Optimiser tolerance [rad] and coarse-grid density [points per full turn].
 PHI_TOLERANCE = 1e-9
 GRID_PER_TURN = 24
-#: Bracket width [rad] at which max_margin switches from Brent to kink steps.
-KINK_BRACKET = 1e-3
+#: How much [normalised margin] a better max_margin optimum must beat the best one found for the level-set
+#: check to look for it, and the most search rounds (one round: local ascent, then the level-set check).
+LEVEL_TOLERANCE = 1e-10
+MAX_ROUNDS = 8
 #: The elbow joint (0-based): its angle is the same for every phi.
 ELBOW = 3
 # Entries of ``weights``: the cost is w_margin * (-margin) + w_phi * dphi^2 + w_q * sum(q_weights * dq^2).
@@ -83,9 +87,10 @@ def _add_roots(a, b, c, out, count):
 # nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
 # GIL and the server's event loop keeps answering.
 @njit(cache=True, nogil=True)
-def triple_crossings(affine, model, triple, out, count):
-    """Append every phi at which a joint of triple ``triple`` meets one of its limits (both roots of the triple),
-    and the stationary points of its M_zz."""
+def triple_crossings(affine, model, triple, lower_bounds, upper_bounds, out, count):
+    """Append every phi at which a joint of triple ``triple`` meets one of its bounds (both roots of the triple),
+    and the stationary points of its M_zz. ``lower_bounds``, ``upper_bounds`` (7,): the joint limits, or the
+    bounds of a margin level set (:func:`level_bounds`)."""
     triple_p, triple_scalars, joints = model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS]
     p1, p2 = triple_p[triple, 1], triple_p[triple, 2]
     rho = triple_scalars[triple, TRIPLE_RHO]
@@ -99,7 +104,7 @@ def triple_crossings(affine, model, triple, out, count):
         count += 2
     for local in range(3):
         joint = 4 * triple + local
-        lower, upper = joints[LOWER, joint], joints[UPPER, joint]
+        lower, upper = lower_bounds[joint], upper_bounds[joint]
         if not (math.isfinite(lower) and math.isfinite(upper)) or upper - lower >= 2.0 * math.pi:
             continue
         for limit in (lower, upper):
@@ -129,8 +134,9 @@ def triple_crossings(affine, model, triple, out, count):
 @njit(cache=True, nogil=True)
 def limit_crossings(affine, model, out, count):
     """Append the crossings of both triples."""
-    count = triple_crossings(affine, model, 0, out, count)
-    return triple_crossings(affine, model, 1, out, count)
+    joints = model[JOINTS]
+    count = triple_crossings(affine, model, 0, joints[LOWER], joints[UPPER], out, count)
+    return triple_crossings(affine, model, 1, joints[LOWER], joints[UPPER], out, count)
 
 
 @njit(cache=True, inline="always")
@@ -189,7 +195,7 @@ def branch_context(t4, affine, model, shoulder_root, wrist_root, weights, phi0, 
     return (t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def root_values(m, model, triple, root, theta, work):
     """Joint values (3,) of one root of one triple (0 shoulder, 1 wrist) for m = P0^T R, shifted into the limits."""
     joints, tolerances = model[JOINTS], model[TOLERANCES]
@@ -312,64 +318,206 @@ def brent_full(lo, hi, x, fx, ctx):
 
 
 @njit(cache=True, nogil=True)
-def margins_at(phi, ctx, out):
-    """Normalised margins of the phi-dependent joints (others +inf) into out (7,); returns the active joint."""
-    t4, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
-    joints = model[JOINTS]
-    branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work)
+def margin_slopes(phi, ctx, g, slope):
+    """Normalised margins g (7,) of the phi-dependent joints (others +inf) and their phi-derivatives at phi.
+
+    Returns ``(active, ok)``: the joint with the smallest margin, and False where a triple is at a gimbal (its
+    rates unbounded) or no joint depends on phi.
+    """
+    _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
+    joints, triple_p = model[JOINTS], model[TRIPLE_P]
+    s, c = math.sin(phi), math.cos(phi)
+    m_rate, rates = work[2], work[1, 1]
+    ok = True
+    for triple in range(2):
+        affine_at(affine[triple], s, c, m)
+        affine_rate_at(affine[triple], s, c, m_rate)
+        root = shoulder_root if triple == 0 else wrist_root
+        root_values(m, model, triple, root, q[4 * triple : 4 * triple + 3], work)
+        if not triple_rates(m, m_rate, triple_p[triple, 1], work[1, 0, 0], work[1, 0, 1], rates):
+            ok = False
+        for k in range(3):
+            j = 4 * triple + k
+            g[j], slope[j] = math.inf, 0.0
+            half = joints[HALF, j]
+            if math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
+                below, above = q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]
+                g[j] = min(below, above) / half
+                slope[j] = (rates[k] if below <= above else -rates[k]) / half
+    g[ELBOW], slope[ELBOW] = math.inf, 0.0
     active, smallest = -1, math.inf
     for j in range(7):
-        half = joints[HALF, j]
-        out[j] = math.inf
-        if j != ELBOW and math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
-            out[j] = min(q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]) / half
-            if out[j] < smallest:
-                active, smallest = j, out[j]
-    return active
+        if g[j] < smallest:
+            active, smallest = j, g[j]
+    return active, ok and active >= 0
 
 
 @njit(cache=True, nogil=True)
-def refine_max_margin(lo, hi, x, fx, ctx):
-    """Pure max_margin: Brent down to a coarse bracket; then, if the optimum is a kink (the joint nearest to a
-    limit changes across the bracket, from a to b), the root of m_a(phi) - m_b(phi) by safeguarded secant steps
-    (superlinear where Brent would fall back to golden-section steps); a smooth optimum finishes with Brent."""
-    weights = ctx[5]
-    x, fx, lo, hi = brent_minimize(lo, hi, x, fx, ctx, KINK_BRACKET)
-    left, right, margins = np.empty(7), np.empty(7), np.empty(7)
-    a = margins_at(lo, ctx, left)
-    b = margins_at(hi, ctx, right)
-    if a == b or a < 0 or b < 0:
+def refine_margin(lo, hi, x, fx, ctx, g, slope):
+    """Pure max_margin on the cell [lo, hi] around the best grid point x (cost fx = -w * margin), with slopes.
+
+    The margin is the smallest of smooth joint margins, so a local maximum is where its slope (that of the
+    active joint) changes sign from + to -. With such a bracket, each step is Newton's on the kink between the
+    bracket ends' active joints (m_a = m_b) or a secant step on the active joint's slope (a smooth maximum),
+    kept inside the bracket (bisection otherwise): a few evaluations to PHI_TOLERANCE where Brent needs dozens.
+    Near a gimbal or without a sign change in the cell, Brent's method does it.
+    """
+    weight = ctx[5][W_MARGIN]
+    active, ok = margin_slopes(x, ctx, g, slope)
+    if not ok:
         return brent_full(lo, hi, x, fx, ctx)
-    x0, d0 = lo, left[a] - left[b]  # < 0: a is the nearer at lo
-    x1, d1 = hi, right[a] - right[b]  # > 0: b is the nearer at hi
-    for _ in range(30):
-        if hi - lo <= PHI_TOLERANCE or d1 == d0:
+    if slope[active] == 0.0:
+        return x, fx
+    ahead = hi if slope[active] > 0.0 else lo
+    a_x, s_x = active, slope[active]
+    g_x, slope_x = g.copy(), slope.copy()
+    active_end, ok = margin_slopes(ahead, ctx, g, slope)
+    if not ok or (slope[active_end] > 0.0) == (s_x > 0.0):
+        return brent_full(lo, hi, x, fx, ctx)
+    if s_x > 0.0:
+        left, right = x, ahead
+        g_left, slope_left, a_left = g_x, slope_x, a_x
+        g_right, slope_right, a_right = g.copy(), slope.copy(), active_end
+    else:
+        left, right = ahead, x
+        g_left, slope_left, a_left = g.copy(), slope.copy(), active_end
+        g_right, slope_right, a_right = g_x, slope_x, a_x
+    last = x
+    g_last, slope_last = g_x, slope_x
+    for _ in range(60):
+        if right - left <= PHI_TOLERANCE:
             break
-        x2 = x1 - d1 * (x1 - x0) / (d1 - d0)
-        if not lo < x2 < hi:
-            x2 = 0.5 * (lo + hi)
-        margins_at(x2, ctx, margins)
-        smallest = math.inf
-        for j in range(7):
-            smallest = min(smallest, margins[j])
-        cost = -weights[W_MARGIN] * smallest
+        candidate = math.nan
+        if a_left != a_right:  # a kink: Newton on m_a - m_b from the latest point
+            d = g_last[a_left] - g_last[a_right]
+            rate = slope_last[a_left] - slope_last[a_right]
+            if rate != 0.0:
+                candidate = last - d / rate
+        else:  # a smooth maximum of one joint's margin: secant on its slope between the bracket ends
+            j = a_left
+            if slope_left[j] != slope_right[j]:
+                candidate = left - slope_left[j] * (right - left) / (slope_right[j] - slope_left[j])
+        if not left < candidate < right:
+            candidate = 0.5 * (left + right)
+        step = abs(candidate - last)
+        active, ok = margin_slopes(candidate, ctx, g, slope)
+        if not ok:
+            return brent_full(left, right, x, fx, ctx)
+        cost = -weight * g[active]
         if cost < fx:
-            x, fx = x2, cost
-        d2 = margins[a] - margins[b]
-        if d2 < 0.0:
-            lo = x2
+            x, fx = candidate, cost
+        last = candidate
+        if slope[active] > 0.0:
+            left, a_left = candidate, active
+            g_left[:], slope_left[:] = g, slope
+            g_last, slope_last = g_left, slope_left
         else:
-            hi = x2
-        if abs(x2 - x1) < 0.5 * PHI_TOLERANCE:
+            right, a_right = candidate, active
+            g_right[:], slope_right[:] = g, slope
+            g_last, slope_last = g_right, slope_right
+        if step < 0.25 * PHI_TOLERANCE:
             break
-        x0, d0, x1, d1 = x1, d1, x2, d2
     return x, fx
+
+
+@njit(cache=True, nogil=True)
+def level_bounds(joints, level, lower, upper):
+    """Bounds (7,) of the margin level set {phi : the margin of every phi-dependent joint >= level}."""
+    for j in range(7):
+        lower[j], upper[j] = joints[LOWER, j], joints[UPPER, j]
+        half = joints[HALF, j]
+        if j != ELBOW and math.isfinite(lower[j]) and math.isfinite(upper[j]) and half < math.pi:
+            lower[j] += level * half
+            upper[j] -= level * half
+
+
+@njit(cache=True, inline="always")
+def join_wrap(intervals, count):
+    """Join a set's pieces at -pi and pi into one interval [lo, hi + 2 pi] (in place); returns the new count.
+
+    The joined interval comes first. A set covering the whole circle stays [-pi, pi].
+    """
+    if count < 2 or intervals[0, 0] != -math.pi or intervals[count - 1, 1] != math.pi:
+        return count
+    lo, hi = intervals[count - 1, 0], intervals[0, 1] + 2.0 * math.pi
+    intervals[0, 0], intervals[0, 1] = lo, hi
+    return count - 1
+
+
+@njit(cache=True, nogil=True)
+def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
+    """Intervals (wrap joined) where the branch's margin exceeds ``level``, into ``out``; returns their count."""
+    _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
+    bounds, breakpoints, sets, set_counts, roots = buffers
+    level_bounds(model[JOINTS], level, bounds[0], bounds[1])
+    for triple in range(2):
+        root = shoulder_root if triple == 0 else wrist_root
+        roots[0] = roots[1] = root
+        root_sets(
+            affine,
+            model,
+            triple,
+            bounds[0],
+            bounds[1],
+            roots,
+            feasible[triple],
+            feasible_counts[triple],
+            breakpoints,
+            sets[triple],
+            set_counts[triple],
+            m,
+            q[:3],
+            work,
+        )
+        if set_counts[triple, root] == 0:
+            return 0
+    count = intersect(
+        sets[0, shoulder_root], set_counts[0, shoulder_root], sets[1, wrist_root], set_counts[1, wrist_root], out
+    )
+    return join_wrap(out, count)
+
+
+@njit(cache=True, nogil=True)
+def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, candidates, g, slope):
+    """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
+
+    Each round ascends from the best interval midpoint of the candidate set to a local maximum
+    (:func:`refine_margin`), then computes exactly, as for the feasible set but with the limits moved inwards,
+    the set where the margin exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is
+    global, otherwise it is the next round's candidate set.
+    """
+    weight = ctx[5][W_MARGIN]
+    candidates[:count] = intervals[:count]
+    n = join_wrap(candidates, count)
+    best_phi, best_margin = intervals[0, 0], -math.inf
+    for _ in range(MAX_ROUNDS):
+        if n == 0:
+            break
+        start, start_margin, pick = math.nan, -math.inf, 0
+        for c in range(n):
+            mid = 0.5 * (candidates[c, 0] + candidates[c, 1])
+            active, _ = margin_slopes(mid, ctx, g, slope)
+            if active < 0:  # no joint depends on phi: the margin is 1 everywhere, the smallest phi is chosen
+                return intervals[0, 0], -weight
+            if g[active] > start_margin:
+                start, start_margin, pick = mid, g[active], c
+        lo, hi = candidates[pick, 0], candidates[pick, 1]
+        if hi - lo >= 2.0 * math.pi:  # the whole circle: no ends to bracket the ascent, a cell around the start
+            lo, hi = start - 0.25 * math.pi, start + 0.25 * math.pi
+        phi, cost = refine_margin(lo, hi, start, -weight * start_margin, ctx, g, slope)
+        if -cost / weight > best_margin:
+            best_phi, best_margin = phi, -cost / weight
+        n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, feasible, feasible_counts, buffers, candidates)
+    return wrap_to_pi(best_phi) if best_phi > math.pi else best_phi, -weight * best_margin
 
 
 @njit(cache=True, nogil=True)
 def optimise_elbow(
     intervals,
     counts,
+    feasible,
+    feasible_counts,
+    buffers,
     branches,
     roots,
     t4,
@@ -389,13 +537,28 @@ def optimise_elbow(
 ):
     """Best phi of the four branches of one elbow root (``branches[k]`` has roots ``roots[k]``).
 
-    closest_phi alone is exact per interval. Otherwise one coarse grid over the union of the feasible intervals
-    (plus every interval's midpoint) prices all four branches per evaluation, and Brent's method refines each
-    branch's best grid point within its grid cell.
+    closest_phi alone is exact per interval, max_margin alone global by level sets (:func:`maximise_margin`).
+    Otherwise one coarse grid over the union of the feasible intervals (plus every interval's midpoint) prices
+    all four branches per evaluation, and Brent's method refines each branch's best grid point within its grid
+    cell. ``feasible[triple, root]`` are the feasible sets of the triples' roots (``feasible_counts`` long).
     """
     joints = model[JOINTS]
     exact_phi = weights[W_MARGIN] == 0.0 and weights[W_Q] == 0.0
     pure_margin = weights[W_PHI] == 0.0 and weights[W_Q] == 0.0
+    if pure_margin:
+        g, slope = np.empty(7), np.empty(7)
+        candidates = np.empty((MAX_INTERVALS, 2))
+        for k in range(4):
+            b = branches[k]
+            if counts[b] == 0:
+                continue
+            ctx = branch_context(
+                t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work
+            )
+            best_phi[b], best_cost[b] = maximise_margin(
+                intervals[b], counts[b], ctx, feasible, feasible_counts, buffers, candidates, g, slope
+            )
+        return
     h = 2.0 * math.pi / GRID_PER_TURN
     cell = np.full((4, 2), math.nan)
     total = 0
@@ -456,10 +619,7 @@ def optimise_elbow(
         if math.isnan(cell[k, 0]):
             continue
         ctx = branch_context(t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work)
-        if pure_margin:
-            phi, cost = refine_max_margin(cell[k, 0], cell[k, 1], best_phi[b], best_cost[b], ctx)
-        else:
-            phi, cost = brent_full(cell[k, 0], cell[k, 1], best_phi[b], best_cost[b], ctx)
+        phi, cost = brent_full(cell[k, 0], cell[k, 1], best_phi[b], best_cost[b], ctx)
         if cost <= best_cost[b]:
             best_cost[b], best_phi[b] = cost, phi
 
@@ -474,9 +634,17 @@ def arc_cuts(affine, model, breakpoints):
 
 
 @njit(cache=True, nogil=True)
-def root_sets(affine, model, triple, breakpoints, sets, counts, m, theta, work):
-    """Feasible phi intervals of both roots of one triple (its own three joints only) into sets[root, :counts]."""
-    count = triple_crossings(affine, model, triple, breakpoints, 0)
+def root_sets(
+    affine, model, triple, lower, upper, roots, within, within_counts, breakpoints, sets, counts, m, theta, work
+):
+    """Phi intervals where roots ``roots[0]..roots[1]`` of one triple keep its three joints in [lower, upper].
+
+    Into ``sets[root, :counts[root]]``. The triple's crossings of the bounds and its gimbal candidates cut the
+    circle into arcs on which membership is constant; each arc is classified at its midpoint. An arc whose
+    midpoint is outside ``within[root, :within_counts[root]]`` is skipped: a level set lies inside the feasible
+    set, so its arcs do too (pass the full circle to classify every arc).
+    """
+    count = triple_crossings(affine, model, triple, lower, upper, breakpoints, 0)
     breakpoints[count] = -math.pi
     breakpoints[count + 1] = math.pi
     cuts = np.sort(breakpoints[: count + 2])
@@ -487,9 +655,14 @@ def root_sets(affine, model, triple, breakpoints, sets, counts, m, theta, work):
         if hi - lo <= 1e-15:
             continue
         mid = 0.5 * (lo + hi)
-        affine_at(affine[triple], math.sin(mid), math.cos(mid), m)
-        for root in range(2):
-            if not triple_within(m, model, triple, root, theta, work):
+        have_m = False
+        for root in range(roots[0], roots[1] + 1):
+            if not contains(within[root], within_counts[root], mid):
+                continue
+            if not have_m:
+                affine_at(affine[triple], math.sin(mid), math.cos(mid), m)
+                have_m = True
+            if not triple_within(m, model, triple, root, lower, upper, theta, work):
                 continue
             c = counts[root]
             if c > 0 and lo - open_end[root] <= 1e-15:  # adjacent (a skipped sliver arc in between)
@@ -499,6 +672,15 @@ def root_sets(affine, model, triple, breakpoints, sets, counts, m, theta, work):
                 sets[root, c, 1] = hi
                 counts[root] = c + 1
             open_end[root] = hi
+
+
+@njit(cache=True, inline="always")
+def contains(intervals, count, phi):
+    """Whether phi lies in one of the sorted intervals ``intervals[:count]``."""
+    for c in range(count):
+        if intervals[c, 0] <= phi <= intervals[c, 1]:
+            return True
+    return False
 
 
 @njit(cache=True, nogil=True)
@@ -517,14 +699,13 @@ def intersect(a, na, b, nb, out):
     return count
 
 
-@njit(cache=True, nogil=True)
-def triple_within(m, model, triple, root, theta, work):
-    """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints inside limits."""
-    joints = model[JOINTS]
+@njit(cache=True, nogil=True, inline="always")
+def triple_within(m, model, triple, root, lower, upper, theta, work):
+    """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints in [lower, upper]."""
     root_values(m, model, triple, root, theta, work)
     for k in range(3):
         j = 4 * triple + k
-        if not joints[LOWER, j] <= theta[k] <= joints[UPPER, j]:
+        if not lower[j] <= theta[k] <= upper[j]:
             return False
     return True
 
@@ -610,6 +791,17 @@ def resolve_batch(
     limit_tolerance = model[TOLERANCES][LIMIT_TOL]
     q = np.empty(7)
     sequence_weights = np.array([0.0, 0.0, 1.0])
+    both_roots = np.array([0, 1])
+    circle = np.empty((2, 1, 2))
+    circle[:, 0, 0], circle[:, 0, 1] = -math.pi, math.pi
+    circle_counts = np.ones(2, dtype=np.int64)
+    level_buffers = (
+        np.empty((2, 7)),
+        np.empty(MAX_BREAKPOINTS),
+        np.empty((2, 2, MAX_INTERVALS, 2)),
+        np.zeros((2, 2), dtype=np.int64),
+        np.zeros(2, dtype=np.int64),
+    )
     reference = np.empty(7)
     have_previous = False
     for n in range(poses.shape[0]):
@@ -649,6 +841,11 @@ def resolve_batch(
                     affine[elbow_root],
                     model,
                     triple,
+                    joints[LOWER],
+                    joints[UPPER],
+                    both_roots,
+                    circle,
+                    circle_counts,
                     breakpoints,
                     sets[triple],
                     set_counts[triple],
@@ -673,6 +870,9 @@ def resolve_batch(
             optimise_elbow(
                 intervals_out[n],
                 interval_count_out[n],
+                sets,
+                set_counts,
+                level_buffers,
                 elbow_branches,
                 elbow_roots,
                 t4s[elbow_root],
