@@ -89,17 +89,16 @@ def triple_consistent(m, triple_scalars):
     return -1.0 - 1e-9 <= c <= 1.0 + 1e-9
 
 
-@njit(cache=True, nogil=True)
-def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, theta, work):
-    """Joint variables (3,) of root ``root`` (0: t2 = base + x, 1: base - x) of ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``.
+@njit(cache=True, inline="always")
+def triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work):
+    """Cosines and sines of the three angles of root ``root`` (0: t2 = base + x, 1: base - x) of
+    ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``, into ``work[1, k, :2]`` for t_(k+1), without trigonometric calls.
 
-    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[1, 0, :2]`` receives cos t1, sin t1 for
-    :func:`triple_rates`). Returns True at a gimbal (axis 3 along axis 1), where the
-    coupled rotation is shared so that both outer joints sit equally deep inside their limits. Three atan2 per
-    call: the sines and cosines of the angles come from the same vectors, not from trigonometric calls.
+    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[0]`` receives P1 Rz(t2)). Returns True at a gimbal
+    (axis 3 along axis 1), where t1 is set to 0 and t3 carries the coupled rotation.
     """
-    rho, base, delta = triple_scalars[TRIPLE_RHO], triple_scalars[TRIPLE_BASE], triple_scalars[TRIPLE_DELTA]
-    a = work[0]
+    rho, delta = triple_scalars[TRIPLE_RHO], triple_scalars[TRIPLE_DELTA]
+    a, directions = work[0], work[1]
     # rho cos(x) + delta = y_z (y = m e_z); 1 -+ cos(x) from the in-plane part of y keeps full precision near
     # a gimbal, where acos(y_z) would lose half the digits.
     y_z = m[2, 2]
@@ -108,12 +107,10 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
     one_plus = in_plane_sq / (1.0 - y_z) if y_z < 0 else 1.0 + y_z
     one_minus_cos = max((rho + delta - 1.0 + one_minus) / rho, 0.0)
     one_plus_cos = max((rho - delta - 1.0 + one_plus) / rho, 0.0)
-    x = 2.0 * math.atan2(math.sqrt(one_minus_cos), math.sqrt(one_plus_cos))
     cos_x = 0.5 * (one_plus_cos - one_minus_cos)
     sin_x = math.sqrt(one_minus_cos * one_plus_cos)
     if root == 1:
-        x, sin_x = -x, -sin_x
-    t2 = base + x
+        sin_x = -sin_x
     cos_base, sin_base = triple_scalars[TRIPLE_COS_BASE], triple_scalars[TRIPLE_SIN_BASE]
     c2 = cos_base * cos_x - sin_base * sin_x
     s2 = sin_base * cos_x + cos_base * sin_x
@@ -124,35 +121,42 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
         a[i, 2] = p1[i, 2]
     axis_x = a[0, 0] * p2[0, 2] + a[0, 1] * p2[1, 2] + a[0, 2] * p2[2, 2]  # axis 3 = a P2 e_z
     axis_y = a[1, 0] * p2[0, 2] + a[1, 1] * p2[1, 2] + a[1, 2] * p2[2, 2]
-    axis_norm = math.hypot(axis_x, axis_y)
+    axis_norm = math.sqrt(axis_x * axis_x + axis_y * axis_y)
     singular = axis_norm < gimbal_tolerance
     if singular:
-        t1, c1, s1 = 0.0, 1.0, 0.0
+        c1, s1 = 1.0, 0.0
     else:  # t1 turns axis 3's in-plane direction onto y's
-        y_norm = math.hypot(m[0, 2], m[1, 2])
-        dot = axis_x * m[0, 2] + axis_y * m[1, 2]
-        cross = axis_x * m[1, 2] - axis_y * m[0, 2]
-        t1 = math.atan2(cross, dot)
-        c1, s1 = dot / (axis_norm * y_norm), cross / (axis_norm * y_norm)
-    # t3 from K = (Rz(t1) a P2)^T m: only K[0, 0] and K[1, 0] are needed.
-    k00 = 0.0
-    k10 = 0.0
+        scale = axis_norm * math.sqrt(in_plane_sq)
+        c1 = (axis_x * m[0, 2] + axis_y * m[1, 2]) / scale
+        s1 = (axis_x * m[1, 2] - axis_y * m[0, 2]) / scale
+    # t3 from K = (Rz(t1) a P2)^T m = Rz(t3): only K[0, 0] and K[1, 0] are needed.
     for col in range(2):
         m0 = a[0, 0] * p2[0, col] + a[0, 1] * p2[1, col] + a[0, 2] * p2[2, col]
         m1 = a[1, 0] * p2[0, col] + a[1, 1] * p2[1, col] + a[1, 2] * p2[2, col]
         m2 = a[2, 0] * p2[0, col] + a[2, 1] * p2[1, col] + a[2, 2] * p2[2, col]
         r0, r1 = c1 * m0 - s1 * m1, s1 * m0 + c1 * m1
-        value = r0 * m[0, 0] + r1 * m[1, 0] + m2 * m[2, 0]
-        if col == 0:
-            k00 = value
-        else:
-            k10 = value
-    t3 = math.atan2(k10, k00)
-    work[1, 0, 0], work[1, 0, 1] = c1, s1
-    th1 = t1 - joints[OFFSET, first]
-    th2 = t2 - joints[OFFSET, first + 1]
-    th3 = t3 - joints[OFFSET, first + 2]
+        directions[2, col] = r0 * m[0, 0] + r1 * m[1, 0] + m2 * m[2, 0]
+    directions[0, 0], directions[0, 1] = c1, s1
+    directions[1, 0], directions[1, 1] = c2, s2
+    return singular
+
+
+@njit(cache=True, nogil=True)
+def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, theta, work):
+    """Joint variables (3,) of root ``root`` (0: t2 = base + x, 1: base - x) of ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``.
+
+    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[1, k, :2]`` receives cos, sin of t_(k+1), see
+    :func:`triple_directions`). Returns True at a gimbal (axis 3 along axis 1), where the coupled rotation is
+    shared so that both outer joints sit equally deep inside their limits. Three atan2 per call: the sines and
+    cosines of the angles come from the same vectors, not from trigonometric calls.
+    """
+    singular = triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work)
+    directions = work[1]
+    th1 = math.atan2(directions[0, 1], directions[0, 0]) - joints[OFFSET, first]
+    th2 = math.atan2(directions[1, 1], directions[1, 0]) - joints[OFFSET, first + 1]
+    th3 = math.atan2(directions[2, 1], directions[2, 0]) - joints[OFFSET, first + 2]
     if singular:
+        a, p2 = work[0], p[2]
         middle22 = a[2, 0] * p2[0, 2] + a[2, 1] * p2[1, 2] + a[2, 2] * p2[2, 2]
         sign = 1.0 if middle22 >= 0 else -1.0
         centre1, centre3 = joints[CENTRE, first], joints[CENTRE, first + 2]
@@ -163,6 +167,38 @@ def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, t
         th3 = sign * (sigma - th1)
     theta[0], theta[1], theta[2] = th1, th2, th3
     return singular
+
+
+@njit(cache=True, nogil=True)
+def arc_table(lower, upper, offsets, table):
+    """Per joint, the arc of joint variables t = theta + offset inside [lower, upper], for
+    :func:`direction_within`: ``table[j] = (cos a, sin a, cos w, sin w, w)`` from a = lower + offset over a width w
+    (w = inf: the joint is inside for every angle)."""
+    for j in range(lower.shape[0]):
+        width = upper[j] - lower[j]
+        if not (math.isfinite(lower[j]) and math.isfinite(upper[j])) or width >= TWO_PI:
+            table[j, 4] = math.inf
+            continue
+        start = lower[j] + offsets[j]
+        table[j, 0], table[j, 1] = math.cos(start), math.sin(start)
+        table[j, 2], table[j, 3], table[j, 4] = math.cos(width), math.sin(width), width
+
+
+@njit(cache=True, inline="always")
+def direction_within(c, s, table, j):
+    """Whether the angle with cosine c and sine s lies in arc ``j`` of :func:`arc_table` (some 2 pi shift of it
+    within the limits), by signs and cosines instead of an atan2."""
+    width = table[j, 4]
+    if width == math.inf:
+        return True
+    cos_start, sin_start, cos_width = table[j, 0], table[j, 1], table[j, 2]
+    c_rel = c * cos_start + s * sin_start  # the angle from the arc's start, delta in [0, 2 pi)
+    s_rel = s * cos_start - c * sin_start
+    if width <= math.pi:  # delta <= width <= pi
+        return s_rel >= 0.0 and c_rel >= cos_width
+    c_past = c_rel * cos_width + s_rel * table[j, 3]  # outside: delta - width in (0, 2 pi - width), below pi
+    s_past = s_rel * cos_width - c_rel * table[j, 3]
+    return not (s_past > 0.0 and c_past > cos_width)
 
 
 @njit(cache=True, inline="always")

@@ -43,11 +43,14 @@ from swivel.solvers.closed_form_kernel import (
     UPPER,
     affine_at,
     affine_rate_at,
+    arc_table,
     branch_index,
+    direction_within,
     elbow_setup,
     pose_setup,
     representative,
     triple_angles,
+    triple_directions,
     triple_rates,
     wrap_to_pi,
 )
@@ -317,7 +320,7 @@ def brent_full(lo, hi, x, fx, ctx):
     return x, fx
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def margin_slopes(phi, ctx, g, slope):
     """Normalised margins g (7,) of the phi-dependent joints (others +inf) and their phi-derivatives at phi.
 
@@ -327,23 +330,25 @@ def margin_slopes(phi, ctx, g, slope):
     _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
     joints, triple_p = model[JOINTS], model[TRIPLE_P]
     s, c = math.sin(phi), math.cos(phi)
-    m_rate, rates = work[2], work[1, 1]
+    m_rate = work[2]
     ok = True
     for triple in range(2):
         affine_at(affine[triple], s, c, m)
         affine_rate_at(affine[triple], s, c, m_rate)
         root = shoulder_root if triple == 0 else wrist_root
         root_values(m, model, triple, root, q[4 * triple : 4 * triple + 3], work)
+        rates = slope[4 * triple : 4 * triple + 3]  # dt/dphi, turned into margin slopes below
         if not triple_rates(m, m_rate, triple_p[triple, 1], work[1, 0, 0], work[1, 0, 1], rates):
             ok = False
         for k in range(3):
             j = 4 * triple + k
-            g[j], slope[j] = math.inf, 0.0
             half = joints[HALF, j]
             if math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
                 below, above = q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]
                 g[j] = min(below, above) / half
                 slope[j] = (rates[k] if below <= above else -rates[k]) / half
+            else:
+                g[j], slope[j] = math.inf, 0.0
     g[ELBOW], slope[ELBOW] = math.inf, 0.0
     active, smallest = -1, math.inf
     for j in range(7):
@@ -353,71 +358,54 @@ def margin_slopes(phi, ctx, g, slope):
 
 
 @njit(cache=True, nogil=True)
-def refine_margin(lo, hi, x, fx, ctx, g, slope):
-    """Pure max_margin on the cell [lo, hi] around the best grid point x (cost fx = -w * margin), with slopes.
+def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
+    """A local maximum of one branch's margin in (lo, hi) from x (``g``, ``slope``: its state at x): (phi, margin).
 
-    The margin is the smallest of smooth joint margins, so a local maximum is where its slope (that of the
-    active joint) changes sign from + to -. With such a bracket, each step is Newton's on the kink between the
-    bracket ends' active joints (m_a = m_b) or a secant step on the active joint's slope (a smooth maximum),
-    kept inside the bracket (bisection otherwise): a few evaluations to PHI_TOLERANCE where Brent needs dozens.
-    Near a gimbal or without a sign change in the cell, Brent's method does it.
+    The margin is the smallest of smooth joint margins and does not exceed its value at x at either end (the
+    ends of a level set), so a maximum lies ahead of x in the direction of its slope. Each step goes to where
+    the joints' tangents predict the first turn: a kink (the active joint's tangent meets another's: Newton's
+    step on m_a - m_b) or, with the previous point's slope of the same joint, a smooth maximum (a secant step
+    on the slope); the bracket where the slope changes sign keeps every step inside (bisection otherwise).
+    Near a gimbal (unbounded rates) Brent's method finishes.
     """
     weight = ctx[5][W_MARGIN]
     active, ok = margin_slopes(x, ctx, g, slope)
-    if not ok:
-        return brent_full(lo, hi, x, fx, ctx)
-    if slope[active] == 0.0:
-        return x, fx
-    ahead = hi if slope[active] > 0.0 else lo
-    a_x, s_x = active, slope[active]
-    g_x, slope_x = g.copy(), slope.copy()
-    active_end, ok = margin_slopes(ahead, ctx, g, slope)
-    if not ok or (slope[active_end] > 0.0) == (s_x > 0.0):
-        return brent_full(lo, hi, x, fx, ctx)
-    if s_x > 0.0:
-        left, right = x, ahead
-        g_left, slope_left, a_left = g_x, slope_x, a_x
-        g_right, slope_right, a_right = g.copy(), slope.copy(), active_end
-    else:
-        left, right = ahead, x
-        g_left, slope_left, a_left = g.copy(), slope.copy(), active_end
-        g_right, slope_right, a_right = g_x, slope_x, a_x
-    last = x
-    g_last, slope_last = g_x, slope_x
+    best_x, best = x, g[active]
+    previous_x, previous_active = math.nan, -1
     for _ in range(60):
-        if right - left <= PHI_TOLERANCE:
-            break
-        candidate = math.nan
-        if a_left != a_right:  # a kink: Newton on m_a - m_b from the latest point
-            d = g_last[a_left] - g_last[a_right]
-            rate = slope_last[a_left] - slope_last[a_right]
-            if rate != 0.0:
-                candidate = last - d / rate
-        else:  # a smooth maximum of one joint's margin: secant on its slope between the bracket ends
-            j = a_left
-            if slope_left[j] != slope_right[j]:
-                candidate = left - slope_left[j] * (right - left) / (slope_right[j] - slope_left[j])
-        if not left < candidate < right:
-            candidate = 0.5 * (left + right)
-        step = abs(candidate - last)
-        active, ok = margin_slopes(candidate, ctx, g, slope)
         if not ok:
-            return brent_full(left, right, x, fx, ctx)
-        cost = -weight * g[active]
-        if cost < fx:
-            x, fx = candidate, cost
-        last = candidate
-        if slope[active] > 0.0:
-            left, a_left = candidate, active
-            g_left[:], slope_left[:] = g, slope
-            g_last, slope_last = g_left, slope_left
-        else:
-            right, a_right = candidate, active
-            g_right[:], slope_right[:] = g, slope
-            g_last, slope_last = g_right, slope_right
-        if step < 0.25 * PHI_TOLERANCE:
+            phi, cost = brent_full(lo, hi, best_x, -weight * best, ctx)
+            return phi, -cost / weight
+        rate = slope[active]
+        if rate == 0.0:
             break
-    return x, fx
+        if rate > 0.0:
+            lo = x
+        else:
+            hi = x
+        if hi - lo <= PHI_TOLERANCE:
+            break
+        step = math.inf  # signed distance to the first predicted turn, along the slope
+        for j in range(7):
+            if j != active and math.isfinite(g[j]) and (slope[j] - rate) * rate < 0.0:
+                step = min(step, (g[j] - g[active]) / abs(slope[j] - rate))
+        if previous_active == active and previous_slope[active] != rate:
+            secant = -rate * (x - previous_x) / (rate - previous_slope[active])
+            if secant * rate > 0.0:
+                step = min(step, abs(secant))
+        candidate = x + (step if rate > 0.0 else -step)
+        if not lo < candidate < hi:
+            candidate = 0.5 * (lo + hi)
+        previous_x, previous_active = x, active
+        previous_slope[:] = slope
+        moved = abs(candidate - x)
+        x = candidate
+        active, ok = margin_slopes(x, ctx, g, slope)
+        if ok and g[active] > best:
+            best_x, best = x, g[active]
+        if moved < 0.25 * PHI_TOLERANCE:
+            break
+    return best_x, best
 
 
 @njit(cache=True, nogil=True)
@@ -448,8 +436,9 @@ def join_wrap(intervals, count):
 def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
     """Intervals (wrap joined) where the branch's margin exceeds ``level``, into ``out``; returns their count."""
     _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
-    bounds, breakpoints, sets, set_counts, roots = buffers
+    bounds, table, breakpoints, sets, set_counts, roots = buffers
     level_bounds(model[JOINTS], level, bounds[0], bounds[1])
+    arc_table(bounds[0], bounds[1], model[JOINTS][OFFSET], table)
     for triple in range(2):
         root = shoulder_root if triple == 0 else wrist_root
         roots[0] = roots[1] = root
@@ -459,6 +448,7 @@ def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
             triple,
             bounds[0],
             bounds[1],
+            table,
             roots,
             feasible[triple],
             feasible_counts[triple],
@@ -478,11 +468,11 @@ def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
 
 
 @njit(cache=True, nogil=True)
-def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, candidates, g, slope):
+def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, candidates, g, slope, previous_slope):
     """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
 
     Each round ascends from the best interval midpoint of the candidate set to a local maximum
-    (:func:`refine_margin`), then computes exactly, as for the feasible set but with the limits moved inwards,
+    (:func:`ascend_margin`), then computes exactly, as for the feasible set but with the limits moved inwards,
     the set where the margin exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is
     global, otherwise it is the next round's candidate set.
     """
@@ -494,21 +484,23 @@ def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, c
         if n == 0:
             break
         start, start_margin, pick = math.nan, -math.inf, 0
-        for c in range(n):
+        for c in range(n if n > 1 else 0):
             mid = 0.5 * (candidates[c, 0] + candidates[c, 1])
             active, _ = margin_slopes(mid, ctx, g, slope)
-            if active < 0:  # no joint depends on phi: the margin is 1 everywhere, the smallest phi is chosen
-                return intervals[0, 0], -weight
-            if g[active] > start_margin:
+            if active >= 0 and g[active] > start_margin:
                 start, start_margin, pick = mid, g[active], c
         lo, hi = candidates[pick, 0], candidates[pick, 1]
-        if hi - lo >= 2.0 * math.pi:  # the whole circle: no ends to bracket the ascent, a cell around the start
-            lo, hi = start - 0.25 * math.pi, start + 0.25 * math.pi
-        phi, cost = refine_margin(lo, hi, start, -weight * start_margin, ctx, g, slope)
-        if -cost / weight > best_margin:
-            best_phi, best_margin = phi, -cost / weight
+        if n == 1:
+            start = 0.5 * (lo + hi)
+        if hi - lo >= 2.0 * math.pi:  # the whole circle: the margin at start + 2 pi is its margin at start
+            lo, hi = start - 2.0 * math.pi, start + 2.0 * math.pi
+        if margin_slopes(start, ctx, g, slope)[0] < 0:  # no joint depends on phi: margin 1, the smallest phi
+            return intervals[0, 0], -weight
+        phi, margin = ascend_margin(lo, hi, start, ctx, g, slope, previous_slope)
+        if margin > best_margin:
+            best_phi, best_margin = phi, margin
         n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, feasible, feasible_counts, buffers, candidates)
-    return wrap_to_pi(best_phi) if best_phi > math.pi else best_phi, -weight * best_margin
+    return wrap_to_pi(best_phi), -weight * best_margin
 
 
 @njit(cache=True, nogil=True)
@@ -546,7 +538,7 @@ def optimise_elbow(
     exact_phi = weights[W_MARGIN] == 0.0 and weights[W_Q] == 0.0
     pure_margin = weights[W_PHI] == 0.0 and weights[W_Q] == 0.0
     if pure_margin:
-        g, slope = np.empty(7), np.empty(7)
+        g, slope, previous_slope = np.empty(7), np.empty(7), np.empty(7)
         candidates = np.empty((MAX_INTERVALS, 2))
         for k in range(4):
             b = branches[k]
@@ -556,7 +548,7 @@ def optimise_elbow(
                 t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work
             )
             best_phi[b], best_cost[b] = maximise_margin(
-                intervals[b], counts[b], ctx, feasible, feasible_counts, buffers, candidates, g, slope
+                intervals[b], counts[b], ctx, feasible, feasible_counts, buffers, candidates, g, slope, previous_slope
             )
         return
     h = 2.0 * math.pi / GRID_PER_TURN
@@ -635,9 +627,10 @@ def arc_cuts(affine, model, breakpoints):
 
 @njit(cache=True, nogil=True)
 def root_sets(
-    affine, model, triple, lower, upper, roots, within, within_counts, breakpoints, sets, counts, m, theta, work
+    affine, model, triple, lower, upper, table, roots, within, within_counts, breakpoints, sets, counts, m, theta, work
 ):
-    """Phi intervals where roots ``roots[0]..roots[1]`` of one triple keep its three joints in [lower, upper].
+    """Phi intervals where roots ``roots[0]..roots[1]`` of one triple keep its three joints in [lower, upper]
+    (``table``: those bounds as :func:`arc_table` arcs).
 
     Into ``sets[root, :counts[root]]``. The triple's crossings of the bounds and its gimbal candidates cut the
     circle into arcs on which membership is constant; each arc is classified at its midpoint. An arc whose
@@ -662,7 +655,10 @@ def root_sets(
             if not have_m:
                 affine_at(affine[triple], math.sin(mid), math.cos(mid), m)
                 have_m = True
-            if not triple_within(m, model, triple, root, lower, upper, theta, work):
+            inside = triple_inside(m, model, triple, root, table, work)
+            if inside < 0:
+                inside = triple_within(m, model, triple, root, lower, upper, theta, work)
+            if not inside:
                 continue
             c = counts[root]
             if c > 0 and lo - open_end[root] <= 1e-15:  # adjacent (a skipped sliver arc in between)
@@ -708,6 +704,21 @@ def triple_within(m, model, triple, root, lower, upper, theta, work):
         if not lower[j] <= theta[k] <= upper[j]:
             return False
     return True
+
+
+@njit(cache=True, inline="always")
+def triple_inside(m, model, triple, root, table, work):
+    """:func:`triple_within` by the angles' cosines and sines (no atan2): 1 inside, 0 outside, -1 at a gimbal
+    (where the shared angles decide: call :func:`triple_within`)."""
+    singular = triple_directions(
+        m, model[TRIPLE_P][triple], model[TRIPLE_SCALARS][triple], root, model[TOLERANCES][GIMBAL_TOL], work
+    )
+    if singular:
+        return -1
+    for k in range(3):
+        if not direction_within(work[1, k, 0], work[1, k, 1], table, 4 * triple + k):
+            return 0
+    return 1
 
 
 @njit(cache=True, nogil=True)
@@ -795,8 +806,11 @@ def resolve_batch(
     circle = np.empty((2, 1, 2))
     circle[:, 0, 0], circle[:, 0, 1] = -math.pi, math.pi
     circle_counts = np.ones(2, dtype=np.int64)
+    limit_table = np.empty((7, 5))
+    arc_table(joints[LOWER], joints[UPPER], joints[OFFSET], limit_table)
     level_buffers = (
         np.empty((2, 7)),
+        np.empty((7, 5)),
         np.empty(MAX_BREAKPOINTS),
         np.empty((2, 2, MAX_INTERVALS, 2)),
         np.zeros((2, 2), dtype=np.int64),
@@ -843,6 +857,7 @@ def resolve_batch(
                     triple,
                     joints[LOWER],
                     joints[UPPER],
+                    limit_table,
                     both_roots,
                     circle,
                     circle_counts,
