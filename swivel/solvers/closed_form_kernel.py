@@ -89,16 +89,18 @@ def triple_consistent(m, triple_scalars):
     return -1.0 - 1e-9 <= c <= 1.0 + 1e-9
 
 
+# Hot path: arrays go in whole with their indices and results come back as scalars; a view or a tuple of
+# arrays unpacked per call costs numba a reference count per array, more than the arithmetic here.
 @njit(cache=True, inline="always")
-def triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work):
-    """Cosines and sines of the three angles of root ``root`` (0: t2 = base + x, 1: base - x) of
-    ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``, into ``work[1, k, :2]`` for t_(k+1), without trigonometric calls.
+def triple_directions(m, triple_p, triple_scalars, triple, root, gimbal_tolerance, work):
+    """Cosines and sines of the three angles of root ``root`` (0: t2 = base + x, 1: base - x) of triple
+    ``triple``, ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``, without trigonometric calls.
 
-    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[0]`` receives P1 Rz(t2)). Returns True at a gimbal
-    (axis 3 along axis 1), where t1 is set to 0 and t3 carries the coupled rotation.
+    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[0]`` receives P1 Rz(t2)). Returns
+    ``(c1, s1, c2, s2, c3, s3, gimbal_sign, singular)``; at a gimbal (axis 3 along axis 1) t1 is set to 0, t3
+    carries the coupled rotation, and ``gimbal_sign`` says whether axes 1 and 3 point the same way.
     """
-    rho, delta = triple_scalars[TRIPLE_RHO], triple_scalars[TRIPLE_DELTA]
-    a, directions = work[0], work[1]
+    rho, delta = triple_scalars[triple, TRIPLE_RHO], triple_scalars[triple, TRIPLE_DELTA]
     # rho cos(x) + delta = y_z (y = m e_z); 1 -+ cos(x) from the in-plane part of y keeps full precision near
     # a gimbal, where acos(y_z) would lose half the digits.
     y_z = m[2, 2]
@@ -111,16 +113,22 @@ def triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work):
     sin_x = math.sqrt(one_minus_cos * one_plus_cos)
     if root == 1:
         sin_x = -sin_x
-    cos_base, sin_base = triple_scalars[TRIPLE_COS_BASE], triple_scalars[TRIPLE_SIN_BASE]
+    cos_base, sin_base = triple_scalars[triple, TRIPLE_COS_BASE], triple_scalars[triple, TRIPLE_SIN_BASE]
     c2 = cos_base * cos_x - sin_base * sin_x
     s2 = sin_base * cos_x + cos_base * sin_x
-    p1, p2 = p[1], p[2]
-    for i in range(3):  # a = P1 Rz(t2)
-        a[i, 0] = c2 * p1[i, 0] + s2 * p1[i, 1]
-        a[i, 1] = c2 * p1[i, 1] - s2 * p1[i, 0]
-        a[i, 2] = p1[i, 2]
-    axis_x = a[0, 0] * p2[0, 2] + a[0, 1] * p2[1, 2] + a[0, 2] * p2[2, 2]  # axis 3 = a P2 e_z
-    axis_y = a[1, 0] * p2[0, 2] + a[1, 1] * p2[1, 2] + a[1, 2] * p2[2, 2]
+    for i in range(3):  # work[0] = P1 Rz(t2)
+        work[0, i, 0] = c2 * triple_p[triple, 1, i, 0] + s2 * triple_p[triple, 1, i, 1]
+        work[0, i, 1] = c2 * triple_p[triple, 1, i, 1] - s2 * triple_p[triple, 1, i, 0]
+        work[0, i, 2] = triple_p[triple, 1, i, 2]
+    # a P2 (a = work[0]): column 2 is axis 3, columns 0 and 1 give t3.
+    for i in range(3):
+        for col in range(3):
+            work[1, i, col] = (
+                work[0, i, 0] * triple_p[triple, 2, 0, col]
+                + work[0, i, 1] * triple_p[triple, 2, 1, col]
+                + work[0, i, 2] * triple_p[triple, 2, 2, col]
+            )
+    axis_x, axis_y = work[1, 0, 2], work[1, 1, 2]
     axis_norm = math.sqrt(axis_x * axis_x + axis_y * axis_y)
     singular = axis_norm < gimbal_tolerance
     if singular:
@@ -130,43 +138,66 @@ def triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work):
         c1 = (axis_x * m[0, 2] + axis_y * m[1, 2]) / scale
         s1 = (axis_x * m[1, 2] - axis_y * m[0, 2]) / scale
     # t3 from K = (Rz(t1) a P2)^T m = Rz(t3): only K[0, 0] and K[1, 0] are needed.
+    c3 = s3 = 0.0
     for col in range(2):
-        m0 = a[0, 0] * p2[0, col] + a[0, 1] * p2[1, col] + a[0, 2] * p2[2, col]
-        m1 = a[1, 0] * p2[0, col] + a[1, 1] * p2[1, col] + a[1, 2] * p2[2, col]
-        m2 = a[2, 0] * p2[0, col] + a[2, 1] * p2[1, col] + a[2, 2] * p2[2, col]
+        m0, m1, m2 = work[1, 0, col], work[1, 1, col], work[1, 2, col]
         r0, r1 = c1 * m0 - s1 * m1, s1 * m0 + c1 * m1
-        directions[2, col] = r0 * m[0, 0] + r1 * m[1, 0] + m2 * m[2, 0]
-    directions[0, 0], directions[0, 1] = c1, s1
-    directions[1, 0], directions[1, 1] = c2, s2
-    return singular
+        value = r0 * m[0, 0] + r1 * m[1, 0] + m2 * m[2, 0]
+        if col == 0:
+            c3 = value
+        else:
+            s3 = value
+    gimbal_sign = 1.0 if work[1, 2, 2] >= 0 else -1.0
+    return c1, s1, c2, s2, c3, s3, gimbal_sign, singular
 
 
-@njit(cache=True, nogil=True)
-def triple_angles(m, p, triple_scalars, joints, first, root, gimbal_tolerance, theta, work):
-    """Joint variables (3,) of root ``root`` (0: t2 = base + x, 1: base - x) of ``m = Rz(t1) P1 Rz(t2) P2 Rz(t3)``.
+@njit(cache=True, inline="always")
+def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tolerance, work):
+    """Joint variables of root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) for ``m = P0^T R``.
 
-    ``m`` is ``P0^T R``; ``work`` a (3, 3, 3) buffer (``work[1, k, :2]`` receives cos, sin of t_(k+1), see
-    :func:`triple_directions`). Returns True at a gimbal (axis 3 along axis 1), where the coupled rotation is
-    shared so that both outer joints sit equally deep inside their limits. Three atan2 per call: the sines and
-    cosines of the angles come from the same vectors, not from trigonometric calls.
+    Returns ``(theta_a, theta_b, theta_c, singular)``, the triple's joints in order, and True at a gimbal
+    (axis 3 along axis 1), where the coupled rotation is shared so that both outer joints sit equally deep
+    inside their limits. Three atan2 per call: the sines and cosines come from :func:`triple_directions`.
     """
-    singular = triple_directions(m, p, triple_scalars, root, gimbal_tolerance, work)
-    directions = work[1]
-    th1 = math.atan2(directions[0, 1], directions[0, 0]) - joints[OFFSET, first]
-    th2 = math.atan2(directions[1, 1], directions[1, 0]) - joints[OFFSET, first + 1]
-    th3 = math.atan2(directions[2, 1], directions[2, 0]) - joints[OFFSET, first + 2]
+    c1, s1, c2, s2, c3, s3, sign, singular = triple_directions(
+        m, triple_p, triple_scalars, triple, root, gimbal_tolerance, work
+    )
+    first = 4 * triple
+    th1 = math.atan2(s1, c1) - joints[OFFSET, first]
+    th2 = math.atan2(s2, c2) - joints[OFFSET, first + 1]
+    th3 = math.atan2(s3, c3) - joints[OFFSET, first + 2]
     if singular:
-        a, p2 = work[0], p[2]
-        middle22 = a[2, 0] * p2[0, 2] + a[2, 1] * p2[1, 2] + a[2, 2] * p2[2, 2]
-        sign = 1.0 if middle22 >= 0 else -1.0
         centre1, centre3 = joints[CENTRE, first], joints[CENTRE, first + 2]
         half1, half3 = joints[HALF, first], joints[HALF, first + 2]
         sigma = th1 + sign * th3
         excess = wrap_to_pi(sigma - (centre1 + sign * centre3))
         th1 = centre1 + excess * half1 / (half1 + half3)
         th3 = sign * (sigma - th1)
-    theta[0], theta[1], theta[2] = th1, th2, th3
-    return singular
+    return th1, th2, th3, singular
+
+
+@njit(cache=True, inline="always")
+def triple_rates(m, m_rate, triple_p, triple, cos_t1, sin_t1):
+    """Joint rates dt/dphi of a triple solution of ``m`` moving at ``m_rate`` = dm/dphi: ``(r1, r2, r3, ok)``.
+
+    The angular velocity of the triple, vee(m' m^T), is t1' z1 + t2' z2 + t3' z3 with the joint axes z1 = e_z,
+    z2 = Rz(t1) P1 e_z, z3 = m e_z; Cramer's rule solves for the rates. ``ok`` is False near a gimbal (z1 and
+    z3 parallel), where the rates are unbounded.
+    """
+    wx = m_rate[2, 0] * m[1, 0] + m_rate[2, 1] * m[1, 1] + m_rate[2, 2] * m[1, 2]
+    wy = m_rate[0, 0] * m[2, 0] + m_rate[0, 1] * m[2, 1] + m_rate[0, 2] * m[2, 2]
+    wz = m_rate[1, 0] * m[0, 0] + m_rate[1, 1] * m[0, 1] + m_rate[1, 2] * m[0, 2]
+    z2x = cos_t1 * triple_p[triple, 1, 0, 2] - sin_t1 * triple_p[triple, 1, 1, 2]
+    z2y = sin_t1 * triple_p[triple, 1, 0, 2] + cos_t1 * triple_p[triple, 1, 1, 2]
+    z2z = triple_p[triple, 1, 2, 2]
+    z3x, z3y, z3z = m[0, 2], m[1, 2], m[2, 2]
+    det = z2x * z3y - z2y * z3x
+    if abs(det) < 1e-9:
+        return 0.0, 0.0, 0.0, False
+    r1 = (wx * (z2y * z3z - z2z * z3y) + wy * (z2z * z3x - z2x * z3z) + wz * det) / det
+    r2 = (wx * z3y - wy * z3x) / det
+    r3 = (wy * z2x - wx * z2y) / det
+    return r1, r2, r3, True
 
 
 @njit(cache=True, nogil=True)
@@ -199,30 +230,6 @@ def direction_within(c, s, table, j):
     c_past = c_rel * cos_width + s_rel * table[j, 3]  # outside: delta - width in (0, 2 pi - width), below pi
     s_past = s_rel * cos_width - c_rel * table[j, 3]
     return not (s_past > 0.0 and c_past > cos_width)
-
-
-@njit(cache=True, inline="always")
-def triple_rates(m, m_rate, p1, cos_t1, sin_t1, rates):
-    """Joint rates dt/dphi (3,) of a triple solution of ``m`` moving at ``m_rate`` = dm/dphi.
-
-    The angular velocity of the triple, vee(m' m^T), is t1' z1 + t2' z2 + t3' z3 with the joint axes z1 = e_z,
-    z2 = Rz(t1) P1 e_z, z3 = m e_z; Cramer's rule solves for the rates. Returns False near a gimbal (z1 and z3
-    parallel), where the rates are unbounded.
-    """
-    wx = m_rate[2, 0] * m[1, 0] + m_rate[2, 1] * m[1, 1] + m_rate[2, 2] * m[1, 2]
-    wy = m_rate[0, 0] * m[2, 0] + m_rate[0, 1] * m[2, 1] + m_rate[0, 2] * m[2, 2]
-    wz = m_rate[1, 0] * m[0, 0] + m_rate[1, 1] * m[0, 1] + m_rate[1, 2] * m[0, 2]
-    z2x = cos_t1 * p1[0, 2] - sin_t1 * p1[1, 2]
-    z2y = sin_t1 * p1[0, 2] + cos_t1 * p1[1, 2]
-    z2z = p1[2, 2]
-    z3x, z3y, z3z = m[0, 2], m[1, 2], m[2, 2]
-    det = z2x * z3y - z2y * z3x
-    if abs(det) < 1e-9:
-        return False
-    rates[0] = (wx * (z2y * z3z - z2z * z3y) + wy * (z2z * z3x - z2x * z3z) + wz * det) / det
-    rates[1] = (wx * z3y - wy * z3x) / det
-    rates[2] = (wy * z2x - wx * z2y) / det
-    return True
 
 
 # ------------------------------------------------------------------------------------------ set-up
@@ -320,18 +327,19 @@ def elbow_setup(elbow_root, x4, model, frame, rotation7, affine, work, work3):
 
 
 @njit(cache=True, inline="always")
-def affine_at(affine, sin_phi, cos_phi, out):
+def affine_at(affine, triple, sin_phi, cos_phi, out):
+    """``P0^T R`` of triple ``triple`` at phi from its affine form ``affine[triple, (sin, cos, 1)]``."""
     for i in range(3):
         for j in range(3):
-            out[i, j] = affine[0, i, j] * sin_phi + affine[1, i, j] * cos_phi + affine[2, i, j]
+            out[i, j] = affine[triple, 0, i, j] * sin_phi + affine[triple, 1, i, j] * cos_phi + affine[triple, 2, i, j]
 
 
 @njit(cache=True, inline="always")
-def affine_rate_at(affine, sin_phi, cos_phi, out):
+def affine_rate_at(affine, triple, sin_phi, cos_phi, out):
     """d/dphi of :func:`affine_at`."""
     for i in range(3):
         for j in range(3):
-            out[i, j] = affine[0, i, j] * cos_phi - affine[1, i, j] * sin_phi
+            out[i, j] = affine[triple, 0, i, j] * cos_phi - affine[triple, 1, i, j] * sin_phi
 
 
 @njit(cache=True, inline="always")
@@ -391,20 +399,15 @@ def solve_batch(
             t4, is_straight = elbow_setup(elbow_root, x4, model, frame, rotation7, affine, setup_work, setup_work3)
             straight = straight or is_straight
             for triple in range(2):  # both roots of the shoulder (0) and wrist (1) triples
-                affine_at(affine[triple], sin_phi, cos_phi, m)
+                affine_at(affine, triple, sin_phi, cos_phi, m)
                 reachable = reachable and triple_consistent(m, triple_scalars[triple])
                 for root in range(2):
-                    singular[triple, root] = triple_angles(
-                        m,
-                        triple_p[triple],
-                        triple_scalars[triple],
-                        joints,
-                        4 * triple,
-                        root,
-                        gimbal_tolerance,
-                        roots[triple, root],
-                        triple_work,
-                    )
+                    (
+                        roots[triple, root, 0],
+                        roots[triple, root, 1],
+                        roots[triple, root, 2],
+                        singular[triple, root],
+                    ) = triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tolerance, triple_work)
             for shoulder_root in range(2):
                 for wrist_root in range(2):
                     q[0:3] = roots[0, shoulder_root]

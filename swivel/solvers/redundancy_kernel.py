@@ -198,47 +198,58 @@ def branch_context(t4, affine, model, shoulder_root, wrist_root, weights, phi0, 
     return (t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work)
 
 
-@njit(cache=True, nogil=True, inline="always")
-def root_values(m, model, triple, root, theta, work):
-    """Joint values (3,) of one root of one triple (0 shoulder, 1 wrist) for m = P0^T R, shifted into the limits."""
-    joints, tolerances = model[JOINTS], model[TOLERANCES]
-    first = 4 * triple
-    triple_angles(
-        m,
-        model[TRIPLE_P][triple],
-        model[TRIPLE_SCALARS][triple],
-        joints,
-        first,
-        root,
-        tolerances[GIMBAL_TOL],
-        theta,
-        work,
+@njit(cache=True, inline="always")
+def root_values(m, triple_p, triple_scalars, joints, tolerances, triple, root, work):
+    """Joint values of one root of one triple (0 shoulder, 1 wrist) for m = P0^T R, shifted into the limits.
+
+    Returns the triple's three values and whether it is at a gimbal.
+    """
+    th1, th2, th3, singular = triple_angles(
+        m, triple_p, triple_scalars, joints, triple, root, tolerances[GIMBAL_TOL], work
     )
-    for k in range(3):
-        j = first + k
-        theta[k] = representative(theta[k], joints[LOWER, j], joints[UPPER, j], tolerances[LIMIT_TOL])
+    first, tolerance = 4 * triple, tolerances[LIMIT_TOL]
+    v1 = representative(th1, joints[LOWER, first], joints[UPPER, first], tolerance)
+    v2 = representative(th2, joints[LOWER, first + 1], joints[UPPER, first + 1], tolerance)
+    v3 = representative(th3, joints[LOWER, first + 2], joints[UPPER, first + 2], tolerance)
+    return v1, v2, v3, singular
 
 
 @njit(cache=True, nogil=True)
 def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work):
     """Joint values q (7,) of one branch at swivel angle phi, shifted into the limits (m, work: buffers)."""
-    joints, tolerances = model[JOINTS], model[TOLERANCES]
+    triple_p, triple_scalars, joints, tolerances = (
+        model[TRIPLE_P],
+        model[TRIPLE_SCALARS],
+        model[JOINTS],
+        model[TOLERANCES],
+    )
     s, c = math.sin(phi), math.cos(phi)
-    affine_at(affine[0], s, c, m)
-    root_values(m, model, 0, shoulder_root, q[0:3], work)
-    affine_at(affine[1], s, c, m)
-    root_values(m, model, 1, wrist_root, q[4:7], work)
+    for triple in range(2):
+        affine_at(affine, triple, s, c, m)
+        root = shoulder_root if triple == 0 else wrist_root
+        first = 4 * triple
+        q[first], q[first + 1], q[first + 2], _ = root_values(
+            m, triple_p, triple_scalars, joints, tolerances, triple, root, work
+        )
     q[3] = representative(t4 - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], tolerances[LIMIT_TOL])
 
 
 @njit(cache=True, nogil=True)
 def root_angles(phi, affine, model, theta, m, work):
     """Joint values of both roots of both triples at phi, shifted into the limits: theta[triple, root, 3]."""
+    triple_p, triple_scalars, joints, tolerances = (
+        model[TRIPLE_P],
+        model[TRIPLE_SCALARS],
+        model[JOINTS],
+        model[TOLERANCES],
+    )
     s, c = math.sin(phi), math.cos(phi)
     for triple in range(2):
-        affine_at(affine[triple], s, c, m)
+        affine_at(affine, triple, s, c, m)
         for root in range(2):
-            root_values(m, model, triple, root, theta[triple, root], work)
+            theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _ = root_values(
+                m, triple_p, triple_scalars, joints, tolerances, triple, root, work
+            )
 
 
 @njit(cache=True, nogil=True)
@@ -320,33 +331,36 @@ def brent_full(lo, hi, x, fx, ctx):
     return x, fx
 
 
-@njit(cache=True, nogil=True, inline="always")
-def margin_slopes(phi, ctx, g, slope):
-    """Normalised margins g (7,) of the phi-dependent joints (others +inf) and their phi-derivatives at phi.
+@njit(cache=True, inline="always")
+def margin_slopes(
+    phi, affine, triple_p, triple_scalars, joints, tolerances, shoulder_root, wrist_root, q, m, m_rate, work, g, slope
+):
+    """Normalised margins g (7,) of the phi-dependent joints (others +inf) and their phi-derivatives at phi,
+    for one branch (its joint values into q).
 
     Returns ``(active, ok)``: the joint with the smallest margin, and False where a triple is at a gimbal (its
     rates unbounded) or no joint depends on phi.
     """
-    _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
-    joints, triple_p = model[JOINTS], model[TRIPLE_P]
     s, c = math.sin(phi), math.cos(phi)
-    m_rate = work[2]
     ok = True
     for triple in range(2):
-        affine_at(affine[triple], s, c, m)
-        affine_rate_at(affine[triple], s, c, m_rate)
-        root = shoulder_root if triple == 0 else wrist_root
-        root_values(m, model, triple, root, q[4 * triple : 4 * triple + 3], work)
-        rates = slope[4 * triple : 4 * triple + 3]  # dt/dphi, turned into margin slopes below
-        if not triple_rates(m, m_rate, triple_p[triple, 1], work[1, 0, 0], work[1, 0, 1], rates):
-            ok = False
+        affine_at(affine, triple, s, c, m)
+        affine_rate_at(affine, triple, s, c, m_rate)
+        first = 4 * triple
+        q[first], q[first + 1], q[first + 2], singular = root_values(
+            m, triple_p, triple_scalars, joints, tolerances, triple, shoulder_root if triple == 0 else wrist_root, work
+        )
+        t1 = q[first] + joints[OFFSET, first]
+        r1, r2, r3, finite = triple_rates(m, m_rate, triple_p, triple, math.cos(t1), math.sin(t1))
+        ok = ok and finite and not singular
         for k in range(3):
-            j = 4 * triple + k
+            j = first + k
+            rate = r1 if k == 0 else (r2 if k == 1 else r3)
             half = joints[HALF, j]
             if math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
                 below, above = q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]
                 g[j] = min(below, above) / half
-                slope[j] = (rates[k] if below <= above else -rates[k]) / half
+                slope[j] = (rate if below <= above else -rate) / half
             else:
                 g[j], slope[j] = math.inf, 0.0
     g[ELBOW], slope[ELBOW] = math.inf, 0.0
@@ -359,7 +373,8 @@ def margin_slopes(phi, ctx, g, slope):
 
 @njit(cache=True, nogil=True)
 def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
-    """A local maximum of one branch's margin in (lo, hi) from x (``g``, ``slope``: its state at x): (phi, margin).
+    """A local maximum of one branch's margin in (lo, hi) from x: ``(phi, margin)`` (margin -inf when no joint
+    depends on phi).
 
     The margin is the smallest of smooth joint margins and does not exceed its value at x at either end (the
     ends of a level set), so a maximum lies ahead of x in the direction of its slope. Each step goes to where
@@ -368,8 +383,20 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
     on the slope); the bracket where the slope changes sign keeps every step inside (bisection otherwise).
     Near a gimbal (unbounded rates) Brent's method finishes.
     """
-    weight = ctx[5][W_MARGIN]
-    active, ok = margin_slopes(x, ctx, g, slope)
+    _, affine, model, shoulder_root, wrist_root, weights, _, _, _, q, m, work = ctx
+    triple_p, triple_scalars, joints, tolerances = (
+        model[TRIPLE_P],
+        model[TRIPLE_SCALARS],
+        model[JOINTS],
+        model[TOLERANCES],
+    )
+    m_rate = np.empty((3, 3))
+    weight = weights[W_MARGIN]
+    active, ok = margin_slopes(
+        x, affine, triple_p, triple_scalars, joints, tolerances, shoulder_root, wrist_root, q, m, m_rate, work, g, slope
+    )
+    if active < 0:
+        return x, -math.inf
     best_x, best = x, g[active]
     previous_x, previous_active = math.nan, -1
     for _ in range(60):
@@ -385,7 +412,7 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
             hi = x
         if hi - lo <= PHI_TOLERANCE:
             break
-        step = math.inf  # signed distance to the first predicted turn, along the slope
+        step = math.inf  # distance to the first predicted turn, along the slope
         for j in range(7):
             if j != active and math.isfinite(g[j]) and (slope[j] - rate) * rate < 0.0:
                 step = min(step, (g[j] - g[active]) / abs(slope[j] - rate))
@@ -400,7 +427,22 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
         previous_slope[:] = slope
         moved = abs(candidate - x)
         x = candidate
-        active, ok = margin_slopes(x, ctx, g, slope)
+        active, ok = margin_slopes(
+            x,
+            affine,
+            triple_p,
+            triple_scalars,
+            joints,
+            tolerances,
+            shoulder_root,
+            wrist_root,
+            q,
+            m,
+            m_rate,
+            work,
+            g,
+            slope,
+        )
         if ok and g[active] > best:
             best_x, best = x, g[active]
         if moved < 0.25 * PHI_TOLERANCE:
@@ -471,10 +513,10 @@ def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
 def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, candidates, g, slope, previous_slope):
     """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
 
-    Each round ascends from the best interval midpoint of the candidate set to a local maximum
-    (:func:`ascend_margin`), then computes exactly, as for the feasible set but with the limits moved inwards,
-    the set where the margin exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is
-    global, otherwise it is the next round's candidate set.
+    Each round ascends from the widest interval of the candidate set to a local maximum (:func:`ascend_margin`),
+    then computes exactly, as for the feasible set but with the limits moved inwards, the set where the margin
+    exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is global, otherwise it is the
+    next round's candidate set.
     """
     weight = ctx[5][W_MARGIN]
     candidates[:count] = intervals[:count]
@@ -483,20 +525,17 @@ def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, c
     for _ in range(MAX_ROUNDS):
         if n == 0:
             break
-        start, start_margin, pick = math.nan, -math.inf, 0
-        for c in range(n if n > 1 else 0):
-            mid = 0.5 * (candidates[c, 0] + candidates[c, 1])
-            active, _ = margin_slopes(mid, ctx, g, slope)
-            if active >= 0 and g[active] > start_margin:
-                start, start_margin, pick = mid, g[active], c
+        pick = 0
+        for c in range(1, n):
+            if candidates[c, 1] - candidates[c, 0] > candidates[pick, 1] - candidates[pick, 0]:
+                pick = c
         lo, hi = candidates[pick, 0], candidates[pick, 1]
-        if n == 1:
-            start = 0.5 * (lo + hi)
+        start = 0.5 * (lo + hi)
         if hi - lo >= 2.0 * math.pi:  # the whole circle: the margin at start + 2 pi is its margin at start
             lo, hi = start - 2.0 * math.pi, start + 2.0 * math.pi
-        if margin_slopes(start, ctx, g, slope)[0] < 0:  # no joint depends on phi: margin 1, the smallest phi
-            return intervals[0, 0], -weight
         phi, margin = ascend_margin(lo, hi, start, ctx, g, slope, previous_slope)
+        if margin == -math.inf:  # no joint depends on phi: margin 1 everywhere, the smallest phi is chosen
+            return intervals[0, 0], -weight
         if margin > best_margin:
             best_phi, best_margin = phi, margin
         n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, feasible, feasible_counts, buffers, candidates)
@@ -534,7 +573,12 @@ def optimise_elbow(
     all four branches per evaluation, and Brent's method refines each branch's best grid point within its grid
     cell. ``feasible[triple, root]`` are the feasible sets of the triples' roots (``feasible_counts`` long).
     """
-    joints = model[JOINTS]
+    triple_p, triple_scalars, joints, tolerances = (
+        model[TRIPLE_P],
+        model[TRIPLE_SCALARS],
+        model[JOINTS],
+        model[TOLERANCES],
+    )
     exact_phi = weights[W_MARGIN] == 0.0 and weights[W_Q] == 0.0
     pure_margin = weights[W_PHI] == 0.0 and weights[W_Q] == 0.0
     if pure_margin:
@@ -597,9 +641,11 @@ def optimise_elbow(
                     if have_root[triple, root]:
                         continue
                     if not have_m[triple]:
-                        affine_at(affine[triple], sin_phi, cos_phi, m_at[triple])
+                        affine_at(affine, triple, sin_phi, cos_phi, m_at[triple])
                         have_m[triple] = True
-                    root_values(m_at[triple], model, triple, root, theta[triple, root], work)
+                    theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _ = root_values(
+                        m_at[triple], triple_p, triple_scalars, joints, tolerances, triple, root, work
+                    )
                     have_root[triple, root] = True
                 q[0:3], q[3], q[4:7] = theta[0, roots[k, 0]], elbow_q, theta[1, roots[k, 2]]
                 cost = cost_of(q, phi, joints, weights, phi0, q_ref, q_weights)
@@ -637,6 +683,7 @@ def root_sets(
     midpoint is outside ``within[root, :within_counts[root]]`` is skipped: a level set lies inside the feasible
     set, so its arcs do too (pass the full circle to classify every arc).
     """
+    triple_p, triple_scalars, gimbal_tolerance = model[TRIPLE_P], model[TRIPLE_SCALARS], model[TOLERANCES][GIMBAL_TOL]
     count = triple_crossings(affine, model, triple, lower, upper, breakpoints, 0)
     breakpoints[count] = -math.pi
     breakpoints[count + 1] = math.pi
@@ -650,12 +697,12 @@ def root_sets(
         mid = 0.5 * (lo + hi)
         have_m = False
         for root in range(roots[0], roots[1] + 1):
-            if not contains(within[root], within_counts[root], mid):
+            if not contains(within, root, within_counts[root], mid):
                 continue
             if not have_m:
-                affine_at(affine[triple], math.sin(mid), math.cos(mid), m)
+                affine_at(affine, triple, math.sin(mid), math.cos(mid), m)
                 have_m = True
-            inside = triple_inside(m, model, triple, root, table, work)
+            inside = triple_inside(m, triple_p, triple_scalars, gimbal_tolerance, triple, root, table, work)
             if inside < 0:
                 inside = triple_within(m, model, triple, root, lower, upper, theta, work)
             if not inside:
@@ -671,10 +718,10 @@ def root_sets(
 
 
 @njit(cache=True, inline="always")
-def contains(intervals, count, phi):
-    """Whether phi lies in one of the sorted intervals ``intervals[:count]``."""
+def contains(intervals, row, count, phi):
+    """Whether phi lies in one of the sorted intervals ``intervals[row, :count]``."""
     for c in range(count):
-        if intervals[c, 0] <= phi <= intervals[c, 1]:
+        if intervals[row, c, 0] <= phi <= intervals[row, c, 1]:
             return True
     return False
 
@@ -698,7 +745,9 @@ def intersect(a, na, b, nb, out):
 @njit(cache=True, nogil=True, inline="always")
 def triple_within(m, model, triple, root, lower, upper, theta, work):
     """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints in [lower, upper]."""
-    root_values(m, model, triple, root, theta, work)
+    theta[0], theta[1], theta[2], _ = root_values(
+        m, model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS], model[TOLERANCES], triple, root, work
+    )
     for k in range(3):
         j = 4 * triple + k
         if not lower[j] <= theta[k] <= upper[j]:
@@ -707,18 +756,21 @@ def triple_within(m, model, triple, root, lower, upper, theta, work):
 
 
 @njit(cache=True, inline="always")
-def triple_inside(m, model, triple, root, table, work):
+def triple_inside(m, triple_p, triple_scalars, gimbal_tolerance, triple, root, table, work):
     """:func:`triple_within` by the angles' cosines and sines (no atan2): 1 inside, 0 outside, -1 at a gimbal
     (where the shared angles decide: call :func:`triple_within`)."""
-    singular = triple_directions(
-        m, model[TRIPLE_P][triple], model[TRIPLE_SCALARS][triple], root, model[TOLERANCES][GIMBAL_TOL], work
+    c1, s1, c2, s2, c3, s3, _, singular = triple_directions(
+        m, triple_p, triple_scalars, triple, root, gimbal_tolerance, work
     )
     if singular:
         return -1
-    for k in range(3):
-        if not direction_within(work[1, k, 0], work[1, k, 1], table, 4 * triple + k):
-            return 0
-    return 1
+    first = 4 * triple
+    inside = (
+        direction_within(c1, s1, table, first)
+        and direction_within(c2, s2, table, first + 1)
+        and direction_within(c3, s3, table, first + 2)
+    )
+    return 1 if inside else 0
 
 
 @njit(cache=True, nogil=True)
