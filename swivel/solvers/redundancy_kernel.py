@@ -35,11 +35,13 @@ from swivel.solvers.closed_form_kernel import (
     LOWER,
     OFFSET,
     TOLERANCES,
-    TRIPLE_BASE,
+    TRIPLE_COS_BASE,
     TRIPLE_DELTA,
     TRIPLE_P,
     TRIPLE_RHO,
     TRIPLE_SCALARS,
+    TRIPLE_SIN_BASE,
+    TWO_PI,
     UPPER,
     affine_at,
     affine_rate_at,
@@ -90,56 +92,56 @@ def _add_roots(a, b, c, out, count):
 # nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
 # GIL and the server's event loop keeps answering.
 @njit(cache=True, nogil=True)
-def triple_crossings(affine, model, triple, lower_bounds, upper_bounds, out, count):
+def triple_crossings(affine, model, triple, table, out, count):
     """Append every phi at which a joint of triple ``triple`` meets one of its bounds (both roots of the triple),
-    and the stationary points of its M_zz. ``lower_bounds``, ``upper_bounds`` (7,): the joint limits, or the
-    bounds of a margin level set (:func:`level_bounds`)."""
-    triple_p, triple_scalars, joints = model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS]
-    p1, p2 = triple_p[triple, 1], triple_p[triple, 2]
+    and the stationary points of its M_zz. ``table``: the bounds as :func:`arc_table` arcs (the joint limits,
+    or the bounds of a margin level set)."""
+    triple_p, triple_scalars = model[TRIPLE_P], model[TRIPLE_SCALARS]
     rho = triple_scalars[triple, TRIPLE_RHO]
-    base, delta = triple_scalars[triple, TRIPLE_BASE], triple_scalars[triple, TRIPLE_DELTA]
-    sin_a, cos_a, const_a = affine[triple, 0], affine[triple, 1], affine[triple, 2]
+    cos_base, sin_base = triple_scalars[triple, TRIPLE_COS_BASE], triple_scalars[triple, TRIPLE_SIN_BASE]
+    delta = triple_scalars[triple, TRIPLE_DELTA]
     # Stationary points of M_zz: where the middle joint is extremal (and a gimbal may occur).
-    psi = math.atan2(sin_a[2, 2], cos_a[2, 2])
+    psi = math.atan2(affine[triple, 0, 2, 2], affine[triple, 1, 2, 2])
     if count + 2 <= out.shape[0]:
         out[count] = wrap_to_pi(psi)
         out[count + 1] = wrap_to_pi(psi + math.pi)
         count += 2
     for local in range(3):
         joint = 4 * triple + local
-        lower, upper = lower_bounds[joint], upper_bounds[joint]
-        if not (math.isfinite(lower) and math.isfinite(upper)) or upper - lower >= 2.0 * math.pi:
+        if table[joint, 4] == math.inf:
             continue
-        for limit in (lower, upper):
-            t = limit + joints[OFFSET, joint]
-            ct, st = math.cos(t), math.sin(t)
+        for end in range(2):  # t = lower + offset, then t = upper + offset
+            ct, st = table[joint, 0], table[joint, 1]
+            if end == 1:
+                ct, st = ct * table[joint, 2] - st * table[joint, 3], st * table[joint, 2] + ct * table[joint, 3]
             if local == 0:
-                g0 = ct * p1[0, 2] - st * p1[1, 2]
-                g1 = st * p1[0, 2] + ct * p1[1, 2]
-                g2 = p1[2, 2]
-                a = g0 * sin_a[0, 2] + g1 * sin_a[1, 2] + g2 * sin_a[2, 2]
-                b = g0 * cos_a[0, 2] + g1 * cos_a[1, 2] + g2 * cos_a[2, 2]
-                c = g0 * const_a[0, 2] + g1 * const_a[1, 2] + g2 * const_a[2, 2] - p2[2, 2]
+                g0 = ct * triple_p[triple, 1, 0, 2] - st * triple_p[triple, 1, 1, 2]
+                g1 = st * triple_p[triple, 1, 0, 2] + ct * triple_p[triple, 1, 1, 2]
+                g2 = triple_p[triple, 1, 2, 2]
+                a = g0 * affine[triple, 0, 0, 2] + g1 * affine[triple, 0, 1, 2] + g2 * affine[triple, 0, 2, 2]
+                b = g0 * affine[triple, 1, 0, 2] + g1 * affine[triple, 1, 1, 2] + g2 * affine[triple, 1, 2, 2]
+                c = g0 * affine[triple, 2, 0, 2] + g1 * affine[triple, 2, 1, 2] + g2 * affine[triple, 2, 2, 2]
+                c -= triple_p[triple, 2, 2, 2]
             elif local == 1:
-                a, b = sin_a[2, 2], cos_a[2, 2]
-                c = const_a[2, 2] - (rho * math.cos(t - base) + delta)
+                a, b = affine[triple, 0, 2, 2], affine[triple, 1, 2, 2]
+                c = affine[triple, 2, 2, 2] - (rho * (ct * cos_base + st * sin_base) + delta)
             else:
-                h0 = ct * p2[2, 0] + st * p2[2, 1]  # Rz(-t) P2^T e_z
-                h1 = -st * p2[2, 0] + ct * p2[2, 1]
-                h2 = p2[2, 2]
-                a = sin_a[2, 0] * h0 + sin_a[2, 1] * h1 + sin_a[2, 2] * h2
-                b = cos_a[2, 0] * h0 + cos_a[2, 1] * h1 + cos_a[2, 2] * h2
-                c = const_a[2, 0] * h0 + const_a[2, 1] * h1 + const_a[2, 2] * h2 - p1[2, 2]
+                h0 = ct * triple_p[triple, 2, 2, 0] + st * triple_p[triple, 2, 2, 1]  # Rz(-t) P2^T e_z
+                h1 = -st * triple_p[triple, 2, 2, 0] + ct * triple_p[triple, 2, 2, 1]
+                h2 = triple_p[triple, 2, 2, 2]
+                a = affine[triple, 0, 2, 0] * h0 + affine[triple, 0, 2, 1] * h1 + affine[triple, 0, 2, 2] * h2
+                b = affine[triple, 1, 2, 0] * h0 + affine[triple, 1, 2, 1] * h1 + affine[triple, 1, 2, 2] * h2
+                c = affine[triple, 2, 2, 0] * h0 + affine[triple, 2, 2, 1] * h1 + affine[triple, 2, 2, 2] * h2
+                c -= triple_p[triple, 1, 2, 2]
             count = _add_roots(a, b, c, out, count)
     return count
 
 
 @njit(cache=True, nogil=True)
-def limit_crossings(affine, model, out, count):
+def limit_crossings(affine, model, table, out, count):
     """Append the crossings of both triples."""
-    joints = model[JOINTS]
-    count = triple_crossings(affine, model, 0, joints[LOWER], joints[UPPER], out, count)
-    return triple_crossings(affine, model, 1, joints[LOWER], joints[UPPER], out, count)
+    count = triple_crossings(affine, model, 0, table, out, count)
+    return triple_crossings(affine, model, 1, table, out, count)
 
 
 @njit(cache=True, inline="always")
@@ -475,9 +477,10 @@ def join_wrap(intervals, count):
 
 
 @njit(cache=True, nogil=True)
-def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
-    """Intervals (wrap joined) where the branch's margin exceeds ``level``, into ``out``; returns their count."""
-    _, affine, model, shoulder_root, wrist_root, _, _, _, _, q, m, work = ctx
+def branch_level_set(level, ctx, within, within_count, buffers, out):
+    """Intervals (wrap joined) inside ``within`` where the branch's margin exceeds ``level``, into ``out``;
+    returns their count."""
+    _, affine, model, shoulder_root, wrist_root, _, _, _, _, _, m, work = ctx
     bounds, table, breakpoints, sets, set_counts, roots = buffers
     level_bounds(model[JOINTS], level, bounds[0], bounds[1])
     arc_table(bounds[0], bounds[1], model[JOINTS][OFFSET], table)
@@ -492,13 +495,12 @@ def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
             bounds[1],
             table,
             roots,
-            feasible[triple],
-            feasible_counts[triple],
+            within,
+            within_count,
             breakpoints,
             sets[triple],
             set_counts[triple],
             m,
-            q[:3],
             work,
         )
         if set_counts[triple, root] == 0:
@@ -510,13 +512,13 @@ def branch_level_set(level, ctx, feasible, feasible_counts, buffers, out):
 
 
 @njit(cache=True, nogil=True)
-def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, candidates, g, slope, previous_slope):
+def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slope, previous_slope):
     """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
 
     Each round ascends from the widest interval of the candidate set to a local maximum (:func:`ascend_margin`),
     then computes exactly, as for the feasible set but with the limits moved inwards, the set where the margin
     exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is global, otherwise it is the
-    next round's candidate set.
+    next round's candidate set (inside the last one: the level only rises, so the search narrows).
     """
     weight = ctx[5][W_MARGIN]
     candidates[:count] = intervals[:count]
@@ -538,7 +540,8 @@ def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, c
             return intervals[0, 0], -weight
         if margin > best_margin:
             best_phi, best_margin = phi, margin
-        n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, feasible, feasible_counts, buffers, candidates)
+        previous[:n] = candidates[:n]
+        n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, previous, n, buffers, candidates)
     return wrap_to_pi(best_phi), -weight * best_margin
 
 
@@ -546,8 +549,6 @@ def maximise_margin(intervals, count, ctx, feasible, feasible_counts, buffers, c
 def optimise_elbow(
     intervals,
     counts,
-    feasible,
-    feasible_counts,
     buffers,
     branches,
     roots,
@@ -571,7 +572,7 @@ def optimise_elbow(
     closest_phi alone is exact per interval, max_margin alone global by level sets (:func:`maximise_margin`).
     Otherwise one coarse grid over the union of the feasible intervals (plus every interval's midpoint) prices
     all four branches per evaluation, and Brent's method refines each branch's best grid point within its grid
-    cell. ``feasible[triple, root]`` are the feasible sets of the triples' roots (``feasible_counts`` long).
+    cell. ``buffers``: scratch for the level sets.
     """
     triple_p, triple_scalars, joints, tolerances = (
         model[TRIPLE_P],
@@ -583,7 +584,7 @@ def optimise_elbow(
     pure_margin = weights[W_PHI] == 0.0 and weights[W_Q] == 0.0
     if pure_margin:
         g, slope, previous_slope = np.empty(7), np.empty(7), np.empty(7)
-        candidates = np.empty((MAX_INTERVALS, 2))
+        candidates, previous = np.empty((MAX_INTERVALS, 2)), np.empty((MAX_INTERVALS, 2))
         for k in range(4):
             b = branches[k]
             if counts[b] == 0:
@@ -592,7 +593,7 @@ def optimise_elbow(
                 t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work
             )
             best_phi[b], best_cost[b] = maximise_margin(
-                intervals[b], counts[b], ctx, feasible, feasible_counts, buffers, candidates, g, slope, previous_slope
+                intervals[b], counts[b], ctx, buffers, candidates, previous, g, slope, previous_slope
             )
         return
     h = 2.0 * math.pi / GRID_PER_TURN
@@ -663,65 +664,70 @@ def optimise_elbow(
 
 
 @njit(cache=True, nogil=True)
-def arc_cuts(affine, model, breakpoints):
-    """Sorted cut points of one elbow branch: every limit crossing, the gimbal candidates, and +-pi."""
-    count = limit_crossings(affine, model, breakpoints, 0)
+def sorted_cuts(breakpoints, count):
+    """Append +-pi to ``breakpoints[:count]`` and sort in place (insertion: a few dozen values); returns the
+    new count."""
     breakpoints[count] = -math.pi
     breakpoints[count + 1] = math.pi
-    return np.sort(breakpoints[: count + 2])
+    count += 2
+    for i in range(1, count):
+        value, k = breakpoints[i], i - 1
+        while k >= 0 and breakpoints[k] > value:
+            breakpoints[k + 1] = breakpoints[k]
+            k -= 1
+        breakpoints[k + 1] = value
+    return count
 
 
 @njit(cache=True, nogil=True)
 def root_sets(
-    affine, model, triple, lower, upper, table, roots, within, within_counts, breakpoints, sets, counts, m, theta, work
+    affine, model, triple, lower, upper, table, roots, within, within_count, breakpoints, sets, counts, m, work
 ):
     """Phi intervals where roots ``roots[0]..roots[1]`` of one triple keep its three joints in [lower, upper]
     (``table``: those bounds as :func:`arc_table` arcs).
 
     Into ``sets[root, :counts[root]]``. The triple's crossings of the bounds and its gimbal candidates cut the
-    circle into arcs on which membership is constant; each arc is classified at its midpoint. An arc whose
-    midpoint is outside ``within[root, :within_counts[root]]`` is skipped: a level set lies inside the feasible
-    set, so its arcs do too (pass the full circle to classify every arc).
+    circle into arcs on which membership is constant; each arc is classified at its midpoint. Arcs that do not
+    overlap ``within[:within_count]`` (sorted intervals, the first may run past pi) are skipped: the caller
+    wants the set only there (pass the full circle for all of it).
     """
     triple_p, triple_scalars, gimbal_tolerance = model[TRIPLE_P], model[TRIPLE_SCALARS], model[TOLERANCES][GIMBAL_TOL]
-    count = triple_crossings(affine, model, triple, lower, upper, breakpoints, 0)
-    breakpoints[count] = -math.pi
-    breakpoints[count + 1] = math.pi
-    cuts = np.sort(breakpoints[: count + 2])
+    count = sorted_cuts(breakpoints, triple_crossings(affine, model, triple, table, breakpoints, 0))
     counts[:] = 0
-    open_end = np.full(2, -math.inf)
-    for k in range(cuts.shape[0] - 1):
-        lo, hi = cuts[k], cuts[k + 1]
-        if hi - lo <= 1e-15:
+    open_end_0 = open_end_1 = -math.inf
+    for k in range(count - 1):
+        lo, hi = breakpoints[k], breakpoints[k + 1]
+        if hi - lo <= 1e-15 or not overlaps(within, within_count, lo, hi):
             continue
         mid = 0.5 * (lo + hi)
-        have_m = False
+        affine_at(affine, triple, math.sin(mid), math.cos(mid), m)
         for root in range(roots[0], roots[1] + 1):
-            if not contains(within, root, within_counts[root], mid):
-                continue
-            if not have_m:
-                affine_at(affine, triple, math.sin(mid), math.cos(mid), m)
-                have_m = True
             inside = triple_inside(m, triple_p, triple_scalars, gimbal_tolerance, triple, root, table, work)
             if inside < 0:
-                inside = triple_within(m, model, triple, root, lower, upper, theta, work)
+                inside = triple_within(m, model, triple, root, lower, upper, work)
             if not inside:
                 continue
             c = counts[root]
-            if c > 0 and lo - open_end[root] <= 1e-15:  # adjacent (a skipped sliver arc in between)
+            open_end = open_end_0 if root == 0 else open_end_1
+            if c > 0 and lo - open_end <= 1e-15:  # adjacent (a skipped sliver arc in between)
                 sets[root, c - 1, 1] = hi
             elif c < MAX_INTERVALS:
                 sets[root, c, 0] = lo
                 sets[root, c, 1] = hi
                 counts[root] = c + 1
-            open_end[root] = hi
+            if root == 0:
+                open_end_0 = hi
+            else:
+                open_end_1 = hi
 
 
 @njit(cache=True, inline="always")
-def contains(intervals, row, count, phi):
-    """Whether phi lies in one of the sorted intervals ``intervals[row, :count]``."""
+def overlaps(intervals, count, lo, hi):
+    """Whether [lo, hi] (within [-pi, pi]) overlaps one of ``intervals[:count]`` (the first may run past pi)."""
     for c in range(count):
-        if intervals[row, c, 0] <= phi <= intervals[row, c, 1]:
+        if intervals[c, 0] < hi and lo < intervals[c, 1]:
+            return True
+        if intervals[c, 1] > math.pi and intervals[c, 0] < hi + TWO_PI and lo + TWO_PI < intervals[c, 1]:
             return True
     return False
 
@@ -743,16 +749,17 @@ def intersect(a, na, b, nb, out):
 
 
 @njit(cache=True, nogil=True, inline="always")
-def triple_within(m, model, triple, root, lower, upper, theta, work):
+def triple_within(m, model, triple, root, lower, upper, work):
     """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints in [lower, upper]."""
-    theta[0], theta[1], theta[2], _ = root_values(
+    v1, v2, v3, _ = root_values(
         m, model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS], model[TOLERANCES], triple, root, work
     )
-    for k in range(3):
-        j = 4 * triple + k
-        if not lower[j] <= theta[k] <= upper[j]:
-            return False
-    return True
+    first = 4 * triple
+    return (
+        lower[first] <= v1 <= upper[first]
+        and lower[first + 1] <= v2 <= upper[first + 1]
+        and lower[first + 2] <= v3 <= upper[first + 2]
+    )
 
 
 @njit(cache=True, inline="always")
@@ -779,6 +786,7 @@ def diagnose(
     affine,
     t4s,
     model,
+    limit_table,
     breakpoints,
     q,
     m,
@@ -792,11 +800,11 @@ def diagnose(
     among the arc midpoints of every branch."""
     joints = model[JOINTS]
     for elbow_root in range(2):
-        cuts = arc_cuts(affine[elbow_root], model, breakpoints)
-        for k in range(cuts.shape[0] - 1):
-            if cuts[k + 1] - cuts[k] <= 1e-15:
+        count = sorted_cuts(breakpoints, limit_crossings(affine[elbow_root], model, limit_table, breakpoints, 0))
+        for k in range(count - 1):
+            if breakpoints[k + 1] - breakpoints[k] <= 1e-15:
                 continue
-            mid = 0.5 * (cuts[k] + cuts[k + 1])
+            mid = 0.5 * (breakpoints[k] + breakpoints[k + 1])
             for shoulder_root in range(2):
                 for wrist_root in range(2):
                     branch_angles(
@@ -850,14 +858,11 @@ def resolve_batch(
     elbow_roots = np.empty((4, 3), dtype=np.int64)
     elbow_branches = np.empty(4, dtype=np.int64)
     theta4 = np.empty((2, 2, 3))
-    theta = np.empty(3)
     limit_tolerance = model[TOLERANCES][LIMIT_TOL]
     q = np.empty(7)
     sequence_weights = np.array([0.0, 0.0, 1.0])
     both_roots = np.array([0, 1])
-    circle = np.empty((2, 1, 2))
-    circle[:, 0, 0], circle[:, 0, 1] = -math.pi, math.pi
-    circle_counts = np.ones(2, dtype=np.int64)
+    circle = np.array([[-math.pi, math.pi]])
     limit_table = np.empty((7, 5))
     arc_table(joints[LOWER], joints[UPPER], joints[OFFSET], limit_table)
     level_buffers = (
@@ -912,12 +917,11 @@ def resolve_batch(
                     limit_table,
                     both_roots,
                     circle,
-                    circle_counts,
+                    1,
                     breakpoints,
                     sets[triple],
                     set_counts[triple],
                     m,
-                    theta,
                     triple_work,
                 )
             for shoulder_root in range(2):
@@ -937,8 +941,6 @@ def resolve_batch(
             optimise_elbow(
                 intervals_out[n],
                 interval_count_out[n],
-                sets,
-                set_counts,
                 level_buffers,
                 elbow_branches,
                 elbow_roots,
@@ -963,6 +965,7 @@ def resolve_batch(
                 affine,
                 t4s,
                 model,
+                limit_table,
                 breakpoints,
                 q,
                 m,
