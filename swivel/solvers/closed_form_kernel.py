@@ -155,7 +155,8 @@ def triple_directions(m, triple_p, triple_scalars, triple, root, gimbal_toleranc
 def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tolerance, work):
     """Joint variables of root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) for ``m = P0^T R``.
 
-    Returns ``(theta_a, theta_b, theta_c, singular)``, the triple's joints in order, and True at a gimbal
+    Returns ``(theta_a, theta_b, theta_c, cos_t1, sin_t1, singular)``: the triple's joints in order, the
+    cosine and sine of its first joint variable (for :func:`triple_rates`), and True at a gimbal
     (axis 3 along axis 1), where the coupled rotation is shared so that both outer joints sit equally deep
     inside their limits. Three atan2 per call: the sines and cosines come from :func:`triple_directions`.
     """
@@ -173,7 +174,7 @@ def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tole
         excess = wrap_to_pi(sigma - (centre1 + sign * centre3))
         th1 = centre1 + excess * half1 / (half1 + half3)
         th3 = sign * (sigma - th1)
-    return th1, th2, th3, singular
+    return th1, th2, th3, c1, s1, singular
 
 
 @njit(cache=True, inline="always")
@@ -406,6 +407,8 @@ def solve_batch(
                         roots[triple, root, 0],
                         roots[triple, root, 1],
                         roots[triple, root, 2],
+                        _,
+                        _,
                         singular[triple, root],
                     ) = triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tolerance, triple_work)
             for shoulder_root in range(2):

@@ -190,12 +190,10 @@ def resolve(
         closest_phi,
         closest_violation,
     )
-    best_branch = np.full(n, -1, dtype=np.int64)
     finite = np.isfinite(best_cost)
-    for row in np.flatnonzero(finite.any(axis=1)):
-        costs = best_cost[row]
-        lowest = costs[finite[row]].min()
-        best_branch[row] = int(np.flatnonzero(costs <= lowest + 1e-12 * max(1.0, abs(lowest)))[0])
+    lowest = np.where(finite, best_cost, np.inf).min(axis=1)
+    ties = finite & (best_cost <= (lowest + 1e-12 * np.maximum(1.0, np.abs(lowest)))[:, None])
+    best_branch = np.where(ties.any(axis=1), ties.argmax(axis=1), -1).astype(np.int64)  # ties: the first
     return Resolution(
         interval_array=intervals,
         interval_count=counts,

@@ -204,16 +204,17 @@ def branch_context(t4, affine, model, shoulder_root, wrist_root, weights, phi0, 
 def root_values(m, triple_p, triple_scalars, joints, tolerances, triple, root, work):
     """Joint values of one root of one triple (0 shoulder, 1 wrist) for m = P0^T R, shifted into the limits.
 
-    Returns the triple's three values and whether it is at a gimbal.
+    Returns the triple's three values, cos t1 and sin t1 (see :func:`triple_angles`) and whether it is at a
+    gimbal.
     """
-    th1, th2, th3, singular = triple_angles(
+    th1, th2, th3, c1, s1, singular = triple_angles(
         m, triple_p, triple_scalars, joints, triple, root, tolerances[GIMBAL_TOL], work
     )
     first, tolerance = 4 * triple, tolerances[LIMIT_TOL]
     v1 = representative(th1, joints[LOWER, first], joints[UPPER, first], tolerance)
     v2 = representative(th2, joints[LOWER, first + 1], joints[UPPER, first + 1], tolerance)
     v3 = representative(th3, joints[LOWER, first + 2], joints[UPPER, first + 2], tolerance)
-    return v1, v2, v3, singular
+    return v1, v2, v3, c1, s1, singular
 
 
 @njit(cache=True, nogil=True)
@@ -230,7 +231,7 @@ def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work)
         affine_at(affine, triple, s, c, m)
         root = shoulder_root if triple == 0 else wrist_root
         first = 4 * triple
-        q[first], q[first + 1], q[first + 2], _ = root_values(
+        q[first], q[first + 1], q[first + 2], _, _, _ = root_values(
             m, triple_p, triple_scalars, joints, tolerances, triple, root, work
         )
     q[3] = representative(t4 - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], tolerances[LIMIT_TOL])
@@ -249,7 +250,7 @@ def root_angles(phi, affine, model, theta, m, work):
     for triple in range(2):
         affine_at(affine, triple, s, c, m)
         for root in range(2):
-            theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _ = root_values(
+            theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _, _, _ = root_values(
                 m, triple_p, triple_scalars, joints, tolerances, triple, root, work
             )
 
@@ -349,11 +350,10 @@ def margin_slopes(
         affine_at(affine, triple, s, c, m)
         affine_rate_at(affine, triple, s, c, m_rate)
         first = 4 * triple
-        q[first], q[first + 1], q[first + 2], singular = root_values(
+        q[first], q[first + 1], q[first + 2], c1, s1, singular = root_values(
             m, triple_p, triple_scalars, joints, tolerances, triple, shoulder_root if triple == 0 else wrist_root, work
         )
-        t1 = q[first] + joints[OFFSET, first]
-        r1, r2, r3, finite = triple_rates(m, m_rate, triple_p, triple, math.cos(t1), math.sin(t1))
+        r1, r2, r3, finite = triple_rates(m, m_rate, triple_p, triple, c1, s1)
         ok = ok and finite and not singular
         for k in range(3):
             j = first + k
@@ -425,9 +425,10 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
         candidate = x + (step if rate > 0.0 else -step)
         if not lo < candidate < hi:
             candidate = 0.5 * (lo + hi)
+        if abs(candidate - x) < 0.25 * PHI_TOLERANCE:
+            break  # the predicted turn is within tolerance of x
         previous_x, previous_active = x, active
         previous_slope[:] = slope
-        moved = abs(candidate - x)
         x = candidate
         active, ok = margin_slopes(
             x,
@@ -447,8 +448,6 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
         )
         if ok and g[active] > best:
             best_x, best = x, g[active]
-        if moved < 0.25 * PHI_TOLERANCE:
-            break
     return best_x, best
 
 
@@ -644,7 +643,7 @@ def optimise_elbow(
                     if not have_m[triple]:
                         affine_at(affine, triple, sin_phi, cos_phi, m_at[triple])
                         have_m[triple] = True
-                    theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _ = root_values(
+                    theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _, _, _ = root_values(
                         m_at[triple], triple_p, triple_scalars, joints, tolerances, triple, root, work
                     )
                     have_root[triple, root] = True
@@ -751,7 +750,7 @@ def intersect(a, na, b, nb, out):
 @njit(cache=True, nogil=True, inline="always")
 def triple_within(m, model, triple, root, lower, upper, work):
     """Whether root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) puts its three joints in [lower, upper]."""
-    v1, v2, v3, _ = root_values(
+    v1, v2, v3, _, _, _ = root_values(
         m, model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS], model[TOLERANCES], triple, root, work
     )
     first = 4 * triple
