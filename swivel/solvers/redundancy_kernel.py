@@ -15,9 +15,15 @@ crosses a limit. Each arc is classified by solving the triple at its midpoint: n
 evaluation per arc, and every interval end is a closed-form root. A branch's feasible set is the intersection
 of its shoulder root's and its wrist root's sets (when its elbow angle, the same for every phi, is inside).
 
-Optimisation. For the four branches of an elbow root, one coarse grid over their feasible intervals prices all
-four at once and brackets each branch's best point, which Brent's bounded method refines to ``PHI_TOLERANCE``;
-``closest_phi`` alone is solved in closed form.
+Optimisation. ``max_margin`` (the default) is solved globally per branch: an ascent led by the joints' phi-rates
+(closed form, :func:`triple_rates`) finds a local maximum to ``PHI_TOLERANCE``, then the set where the margin
+beats it is computed exactly, like the feasible set with every limit moved inwards by that margin; empty, the
+maximum is global, else the search goes on inside it. ``closest_phi`` alone is solved in closed form. Other
+objectives: one coarse grid over the feasible intervals of the four branches of an elbow root prices all four
+at once and brackets each branch's best point, which Brent's bounded method refines to ``PHI_TOLERANCE``.
+
+Hot loops take arrays whole with their indices and return scalars: in numba a view or a tuple of arrays
+unpacked per call costs a reference count per array, more than the arithmetic of a triple solve.
 """
 
 from __future__ import annotations
@@ -64,8 +70,9 @@ MAX_BREAKPOINTS = 80
 PHI_TOLERANCE = 1e-9
 GRID_PER_TURN = 24
 #: How much [normalised margin] a better max_margin optimum must beat the best one found for the level-set
-#: check to look for it, and the most search rounds (one round: local ascent, then the level-set check).
-LEVEL_TOLERANCE = 1e-10
+#: check to look for it (below it, round-off slivers would cost rounds), and the most search rounds (one
+#: round: local ascent, then the level-set check).
+LEVEL_TOLERANCE = 1e-9
 MAX_ROUNDS = 8
 #: The elbow joint (0-based): its angle is the same for every phi.
 ELBOW = 3
@@ -486,6 +493,8 @@ def branch_level_set(level, ctx, within, within_count, buffers, out):
     for triple in range(2):
         root = shoulder_root if triple == 0 else wrist_root
         roots[0] = roots[1] = root
+        if triple == 1:  # the wrist's set matters only where the shoulder's is
+            within, within_count = sets[0, shoulder_root], set_counts[0, shoulder_root]
         root_sets(
             affine,
             model,
