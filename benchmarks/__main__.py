@@ -116,12 +116,15 @@ def redundancy_rows() -> list[tuple[str, str, str, str]]:
                 )
             )
         batch = forward_kinematics(model, rng.uniform(model.lower, model.upper, (10_000, 7))).pose
-        start = time.perf_counter()
-        resolution = resolve(model, batch)
-        elapsed = time.perf_counter() - start
+        elapsed_runs = []
+        for _ in range(3):  # the median of three: one run on this shared machine varies by +-10%
+            start = time.perf_counter()
+            resolution = resolve(model, batch)
+            elapsed_runs.append(time.perf_counter() - start)
+        elapsed = float(np.median(elapsed_runs))
         rows.append(
             (
-                f"batch 10,000 poses ({label})",
+                f"batch 10,000 poses ({label}), median of 3",
                 f"{elapsed:.3f} s",
                 f"{10_000 / elapsed:.0f} poses/s",
                 f"success {_exact_success(model, batch, resolution).mean() * 100:.1f}%",
