@@ -64,7 +64,9 @@ from swivel.solvers.closed_form_kernel import (
 )
 
 #: Capacity of the interval list per branch and of the breakpoint list per elbow branch.
-MAX_INTERVALS = 40
+#: A triple has at most 16 cut points (2 gimbal candidates, 2 roots of each of 6 limit equations, and +-pi), so
+#: 15 arcs and at most 8 intervals per root; two such lists intersect in at most 15 intervals.
+MAX_INTERVALS = 16
 MAX_BREAKPOINTS = 80
 #: Optimiser tolerance [rad] and coarse-grid density [points per full turn].
 PHI_TOLERANCE = 1e-9
@@ -548,6 +550,8 @@ def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slo
             return intervals[0, 0], -weight
         if margin > best_margin:
             best_phi, best_margin = phi, margin
+        if best_margin + LEVEL_TOLERANCE >= 1.0:
+            break  # no margin exceeds 1 (every joint centred)
         previous[:n] = candidates[:n]
         n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, previous, n, buffers, candidates)
     return wrap_to_pi(best_phi), -weight * best_margin
