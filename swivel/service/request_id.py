@@ -19,17 +19,28 @@ HEADER = "x-request-id"
 # Sane: short, printable, no spaces or quotes, so it is safe to echo in a header and a log line.
 _SANE = re.compile(r"[A-Za-z0-9._:/+=-]{1,128}")
 
-access_logger = logging.getLogger("swivel.access")
+
+class AccessLog:
+    """One JSON line per request, written straight to stderr: logging's record, lock and handler layers cost
+    about a tenth of a small request's time under load, and these lines need none of them."""
+
+    def __init__(self) -> None:
+        self.enabled = True
+
+    def configure(self, level: str) -> None:
+        """Lines are written at ``info`` and below (``debug``), not at ``warning`` and above."""
+        self.enabled = logging.getLevelNamesMapping().get(level.upper(), logging.INFO) <= logging.INFO
+
+    def write(self, line: dict[str, Any]) -> None:
+        sys.stderr.write(json.dumps(line) + "\n")
+
+
+access_log = AccessLog()
 
 
 def configure_access_log(level: str) -> None:
-    """Access lines go to stderr as they are (already JSON); set up once per process."""
-    if not access_logger.handlers:
-        handler = logging.StreamHandler(sys.stderr)
-        handler.setFormatter(logging.Formatter("%(message)s"))
-        access_logger.addHandler(handler)
-        access_logger.propagate = False
-    access_logger.setLevel(level.upper())
+    """Set the access log's level (once per process, from the settings)."""
+    access_log.configure(level)
 
 
 # New ids: a random per-process prefix and a counter (32 hex digits, unique without a syscall per request).
@@ -84,7 +95,7 @@ class RequestIdMiddleware:
         try:
             await self.app(scope, receive, tagged_send)
         finally:
-            if self.access_log and access_logger.isEnabledFor(logging.INFO):
+            if self.access_log and access_log.enabled:
                 line: dict[str, Any] = {
                     "ts": round(time.time(), 3),
                     "request_id": request_id,
@@ -98,4 +109,4 @@ class RequestIdMiddleware:
                 }
                 if scope.get(PROBLEM_SCOPE_KEY):
                     line["problem"] = scope[PROBLEM_SCOPE_KEY]
-                access_logger.info(json.dumps(line))
+                access_log.write(line)
