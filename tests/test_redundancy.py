@@ -89,8 +89,11 @@ def _grid_margins(model, pose):
     """max_margin's objective on GRID for every branch (-inf outside the limits)."""
     half = 0.5 * (model.upper - model.lower)
     grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
-    depends_on_phi = [0, 1, 2, 4, 5, 6]  # the elbow angle is the same for every phi and is left out
-    margins = np.min((np.minimum(grid.q - model.lower, model.upper - grid.q) / half)[..., depends_on_phi], axis=-1)
+    # the elbow angle is the same for every phi and is left out, as is a joint free over a whole turn
+    counted = [j for j in (0, 1, 2, 4, 5, 6) if half[j] < np.pi]
+    margins = np.min(
+        (np.minimum(grid.q - model.lower, model.upper - grid.q) / half)[..., counted], axis=-1, initial=1.0
+    )
     return np.where(grid.within_limits, margins, -np.inf)
 
 
@@ -115,6 +118,28 @@ def test_max_margin_of_every_branch_beats_every_grid_point(spec, seed, row):
             assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-9, branch
         else:  # no grid point inside: at most a sliver, which the exact intervals may still hold
             assert not np.isfinite(resolution.best_cost[0, branch]) or resolution.interval_count[0, branch] > 0
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31))
+def test_max_margin_is_global_under_random_limits(seed):
+    """Random limit boxes around a random configuration (some joints free): each branch's optimum is at least
+    the best of a 1e-4 rad grid, also where full-circle windows and narrow arcs occur."""
+    rng = np.random.default_rng(seed)
+    base = load_model("kuka-iiwa14")
+    q = rng.uniform(base.lower, base.upper)
+    below, above = rng.uniform(0.05, 2.5, 7), rng.uniform(0.05, 2.5, 7)
+    limits = [[float(q[j] - below[j]), float(q[j] + above[j])] for j in range(7)]
+    for j in np.flatnonzero(rng.random(7) < 0.15):
+        limits[j] = [-np.pi, np.pi]  # a full turn: no margin, no crossings
+    model = load_model({"id": "kuka-iiwa14", "limits": limits})
+    pose = forward_kinematics(model, q).pose
+    resolution = resolve(model, pose)
+    assert resolution.status == ["ok"]
+    margins = _grid_margins(model, pose)
+    for branch in range(8):
+        if np.isfinite(margins[:, branch]).any():
+            assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-9, branch
 
 
 def test_closest_phi_is_exact():
