@@ -142,6 +142,26 @@ def test_max_margin_is_global_under_random_limits(seed):
             assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-9, branch
 
 
+# Poses (rows of configurations and references drawn in turn with seed 5) whose closest_q optimum sits at an end
+# of a feasible interval (the reference lies outside): a grid without the ends missed it by up to 3 rad^2.
+BOUNDARY_ROWS = [27, 32, 33, 48, 72, 78, 83]
+
+
+@pytest.mark.parametrize("row", BOUNDARY_ROWS)
+def test_closest_q_finds_optima_at_interval_ends(row):
+    model = load_model("kuka-iiwa14")
+    rng = np.random.default_rng(5)
+    for _ in range(row + 1):
+        q, reference = rng.uniform(model.lower, model.upper), rng.uniform(model.lower, model.upper)
+    pose = forward_kinematics(model, q).pose
+    resolution = resolve(model, pose, Objective("closest_q", q=tuple(reference)))
+    grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
+    cost = np.where(grid.within_limits, (angle_difference(grid.q, reference) ** 2).sum(axis=-1), np.inf)
+    for branch in range(8):
+        if np.isfinite(cost[:, branch]).any():
+            assert resolution.best_cost[0, branch] <= cost[:, branch].min() + 1e-9, branch
+
+
 def test_closest_phi_is_exact():
     model = load_model("human-arm-left")
     fk = _random_pose(model, 2)

@@ -582,9 +582,9 @@ def optimise_elbow(
     """Best phi of the four branches of one elbow root (``branches[k]`` has roots ``roots[k]``).
 
     closest_phi alone is exact per interval, max_margin alone global by level sets (:func:`maximise_margin`).
-    Otherwise one coarse grid over the union of the feasible intervals (plus every interval's midpoint) prices
-    all four branches per evaluation, and Brent's method refines each branch's best grid point within its grid
-    cell. ``buffers``: scratch for the level sets.
+    Otherwise one coarse grid over the union of the feasible intervals (plus every interval's midpoint and
+    ends) prices all four branches per evaluation, and Brent's method refines each branch's best grid point
+    within its grid cell. ``buffers``: scratch for the level sets.
     """
     triple_p, triple_scalars, joints, tolerances = (
         model[TRIPLE_P],
@@ -615,7 +615,7 @@ def optimise_elbow(
         total += counts[branches[k]]
     if total == 0:
         return
-    samples = np.empty(GRID_PER_TURN + total)
+    samples = np.empty(GRID_PER_TURN + 3 * total)
     for i in range(GRID_PER_TURN):
         samples[i] = -math.pi + (i + 0.5) * h
     n_samples = GRID_PER_TURN
@@ -630,9 +630,9 @@ def optimise_elbow(
                 cost = cost_of(q, phi, joints, weights, phi0, q_ref, q_weights)
                 if cost < best_cost[b]:
                     best_cost[b], best_phi[b] = cost, phi
-            else:
-                samples[n_samples] = 0.5 * (lo + hi)
-                n_samples += 1
+            else:  # the midpoint, and the ends: a reference outside the feasible set has its optimum at an end
+                samples[n_samples], samples[n_samples + 1], samples[n_samples + 2] = 0.5 * (lo + hi), lo, hi
+                n_samples += 3
     if exact_phi:
         return
     m_at = np.empty((2, 3, 3))
