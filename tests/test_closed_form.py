@@ -231,3 +231,40 @@ def test_non_srs_model_is_refused_with_a_reason():
     model = ArmModel("offset wrist", "modified", joints)
     with pytest.raises(NotSRSError, match="wrist axes 5-7 do not meet"):
         solve_at_phi(model, np.eye(4)[None], np.zeros(1))
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**31), phi=st.floats(-3.0, 3.0))
+def test_triple_rates_match_finite_differences(seed, phi):
+    """dtheta/dphi in closed form (the triples' angular velocity solved for the joint rates, which the phi
+    optimiser steps with) against central differences of the joint angles along the self-motion."""
+    from swivel.solvers import closed_form_kernel as kernel
+    from swivel.solvers.closed_form import kernel_constants
+
+    model = load_model(BUILTIN_IDS[seed % len(BUILTIN_IDS)])
+    constants = kernel_constants(model)
+    rng = np.random.default_rng(seed)
+    pose = forward_kinematics(model, rng.uniform(model.lower, model.upper)).pose[0]
+    frame, rotation7, m, m_rate = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
+    affine, work = np.empty((2, 3, 3, 3)), np.empty((3, 3, 3))
+    x4, _, reachable, _ = kernel.pose_setup(pose, constants, frame, rotation7)
+    assert reachable
+    kernel.elbow_setup(0, x4, constants, frame, rotation7, affine, np.empty((6, 3)), np.empty((6, 3, 3)))
+    triple_p, triple_scalars = constants[kernel.TRIPLE_P], constants[kernel.TRIPLE_SCALARS]
+    joints, gimbal = constants[kernel.JOINTS], constants[kernel.TOLERANCES][kernel.GIMBAL_TOL]
+
+    def angles(at, triple, root):
+        kernel.affine_at(affine, triple, np.sin(at), np.cos(at), m)
+        return kernel.triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal, work)
+
+    h = 1e-6
+    for triple in range(2):
+        for root in range(2):
+            *theta, c1, s1, singular = angles(phi, triple, root)
+            kernel.affine_at(affine, triple, np.sin(phi), np.cos(phi), m)
+            kernel.affine_rate_at(affine, triple, np.sin(phi), np.cos(phi), m_rate)
+            *rates, finite = kernel.triple_rates(m, m_rate, triple_p, triple, c1, s1)
+            assume(finite and not singular and abs(np.cos(theta[1] + joints[kernel.OFFSET, 4 * triple + 1])) < 0.999)
+            ahead, behind = np.array(angles(phi + h, triple, root)[:3]), np.array(angles(phi - h, triple, root)[:3])
+            numeric = angle_difference(ahead, behind) / (2 * h)
+            np.testing.assert_allclose(rates, numeric, rtol=1e-4, atol=1e-5)
