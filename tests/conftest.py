@@ -17,6 +17,19 @@ import pytest
 
 from swivel import human_arm, load_model
 
+PROBLEM = "application/problem+json"
+
+
+def assert_problem(response, status, kind):  # type: ignore[no-untyped-def]
+    """An RFC 9457 problem of type ``/problems/{kind}`` with ``status``, a title and a detail; its body."""
+    assert response.status_code == status, response.text
+    assert response.headers["content-type"].startswith(PROBLEM)
+    body = response.json()
+    assert body["type"] == f"/problems/{kind}" and body["status"] == status
+    assert body["title"] and body["detail"]
+    return body
+
+
 BUILTIN_IDS = ("human-arm-left", "human-arm-right", "kuka-iiwa7", "kuka-iiwa14")
 
 #: Seed 004 test case A (digest 5.3), lengths 100/80/20 scaled by 1/100 (angles are scale-free).

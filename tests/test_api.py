@@ -6,23 +6,14 @@ import numpy as np
 import pytest
 
 from swivel import forward_kinematics, load_model
+from tests.conftest import assert_problem
 
-PROBLEM = "application/problem+json"
 ARM_Q = [0.3, 1.1, 0.4, 1.3, 0.2, 0.3, 0.1]
 
 
 def _target():
     fk = forward_kinematics(load_model("human-arm-left"), np.array(ARM_Q))
     return fk.pose[0].tolist(), float(fk.phi[0])
-
-
-def _problem(response, status, kind):
-    assert response.status_code == status, response.text
-    assert response.headers["content-type"].startswith(PROBLEM)
-    body = response.json()
-    assert body["type"] == f"/problems/{kind}" and body["status"] == status
-    assert body["title"] and body["detail"]
-    return body
 
 
 def test_healthz(client):
@@ -36,7 +27,7 @@ def test_models_list_and_detail(client):
     detail = client.get("/v1/models/human-arm-left").json()
     assert [j["name"] for j in detail["joints"]][3] == "elbow_flexion"
     assert detail["joints"][3]["lower"] == 0.0 and detail["joints"][3]["upper"] == pytest.approx(math.radians(150))
-    _problem(client.get("/v1/models/nope"), 404, "unknown-model")
+    assert_problem(client.get("/v1/models/nope"), 404, "unknown-model")
 
 
 def test_fk_contract(client):
@@ -122,7 +113,7 @@ IDENTITY = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.1], [0, 0, 0, 1]]
     ],
 )
 def test_fk_errors(client, body, status, kind, fragment):
-    assert fragment in _problem(client.post("/v1/fk", json=body), status, kind)["detail"]
+    assert fragment in assert_problem(client.post("/v1/fk", json=body), status, kind)["detail"]
 
 
 @pytest.mark.parametrize(
@@ -144,7 +135,7 @@ def test_fk_errors(client, body, status, kind, fragment):
 )
 def test_ik_errors(client, pose, phi, status, kind, fragment):
     response = client.post("/v1/ik", json={"model": "human-arm-left", "pose": pose, "phi": phi})
-    body = _problem(response, status, kind)
+    body = assert_problem(response, status, kind)
     assert fragment in body["detail"]
     if kind == "unreachable":
         # wrist centre = p - hand * z_hand = (3, 0, -0.0961); reach = upper arm + forearm = 0.5840 m
@@ -155,23 +146,23 @@ def test_ik_errors(client, pose, phi, status, kind, fragment):
 def test_non_finite_numbers_are_invalid(client, token):
     raw = '{"model": "human-arm-left", "pose": {"position": [%s, 0, 0], "quaternion": [1, 0, 0, 0]}, "phi": 0}'
     response = client.post("/v1/ik", content=raw % token, headers={"content-type": "application/json"})
-    assert "finite" in _problem(response, 422, "validation")["detail"]
+    assert "finite" in assert_problem(response, 422, "validation")["detail"]
 
 
 def test_malformed_json(client):
     response = client.post("/v1/fk", content='{"model": ', headers={"content-type": "application/json"})
-    _problem(response, 400, "malformed-json")
+    assert_problem(response, 400, "malformed-json")
 
 
 def test_unknown_route_and_method(client):
-    _problem(client.get("/v2/nothing"), 404, "not-found")
-    _problem(client.get("/v1/ik"), 405, "method-not-allowed")
+    assert_problem(client.get("/v2/nothing"), 404, "not-found")
+    assert_problem(client.get("/v1/ik"), 405, "method-not-allowed")
 
 
 def test_problem_types_are_documented(client):
     body = client.get("/problems/unreachable").json()
     assert body["status"] == 422 and body["description"]
-    _problem(client.get("/problems/no-such-kind"), 404, "unknown-model")
+    assert_problem(client.get("/problems/no-such-kind"), 404, "unknown-model")
 
 
 def test_openapi_documents_the_routes(client):
@@ -229,7 +220,7 @@ def test_bad_objectives(client, objective, fragment):
     response = client.post(
         "/v1/ik", json={"model": "human-arm-left", "pose": {"matrix": matrix}, "objective": objective}
     )
-    assert fragment in _problem(response, 422, "validation")["detail"]
+    assert fragment in assert_problem(response, 422, "validation")["detail"]
 
 
 def test_natural_needs_a_human_model_or_a_head(client):
@@ -238,7 +229,7 @@ def test_natural_needs_a_human_model_or_a_head(client):
         "pose": {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]},
         "objective": {"type": "natural"},
     }
-    assert "head" in _problem(client.post("/v1/ik", json=body), 422, "validation")["detail"]
+    assert "head" in assert_problem(client.post("/v1/ik", json=body), 422, "validation")["detail"]
     body["objective"]["head"] = [0.0, 0.0, 1.5]
     assert client.post("/v1/ik", json=body).status_code == 200
 
@@ -251,7 +242,9 @@ LIMITED_ELBOW = {
 
 def test_infeasible_pose_names_the_blocking_joint(client):
     matrix, _ = _target()
-    body = _problem(client.post("/v1/ik", json={"model": LIMITED_ELBOW, "pose": {"matrix": matrix}}), 422, "infeasible")
+    body = assert_problem(
+        client.post("/v1/ik", json={"model": LIMITED_ELBOW, "pose": {"matrix": matrix}}), 422, "infeasible"
+    )
     assert "joint 4 (elbow_flexion) limits exclude every phi on every branch" in body["detail"]
     assert len(body["closest"]["q"]) == 7 and body["closest"]["violation"] > 0
 
@@ -288,7 +281,7 @@ def test_batch_names_a_bad_pose(client):
     response = client.post(
         "/v1/ik/batch", json={"model": "human-arm-left", "poses": [{"matrix": matrix}, {"matrix": bad}]}
     )
-    assert "poses[1]" in _problem(response, 422, "validation")["detail"]
+    assert "poses[1]" in assert_problem(response, 422, "validation")["detail"]
 
 
 def test_sweep_json_and_plots(client):
@@ -301,8 +294,8 @@ def test_sweep_json_and_plots(client):
     assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
     svg = client.post("/v1/ik/sweep?format=svg", json=request)
     assert svg.headers["content-type"].startswith("image/svg+xml") and b"<svg" in svg.content[:500]
-    _problem(client.post("/v1/ik/sweep?format=gif", json=request), 422, "validation")
-    _problem(client.post("/v1/ik/sweep", json={**request, "step": 0}), 422, "validation")
+    assert_problem(client.post("/v1/ik/sweep?format=gif", json=request), 422, "validation")
+    assert_problem(client.post("/v1/ik/sweep", json={**request, "step": 0}), 422, "validation")
 
 
 @pytest.mark.parametrize(
@@ -334,6 +327,6 @@ def test_host_and_port_from_the_environment(monkeypatch):
 
 def test_unreachable_without_phi_and_in_a_sweep(client):
     far = {"position": [3, 0, 0], "quaternion": [1, 0, 0, 0]}
-    body = _problem(client.post("/v1/ik", json={"model": "human-arm-left", "pose": far}), 422, "unreachable")
+    body = assert_problem(client.post("/v1/ik", json={"model": "human-arm-left", "pose": far}), 422, "unreachable")
     assert body["distance"] > 2
-    _problem(client.post("/v1/ik/sweep", json={"model": "human-arm-left", "pose": far}), 422, "unreachable")
+    assert_problem(client.post("/v1/ik/sweep", json={"model": "human-arm-left", "pose": far}), 422, "unreachable")

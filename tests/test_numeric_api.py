@@ -12,8 +12,8 @@ from swivel import forward_kinematics, load_model, solve_at_phi
 from swivel.models.franka import FRANKA_PANDA_SPEC, franka_panda
 from swivel.solvers.numeric.chain import chain_from_model, pose_errors
 from swivel.solvers.numeric.urdf import chain_urdf
+from tests.conftest import assert_problem
 
-PROBLEM = "application/problem+json"
 IIWA_Q = [0.3, 0.6, -0.4, -1.2, 0.5, 0.9, 0.2]
 URL = "/v1/ik/numeric"
 
@@ -21,14 +21,6 @@ URL = "/v1/ik/numeric"
 def _iiwa_pose():
     fk = forward_kinematics(load_model("kuka-iiwa14"), np.array(IIWA_Q))
     return fk.pose[0], float(fk.phi[0])
-
-
-def _problem(response, status, kind):
-    assert response.status_code == status, response.text
-    assert response.headers["content-type"].startswith(PROBLEM)
-    body = response.json()
-    assert body["type"] == f"/problems/{kind}" and body["status"] == status and body["detail"]
-    return body
 
 
 def _check(model, body, pose, tol=1e-6):
@@ -89,18 +81,18 @@ def test_franka_panda_inline_and_urdf(client):
     _check(model, body, pose)
     assert body["solutions"][0]["phi"] is None
     # The closed-form routes answer the non-SRS Panda with the existing not-srs problem.
-    _problem(
+    assert_problem(
         client.post("/v1/ik", json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}}), 422, "not-srs"
     )
     # phi has no meaning for a non-SRS chain here either.
     response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}, "phi": 0.0})
-    _problem(response, 422, "not-srs")
+    assert_problem(response, 422, "not-srs")
 
 
 def test_unreachable_gives_the_best_residual(client):
     pose = {"position": [2.0, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
     for method in ("ipopt", "mink"):
-        body = _problem(
+        body = assert_problem(
             client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "method": method}), 422, "not-converged"
         )
         assert body["best"]["position_error"] > 0.5 and len(body["best"]["q"]) == 7
@@ -111,7 +103,7 @@ def test_deadline(client):
     start = time.monotonic()
     response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": pose, "max_time": 0.02, "starts": 64})
     assert time.monotonic() - start < 0.5
-    body = _problem(response, 504, "deadline")
+    body = assert_problem(response, 504, "deadline")
     assert body["best"]["position_error"] > 0.1  # the best residual reached before the deadline
 
 
@@ -146,13 +138,13 @@ def test_bad_input(client, change, kind, fragment):
     body = {"model": "kuka-iiwa14", "pose": {"matrix": pose.tolist()}, **change}
     response = client.post(URL, json=body)
     status = 404 if kind == "unknown-model" else 422
-    assert fragment in _problem(response, status, kind)["detail"]
+    assert fragment in assert_problem(response, status, kind)["detail"]
 
 
-def test_nan_is_a_validation_problem(client):
+def test_nan_is_a_validationassert_problem(client):
     text = '{"model": "kuka-iiwa14", "pose": {"position": [0.5, 0, 0.5], "quaternion": [0, 1, 0, 0]}, "phi": NaN}'
     response = client.post(URL, content=text, headers={"content-type": "application/json"})
-    _problem(response, 422, "validation")
+    assert_problem(response, 422, "validation")
 
 
 def test_docs_examples_answer(client):
@@ -195,6 +187,6 @@ def test_axis_tolerance_unreachable_gives_the_best_boxes(client):
     pose = {"position": [2.0, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
     boxes = {"position": [1e-3, 1e-3, 1e-3], "orientation": [1e-3, 1e-3, 1e-3], "frame": "world"}
     response = client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "axis_tolerance": boxes, "starts": 3})
-    body = _problem(response, 422, "not-converged")
+    body = assert_problem(response, 422, "not-converged")
     assert "outside the boxes" in body["detail"]
     assert body["best"]["axis_errors"]["frame"] == "world" and abs(body["best"]["axis_errors"]["position"][0]) > 0.5

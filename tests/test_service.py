@@ -12,19 +12,10 @@ import numpy as np
 import pytest
 
 from swivel import forward_kinematics, load_model
-from tests.conftest import Server
+from tests.conftest import PROBLEM, Server, assert_problem
 
-PROBLEM = "application/problem+json"
 POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
 IK = {"model": "kuka-iiwa14", "pose": POSE}
-
-
-def _problem(response, status, kind):
-    assert response.status_code == status, response.text
-    assert response.headers["content-type"].startswith(PROBLEM)
-    body = response.json()
-    assert body["type"] == f"/problems/{kind}" and body["status"] == status and body["detail"]
-    return body
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +66,7 @@ def test_a_chunked_body_over_the_cap_is_refused(guarded):
         content=chunks(),
         headers={"content-type": "application/json", "authorization": "Bearer key-one"},
     )
-    assert "65536 bytes" in _problem(response, 413, "too-large")["detail"]
+    assert "65536 bytes" in assert_problem(response, 413, "too-large")["detail"]
 
 
 def test_the_batch_cap_is_a_setting_and_named(guarded):
@@ -83,17 +74,17 @@ def test_the_batch_cap_is_a_setting_and_named(guarded):
     ok = httpx.post(f"{guarded.url}/v1/ik/batch", content=_batch_body(5), headers=headers)
     assert ok.status_code == 200 and len(ok.json()["results"]) == 5
     over = httpx.post(f"{guarded.url}/v1/ik/batch", content=_batch_body(6), headers=headers)
-    assert _problem(over, 413, "too-large")["detail"] == "poses: 6 exceeds the cap of 5"
+    assert assert_problem(over, 413, "too-large")["detail"] == "poses: 6 exceeds the cap of 5"
 
 
 def test_the_default_batch_cap_is_ten_thousand(client):
     body = {"model": "kuka-iiwa14", "poses": [POSE] * 10_001}
-    assert "cap of 10000" in _problem(client.post("/v1/ik/batch", json=body), 413, "too-large")["detail"]
+    assert "cap of 10000" in assert_problem(client.post("/v1/ik/batch", json=body), 413, "too-large")["detail"]
 
 
 def test_a_body_that_is_not_json_is_an_unsupported_media_type(client):
     response = client.post("/v1/ik", content=json.dumps(IK), headers={"content-type": "text/plain"})
-    assert "application/json" in _problem(response, 415, "unsupported-media-type")["detail"]
+    assert "application/json" in assert_problem(response, 415, "unsupported-media-type")["detail"]
 
 
 @pytest.mark.parametrize(
@@ -107,18 +98,18 @@ def test_every_problem_kind_is_documented(client, slug):
 # ------------------------------------------------------------------------------------------------ security
 def test_v1_needs_a_key_when_keys_are_set(guarded):
     missing = httpx.get(f"{guarded.url}/v1/models")
-    assert _problem(missing, 401, "unauthorised")["detail"].startswith("missing Authorization")
+    assert assert_problem(missing, 401, "unauthorised")["detail"].startswith("missing Authorization")
     assert missing.headers["www-authenticate"] == 'Bearer realm="swivel"'
     wrong = httpx.get(f"{guarded.url}/v1/models", headers={"authorization": "Bearer key-three"})
-    _problem(wrong, 401, "unauthorised")
+    assert_problem(wrong, 401, "unauthorised")
     assert 'error="invalid_token"' in wrong.headers["www-authenticate"]
     basic = httpx.get(f"{guarded.url}/v1/models", headers={"authorization": "Basic a2V5LW9uZQ=="})
-    _problem(basic, 401, "unauthorised")
+    assert_problem(basic, 401, "unauthorised")
     for key in ("key-one", "key-two"):
         response = httpx.get(f"{guarded.url}/v1/models", headers={"authorization": f"Bearer {key}"})
         assert response.status_code == 200
     unknown = httpx.get(f"{guarded.url}/v1/nothing")  # no key: 401, not a hint of which routes exist
-    _problem(unknown, 401, "unauthorised")
+    assert_problem(unknown, 401, "unauthorised")
 
 
 def test_probes_metrics_and_docs_stay_open(guarded):
@@ -230,7 +221,7 @@ def hurried():
     running.stop()
 
 
-def test_past_the_deadline_the_answer_is_a_504_problem(hurried):
+def test_past_the_deadline_the_answer_is_a_504assert_problem(hurried):
     start = time.monotonic()
     response = httpx.post(
         f"{hurried.url}/v1/ik/batch",
@@ -238,7 +229,7 @@ def test_past_the_deadline_the_answer_is_a_504_problem(hurried):
         headers={"content-type": "application/json"},
         timeout=60,
     )
-    assert "0.3 s" in _problem(response, 504, "deadline")["detail"]
+    assert "0.3 s" in assert_problem(response, 504, "deadline")["detail"]
     assert time.monotonic() - start < 3  # well before the ~2-4 s the batch needs
     assert httpx.get(f"{hurried.url}/healthz").status_code == 200
     assert httpx.post(f"{hurried.url}/v1/ik", json=IK).status_code == 200

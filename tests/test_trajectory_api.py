@@ -7,8 +7,7 @@ import pytest
 
 from swivel import forward_kinematics, load_model
 from swivel.api.trajectory_schemas import CartesianTrajectoryRequest, JointTrajectoryRequest
-
-PROBLEM = "application/problem+json"
+from tests.conftest import assert_problem
 
 
 def _example(schema):
@@ -45,18 +44,10 @@ def test_examples_plan_within_their_limits(client, schema):
         np.testing.assert_allclose(hand[[0, -1]], [p["position"] for p in body["poses"]], atol=1e-3)
 
 
-def _problem(response, kind):
-    assert response.status_code == 422, response.text
-    assert response.headers["content-type"].startswith(PROBLEM)
-    body = response.json()
-    assert body["type"] == f"/problems/{kind}"
-    return body
-
-
 def test_waypoint_outside_limits_names_waypoint_and_joint(client):
     body = _example(JointTrajectoryRequest)
     body["waypoints"][1][3] = 2.5
-    detail = _problem(client.post("/v1/trajectories/joint", json=body), "validation")["detail"]
+    detail = assert_problem(client.post("/v1/trajectories/joint", json=body), 422, "validation")["detail"]
     assert "waypoint 1: joint 4 (A4)" in detail
 
 
@@ -64,7 +55,7 @@ def test_waypoint_outside_limits_names_waypoint_and_joint(client):
 def test_limits_must_be_positive_with_seven_values(client, bad):
     body = _example(JointTrajectoryRequest)
     body["limits"]["acceleration"] = bad
-    _problem(client.post("/v1/trajectories/joint", json=body), "validation")
+    assert_problem(client.post("/v1/trajectories/joint", json=body), 422, "validation")
 
 
 def test_human_arm_without_velocity_limits_needs_them(client):
@@ -72,14 +63,14 @@ def test_human_arm_without_velocity_limits_needs_them(client):
     del body["limits"]["velocity"]
     assert (
         "limits.velocity is required"
-        in _problem(client.post("/v1/trajectories/cartesian", json=body), "validation")["detail"]
+        in assert_problem(client.post("/v1/trajectories/cartesian", json=body), 422, "validation")["detail"]
     )
 
 
 def test_unfollowable_path_says_where(client):
     body = _example(CartesianTrajectoryRequest)
     body["poses"][1]["position"] = [1.2, 0.3, 0.0]
-    problem = _problem(client.post("/v1/trajectories/cartesian", json=body), "path-blocked")
+    problem = assert_problem(client.post("/v1/trajectories/cartesian", json=body), 422, "path-blocked")
     assert 0 <= problem["fraction"] <= 1 and len(problem["pose"]) == 4
     assert "% of the path" in problem["detail"]
 

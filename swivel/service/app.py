@@ -26,7 +26,7 @@ from swivel.service.contract import install_contract
 from swivel.service.deadline import DeadlineMiddleware
 from swivel.service.limits import BodyLimitMiddleware
 from swivel.service.metrics import Metrics, MetricsMiddleware
-from swivel.service.request_id import RequestIdMiddleware, configure_access_log
+from swivel.service.request_id import RequestIdMiddleware, access_log
 from swivel.service.settings import Settings
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
@@ -95,7 +95,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(numeric_routes.router)
     app.include_router(probes.router)
     install_contract(app)
-    configure_access_log(settings.log_level)
+    access_log.configure(settings.log_level)
     # add_middleware wraps: the last added is the outermost. Order, outside in: request id and access log,
     # metrics, CORS (so refusals carry its headers and preflights need no key), auth, body cap, readiness,
     # deadline.

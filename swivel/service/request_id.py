@@ -38,11 +38,6 @@ class AccessLog:
 access_log = AccessLog()
 
 
-def configure_access_log(level: str) -> None:
-    """Set the access log's level (once per process, from the settings)."""
-    access_log.configure(level)
-
-
 # New ids: a random per-process prefix and a counter (32 hex digits, unique without a syscall per request).
 _ID_PREFIX = secrets.token_hex(10)
 _ID_COUNTER = itertools.count()

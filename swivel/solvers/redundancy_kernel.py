@@ -154,6 +154,12 @@ def limit_crossings(affine, model, table, out, count):
 
 
 @njit(cache=True, inline="always")
+def has_margin(joints, j):
+    """Whether joint j counts in the limit margin: finite limits less than a turn apart."""
+    return math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and joints[HALF, j] < math.pi
+
+
+@njit(cache=True, inline="always")
 def limit_margin(q, joints, skip=-1):
     """Smallest distance of any joint to its nearer limit, normalised by the joint's half-range (1 = centred).
 
@@ -163,9 +169,8 @@ def limit_margin(q, joints, skip=-1):
     for j in range(q.shape[0]):
         if j == skip:
             continue
-        half = joints[HALF, j]
-        if math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
-            margin = min(margin, min(q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]) / half)
+        if has_margin(joints, j):
+            margin = min(margin, min(q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]) / joints[HALF, j])
     return margin
 
 
@@ -367,8 +372,8 @@ def margin_slopes(
         for k in range(3):
             j = first + k
             rate = r1 if k == 0 else (r2 if k == 1 else r3)
-            half = joints[HALF, j]
-            if math.isfinite(joints[LOWER, j]) and math.isfinite(joints[UPPER, j]) and half < math.pi:
+            if has_margin(joints, j):
+                half = joints[HALF, j]
                 below, above = q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]
                 g[j] = min(below, above) / half
                 slope[j] = (rate if below <= above else -rate) / half
@@ -465,10 +470,9 @@ def level_bounds(joints, level, lower, upper):
     """Bounds (7,) of the margin level set {phi : the margin of every phi-dependent joint >= level}."""
     for j in range(7):
         lower[j], upper[j] = joints[LOWER, j], joints[UPPER, j]
-        half = joints[HALF, j]
-        if j != ELBOW and math.isfinite(lower[j]) and math.isfinite(upper[j]) and half < math.pi:
-            lower[j] += level * half
-            upper[j] -= level * half
+        if j != ELBOW and has_margin(joints, j):
+            lower[j] += level * joints[HALF, j]
+            upper[j] -= level * joints[HALF, j]
 
 
 @njit(cache=True, inline="always")
