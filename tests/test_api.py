@@ -149,8 +149,9 @@ def test_non_finite_numbers_are_invalid(client, token):
     assert "finite" in assert_problem(response, 422, "validation")["detail"]
 
 
-def test_malformed_json(client):
-    response = client.post("/v1/fk", content='{"model": ', headers={"content-type": "application/json"})
+@pytest.mark.parametrize("body", [b'{"model": ', b'{"model": "\xff"}'], ids=["truncated", "not UTF-8"])
+def test_malformed_json(client, body):
+    response = client.post("/v1/fk", content=body, headers={"content-type": "application/json"})
     assert_problem(response, 400, "malformed-json")
 
 

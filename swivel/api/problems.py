@@ -168,6 +168,20 @@ def _slug_for(error: SwivelError) -> str:
     return "internal"
 
 
+def swivel_error_response(request: Request, error: SwivelError) -> JSONResponse:
+    """The problem answer to one of the core's errors, with its extra members."""
+    extra: dict[str, Any] = {}
+    if isinstance(error, UnreachableError) and error.distance is not None:
+        extra["distance"] = error.distance
+    if isinstance(error, InfeasibleError):
+        extra["closest"] = error.closest
+    if isinstance(error, PathError):
+        extra.update(fraction=error.fraction, pose=error.pose)
+    if isinstance(error, NotConvergedError):
+        extra["best"] = error.best
+    return problem_response(_slug_for(error), str(error), request, **extra)
+
+
 _SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
 
 
@@ -187,16 +201,7 @@ def install_problem_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(SwivelError)
     async def swivel_error(request: Request, error: SwivelError) -> JSONResponse:
-        extra: dict[str, Any] = {}
-        if isinstance(error, UnreachableError) and error.distance is not None:
-            extra["distance"] = error.distance
-        if isinstance(error, InfeasibleError):
-            extra["closest"] = error.closest
-        if isinstance(error, PathError):
-            extra.update(fraction=error.fraction, pose=error.pose)
-        if isinstance(error, NotConvergedError):
-            extra["best"] = error.best
-        return problem_response(_slug_for(error), str(error), request, **extra)
+        return swivel_error_response(request, error)
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request: Request, error: RequestValidationError) -> JSONResponse:
@@ -226,6 +231,8 @@ def install_problem_handlers(app: FastAPI) -> None:
             return problem_response(
                 "method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request
             )
+        if error.status_code == 400:  # FastAPI's answer to a body it cannot decode (not UTF-8)
+            return problem_response("malformed-json", "the request body is not valid JSON (is it UTF-8?)", request)
         slug = _SLUG_BY_STATUS.get(error.status_code)
         if slug is not None:  # raised by the service middleware (body cap, auth) from inside the app
             return problem_response(slug, str(error.detail), request, headers=error.headers)

@@ -11,6 +11,7 @@ import anyio
 import anyio.to_thread
 import numpy as np
 from fastapi import FastAPI
+from fastapi.telemetry import TelemetryConfig
 from starlette.middleware.cors import CORSMiddleware
 
 import swivel
@@ -24,6 +25,7 @@ from swivel.service import probes
 from swivel.service.auth import ApiKeyMiddleware
 from swivel.service.contract import install_contract
 from swivel.service.deadline import DeadlineMiddleware
+from swivel.service.fast_lane import FastLane
 from swivel.service.limits import BodyLimitMiddleware
 from swivel.service.metrics import Metrics, MetricsMiddleware
 from swivel.service.request_id import RequestIdMiddleware, access_log
@@ -45,6 +47,10 @@ Every error is an RFC 9457 problem (`application/problem+json`) whose `type` is 
 """
 
 log = logging.getLogger("swivel.service")
+#: The single-pose routes served by the fast lane (swivel/service/fast_lane.py): most of the traffic, least work.
+FAST_LANE_PATHS = ("/v1/fk", "/v1/ik")
+# FastAPI's native OpenTelemetry asks the global providers on every request; this service exports Prometheus.
+NO_TELEMETRY: TelemetryConfig = {"tracing": False, "metrics": False, "logs": False}
 
 
 def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
@@ -84,7 +90,13 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
 def create_app(settings: Settings | None = None) -> FastAPI:
     """A ready app for the given settings (default: from the environment)."""
     settings = settings or Settings()
-    app = FastAPI(title="Swivel", version=swivel.__version__, description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(
+        title="Swivel",
+        version=swivel.__version__,
+        description=DESCRIPTION,
+        lifespan=lifespan,
+        telemetry=NO_TELEMETRY,
+    )
     app.state.settings = settings
     app.state.ready = False
     app.state.warmed = []
@@ -98,7 +110,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     access_log.configure(settings.log_level)
     # add_middleware wraps: the last added is the outermost. Order, outside in: request id and access log,
     # metrics, CORS (so refusals carry its headers and preflights need no key), auth, body cap, readiness,
-    # deadline.
+    # deadline, fast lane.
+    if settings.fast_lane:
+        app.add_middleware(FastLane, routes=router.routes, paths=FAST_LANE_PATHS)  # the router has no prefix
     app.add_middleware(DeadlineMiddleware, timeout=settings.request_timeout)
     app.add_middleware(probes.ReadinessGate, state=app.state)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)

@@ -28,6 +28,7 @@ class Settings(BaseSettings):
     max_batch_poses: int = Field(10_000, ge=1, le=100_000, description="poses per /v1/ik/batch call")
     thread_pool_size: int = Field(8, ge=1, le=256, description="threads running the CPU-bound handlers")
     request_timeout: float = Field(30.0, gt=0, description="deadline per request [s]; then a 504 problem")
+    fast_lane: bool = Field(True, description="serve /v1/ik and /v1/fk on the lean path (same answers)")
     graceful_shutdown: int = Field(10, ge=0, description="time in-flight requests get at shutdown [s]")
 
     @property

@@ -1,0 +1,102 @@
+"""A lean path for the hot single-pose routes (``POST /v1/ik``, ``POST /v1/fk``).
+
+On these routes FastAPI's routing, dependency solving and body parsing cost more than the endpoint's own work
+(measured in-process: ~100 us of ~220 us per request, the endpoint ~55 us). Here a JSON body that validates is
+parsed by pydantic straight from its bytes and handed to the same endpoint function, whose ``Response`` is sent
+as it is. Everything else (no declared Content-Length, another media type, a body that does not validate) is
+replayed to the full app, so every validation answer is FastAPI's own and the contract stays one. The service
+middleware (request id, metrics, auth, body cap, readiness, deadline) runs outside either path.
+"""
+
+from __future__ import annotations
+
+import typing
+from collections.abc import Awaitable, Callable, Collection, Sequence
+from dataclasses import dataclass
+
+from fastapi.routing import APIRoute
+from pydantic import BaseModel, ValidationError
+from starlette.requests import Request
+from starlette.responses import Response
+from starlette.routing import BaseRoute
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from swivel.api.problems import swivel_error_response
+from swivel.errors import SwivelError
+
+Endpoint = Callable[[BaseModel], Awaitable[Response]]
+
+
+@dataclass(frozen=True)
+class Lane:
+    route: APIRoute  # put in the scope, as the router would: metrics and the access log label by its path
+    body_model: type[BaseModel]
+    endpoint: Endpoint
+
+
+def lane_of(route: APIRoute) -> Lane:
+    """The lane of an async endpoint with one parameter, its JSON body, that returns a finished ``Response``."""
+    hints = typing.get_type_hints(route.endpoint)
+    parameters = [name for name in hints if name != "return"]
+    body_model = hints[parameters[0]] if len(parameters) == 1 else None
+    if not (isinstance(body_model, type) and issubclass(body_model, BaseModel)) or hints.get("return") is not Response:
+        raise TypeError(f"{route.path}: expected `async def f(request: <BaseModel>) -> Response`, got {hints}")
+    return Lane(route, body_model, route.endpoint)
+
+
+def _takes_json_body(headers: Sequence[tuple[bytes, bytes]]) -> bool:
+    """A declared Content-Length (the body cap has already checked it) and ``application/json``."""
+    length = media_type = None
+    for name, value in headers:
+        if name == b"content-length":
+            length = value
+        elif name == b"content-type":
+            media_type = value.partition(b";")[0].strip().lower()
+    return length is not None and media_type == b"application/json"
+
+
+def _replay(body: bytes, receive: Receive) -> Receive:
+    """``receive`` with the already-read body served first."""
+    pending = [{"type": "http.request", "body": body, "more_body": False}]
+
+    async def replayed() -> Message:
+        return pending.pop() if pending else await receive()
+
+    return replayed
+
+
+class FastLane:
+    """Innermost ASGI layer: serves the POST routes at ``paths`` on the lean path, the rest through ``app``."""
+
+    def __init__(self, app: ASGIApp, routes: Sequence[BaseRoute], paths: Collection[str]) -> None:
+        self.app = app
+        posts = [r for r in routes if isinstance(r, APIRoute) and "POST" in (r.methods or ())]
+        self.lanes = {r.path: lane_of(r) for r in posts if r.path in paths}
+        if missing := set(paths) - set(self.lanes):
+            raise ValueError(f"no POST route for the fast lane at {sorted(missing)}")
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        lane = self.lanes.get(scope["path"]) if scope["type"] == "http" and scope["method"] == "POST" else None
+        if lane is None or not _takes_json_body(scope["headers"]):
+            await self.app(scope, receive, send)
+            return
+        chunks = []
+        while True:
+            message = await receive()
+            if message["type"] != "http.request":
+                return  # the client went away before sending its body: nobody to answer
+            chunks.append(message.get("body", b""))
+            if not message.get("more_body", False):
+                break
+        body = b"".join(chunks)
+        try:
+            request = lane.body_model.model_validate_json(body)
+        except ValidationError:
+            await self.app(scope, _replay(body, receive), send)  # FastAPI's own 400 / 422 answer
+            return
+        scope["route"] = lane.route
+        try:
+            response = await lane.endpoint(request)
+        except SwivelError as error:
+            response = swivel_error_response(Request(scope), error)
+        await response(scope, receive, send)
