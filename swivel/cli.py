@@ -227,9 +227,9 @@ def cmd_ik(args: argparse.Namespace) -> int:
     feasible: list[dict[str, Any]] = [
         {
             "branch": dict(zip(("shoulder", "elbow", "wrist"), BRANCHES[b], strict=True)),
-            "intervals": [_angle_out(np.array(i), args.degrees) for i in resolution.intervals_of(0)[b]],
+            "intervals": [_angle_out(np.array(i), args.degrees) for i in intervals],
         }
-        for b in range(len(BRANCHES))
+        for b, intervals in enumerate(resolution.intervals_of(0))
     ]
     if args.json:
         print(json.dumps({"solutions": solutions, "feasible_phi": feasible}))

@@ -293,8 +293,8 @@ async def ik(request: schemas.IKRequest) -> Response:
         schemas.IKResponse(
             solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
             feasible_phi=[
-                schemas.FeasiblePhi(branch=_branch(b), intervals=[list(i) for i in resolution.intervals_of(0)[b]])
-                for b in range(len(BRANCHES))
+                schemas.FeasiblePhi(branch=_branch(b), intervals=[list(i) for i in intervals])
+                for b, intervals in enumerate(resolution.intervals_of(0))
             ],
         ),
         exclude_none=True,

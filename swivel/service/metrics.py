@@ -34,6 +34,7 @@ class Metrics:
             buckets=LATENCY_BUCKETS,
             registry=self.registry,
         )
+        self._http_children: dict[tuple[str, str, int], tuple[Counter, Histogram]] = {}
         self.in_flight = Gauge("swivel_http_requests_in_flight", "Requests being served", registry=self.registry)
         self.solver_time = Histogram(
             "swivel_solver_duration_seconds",
@@ -48,6 +49,16 @@ class Metrics:
             ["route", "outcome"],
             registry=self.registry,
         )
+
+    def http(self, method: str, route: str, status: int) -> tuple[Counter, Histogram]:
+        """The request counter and latency histogram of one label set (prometheus' ``labels`` costs ~3 us a call
+        in checks and locks; label sets are few: methods x route templates x statuses)."""
+        key = (method, route, status)
+        children = self._http_children.get(key)
+        if children is None:
+            labels = (method, route, str(status))
+            children = self._http_children[key] = (self.requests.labels(*labels), self.latency.labels(*labels))
+        return children
 
     def render(self) -> bytes:
         return generate_latest(self.registry)
@@ -86,9 +97,9 @@ class MetricsMiddleware:
         finally:
             self.metrics.in_flight.dec()
             route = route_template(scope)
-            labels = (scope["method"], route, str(status))
-            self.metrics.requests.labels(*labels).inc()
-            self.metrics.latency.labels(*labels).observe(time.perf_counter() - start)
+            requests, latency = self.metrics.http(scope["method"], route, status)
+            requests.inc()
+            latency.observe(time.perf_counter() - start)
             if route.startswith("/v1/"):
                 self.metrics.outcomes.labels(route, scope.get(PROBLEM_SCOPE_KEY) or "ok").inc()
                 self.metrics.solver_time.labels(route).observe(work)

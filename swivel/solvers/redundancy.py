@@ -117,10 +117,8 @@ class Resolution:
 
     def intervals_of(self, row: int) -> list[list[tuple[float, float]]]:
         """The feasible intervals of pose ``row``, one list per branch."""
-        return [
-            [(float(lo), float(hi)) for lo, hi in self.interval_array[row, b, : self.interval_count[row, b]]]
-            for b in range(self.interval_count.shape[1])
-        ]
+        counts = self.interval_count[row].tolist()
+        return [[(lo, hi) for lo, hi in self.interval_array[row, b, :n].tolist()] for b, n in enumerate(counts)]
 
     def ranked_branches(self, row: int) -> list[int]:
         """Feasible branches of pose ``row``, best first (ties in branch order)."""
