@@ -105,7 +105,6 @@ def pose_out(matrix: FloatArray) -> schemas.PoseOut:
 
 def solution_of(model: ArmModel, result: ClosedFormIK, row: int, index: int) -> schemas.IKSolution:
     """Branch ``index`` of pose ``row`` of a closed-form result."""
-    shoulder, elbow, wrist = BRANCHES[index]
     flags: tuple[tuple[Any, Any], ...] = (
         ("shoulder", result.shoulder_singular[row, index]),
         ("elbow", result.elbow_singular[row]),
@@ -117,7 +116,7 @@ def solution_of(model: ArmModel, result: ClosedFormIK, row: int, index: int) -> 
         q=q.tolist(),
         limit_margin=float(limit_margin(q, kernel_constants(model)[JOINTS])),
         phi=float(result.phi[row]),
-        branch=schemas.Branch(shoulder=shoulder, elbow=elbow, wrist=wrist),
+        branch=BRANCH_LABELS[index],
         within_limits=bool(result.within_limits[row, index]),
         position_error=float(result.position_error[row, index]),
         orientation_error=float(result.orientation_error[row, index]),
@@ -137,9 +136,8 @@ def objective_of(spec: schemas.ObjectiveSpec | None) -> Objective:
     return Objective(kind=kind, **fields)
 
 
-def _branch(index: int) -> schemas.Branch:
-    shoulder, elbow, wrist = BRANCHES[index]
-    return schemas.Branch(shoulder=shoulder, elbow=elbow, wrist=wrist)
+#: The eight branch labels, built once (answers share them; nothing mutates them).
+BRANCH_LABELS = tuple(schemas.Branch(shoulder=s, elbow=e, wrist=w) for s, e, w in BRANCHES)
 
 
 def best_solutions(
@@ -293,7 +291,7 @@ async def ik(request: schemas.IKRequest) -> Response:
         schemas.IKResponse(
             solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
             feasible_phi=[
-                schemas.FeasiblePhi(branch=_branch(b), intervals=[list(i) for i in intervals])
+                schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
                 for b, intervals in enumerate(resolution.intervals_of(0))
             ],
         ),
@@ -370,7 +368,7 @@ def ik_sweep(request: schemas.SweepRequest, format: Literal["json", "png", "svg"
         limits=[[_limit(j.lower), _limit(j.upper)] for j in model.joints],
         branches=[
             schemas.SweepBranch(
-                branch=_branch(b),
+                branch=BRANCH_LABELS[b],
                 q=sweep.q_unwrapped[:, b].tolist(),
                 within_limits=sweep.within_limits[:, b].tolist(),
                 intervals=[list(i) for i in sweep.intervals[b]],

@@ -17,6 +17,7 @@ Ties between branches go to the earlier branch of ``BRANCHES``; flat optima to t
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -122,8 +123,8 @@ class Resolution:
 
     def ranked_branches(self, row: int) -> list[int]:
         """Feasible branches of pose ``row``, best first (ties in branch order)."""
-        feasible = [b for b in range(self.best_cost.shape[1]) if np.isfinite(self.best_cost[row, b])]
-        return sorted(feasible, key=lambda b: (round(float(self.best_cost[row, b]), 12), b))
+        costs = self.best_cost[row].tolist()
+        return sorted((b for b, c in enumerate(costs) if math.isfinite(c)), key=lambda b: (round(costs[b], 12), b))
 
 
 def _kernel_objective(
