@@ -41,6 +41,8 @@ def lane_of(route: APIRoute) -> Lane:
     body_model = hints[parameters[0]] if len(parameters) == 1 else None
     if not (isinstance(body_model, type) and issubclass(body_model, BaseModel)) or hints.get("return") is not Response:
         raise TypeError(f"{route.path}: expected `async def f(request: <BaseModel>) -> Response`, got {hints}")
+    if route.dependencies:  # the lane would skip them
+        raise TypeError(f"{route.path}: a fast-lane route takes no dependencies, got {route.dependencies}")
     return Lane(route, body_model, route.endpoint)
 
 
