@@ -18,6 +18,7 @@ import numpy as np  # noqa: E402
 from benchmarks import trajectories  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
+from benchmarks.service import service_rows  # noqa: E402
 from benchmarks.thesis_algorithm import thesis_ik  # noqa: E402
 from swivel import forward_kinematics, load_model, solve_at_phi  # noqa: E402
 from swivel.solvers.redundancy import resolve  # noqa: E402
@@ -203,6 +204,7 @@ def main() -> None:
     trajectory_rows = trajectories.waypoint_rows() + trajectories.point_to_point_rows() + trajectories.cartesian_rows()
     _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
     _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
+    _print(service_rows(), ("service, whole app in-process", "per request", "baseline", "ratio / check"))
 
 
 if __name__ == "__main__":

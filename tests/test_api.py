@@ -98,6 +98,8 @@ def test_empty_solution_list_is_not_an_error(client):
 
 
 IDENTITY = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.1], [0, 0, 0, 1]]
+FAR = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1e308], [0, 0, 0, 1]]
+SEVEN = [{"name": f"j{i}", "alpha": 1.5707963267948966 * (i % 2)} for i in range(7)]
 
 
 @pytest.mark.parametrize(
@@ -110,6 +112,19 @@ IDENTITY = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.1], [0, 0, 0, 1]]
         ({"model": {"id": "kuka-iiwa14", "height": 1.8}, "q": [0] * 7}, 422, "invalid-model", "human arms only"),
         ({"model": {"id": "human-arm-left", "limits": [[1, 0]] * 7}, "q": [0] * 7}, 422, "invalid-model", "admit"),
         ({"model": {"name": "x", "dh_convention": "dh", "joints": []}, "q": [0] * 7}, 422, "validation", "model"),
+        # Lengths beyond any arm would overflow FK to inf (found by `make fuzz`: a 200 answer with nulls).
+        (
+            {"model": {"dh_convention": "modified", "joints": [*SEVEN[:6], {"name": "j6", "d": 1e308}]}, "q": [0] * 7},
+            422,
+            "validation",
+            "less than or equal to 1000",
+        ),
+        (
+            {"model": {"dh_convention": "modified", "joints": SEVEN, "base": {"matrix": FAR}}, "q": [0] * 7},
+            422,
+            "invalid-model",
+            "base position [0.0, 0.0, 1e+308] m is beyond 1e+06 m",
+        ),
     ],
 )
 def test_fk_errors(client, body, status, kind, fragment):
@@ -130,6 +145,8 @@ def test_fk_errors(client, body, status, kind, fragment):
         ({"position": [0, 0, 0.1], "quaternion": [2, 0, 0, 0]}, 0, 422, "validation", "unit quaternion"),
         ({"position": [0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "validation", "position"),
         ({"position": [3, 0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "unreachable", "m outside the reachable"),
+        ({"position": [1e308, 0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "validation", "beyond 1e+06 m"),  # was a 500
+        ({"matrix": [[1, 0, 0, -2e6], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, None, 422, "validation", "beyond"),
         ({"matrix": IDENTITY}, "x", 422, "validation", "phi"),
     ],
 )

@@ -31,6 +31,9 @@ def test_a_valid_inline_chain_is_srs():
         ({"tool": np.diag([1.0, 1.0, -1.0, 1.0])}, "reflection"),
         ({"tool": np.diag([1.0, 1.5, 1.0, 1.0])}, "not orthonormal"),
         ({"up": np.zeros(3)}, "up must be"),
+        ({"joints": _joints(j3=Joint("j3", 0, 0, 1e308))}, r"\|d\| = 1e\+308 m exceeds 1000 m"),
+        ({"joints": _joints(j5=Joint("j5", -1001.0, 0, 0))}, r"\|a\| = 1001 m exceeds"),
+        ({"base": np.diag([1.0, 1.0, 1.0, 1.0]) + np.eye(4, k=3) * 2e3}, r"base offset \(largest component 2000 m"),
     ],
 )
 def test_malformed_models_are_rejected(kwargs, message):

@@ -2,10 +2,11 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from swivel import InvalidInputError, pose_from_matrix, pose_from_position_quaternion
+from swivel.kinematics.pose import poses_from_matrices, poses_from_positions_quaternions
 from swivel.kinematics.rotations import matrix_to_quaternion, quaternion_to_matrix
 
 unit_quaternions = (
@@ -15,6 +16,7 @@ unit_quaternions = (
 )
 
 
+@settings(deadline=None)  # the first example may compile the kernel (a cold numba cache)
 @given(unit_quaternions)
 def test_quaternion_matrix_roundtrip(q):
     r = quaternion_to_matrix(q)
@@ -58,3 +60,31 @@ def test_bad_matrices(matrix, message):
 def test_bad_position_quaternion(position, quaternion, message):
     with pytest.raises(InvalidInputError, match=message):
         pose_from_position_quaternion(position, quaternion)
+
+
+@pytest.mark.parametrize(
+    ("rotation", "expected"),
+    [
+        (np.eye(3), [1, 0, 0, 0]),  # Shepperd's trace case
+        (np.diag([1.0, -1.0, -1.0]), [0, 1, 0, 0]),  # pi about x: the x case
+        (np.diag([-1.0, 1.0, -1.0]), [0, 0, 1, 0]),  # pi about y
+        (np.diag([-1.0, -1.0, 1.0]), [0, 0, 0, 1]),  # pi about z
+        (quaternion_to_matrix(np.array([-0.5, 0.5, -0.5, 0.5])), [0.5, -0.5, 0.5, -0.5]),  # w >= 0 by sign
+    ],
+)
+def test_matrix_to_quaternion_in_each_of_shepperds_cases(rotation, expected):
+    np.testing.assert_allclose(matrix_to_quaternion(rotation), expected, atol=1e-15)
+    stacked = matrix_to_quaternion(np.stack([rotation, rotation]).reshape(2, 1, 3, 3))
+    assert stacked.shape == (2, 1, 4)
+    np.testing.assert_allclose(stacked[1, 0], expected, atol=1e-15)
+
+
+def test_poses_beyond_a_million_metres_are_refused_by_index():
+    near, far = np.eye(4), np.eye(4)
+    far[1, 3] = -1.5e6
+    with pytest.raises(InvalidInputError, match=r"poses\[1\] position \[0.0, -1500000.0, 0.0\] m is beyond 1e\+06 m"):
+        poses_from_matrices([near, far])
+    with pytest.raises(InvalidInputError, match=r"poses\[1\] position .* is beyond"):
+        poses_from_positions_quaternions([[0, 0, 0], [0, 2e6, 0]], [[1, 0, 0, 0]] * 2)
+    near[0, 3] = 1e6  # the bound itself is accepted
+    assert pose_from_matrix(near)[0, 3] == 1e6

@@ -6,6 +6,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 
+from swivel.kinematics.model import MAX_LENGTH
+
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Quaternion = Annotated[list[float], Field(min_length=4, max_length=4, description="unit quaternion [w, x, y, z]")]
 Row4 = Annotated[list[float], Field(min_length=4, max_length=4)]
@@ -70,9 +72,9 @@ class BuiltinOverride(Strict):
 
 class InlineJoint(Strict):
     name: str = Field(min_length=1, max_length=64)
-    a: float = Field(0.0, description="DH link length [m]")
+    a: float = Field(0.0, ge=-MAX_LENGTH, le=MAX_LENGTH, description="DH link length [m]")
     alpha: float = Field(0.0, description="DH link twist [rad]")
-    d: float = Field(0.0, description="DH link offset [m]")
+    d: float = Field(0.0, ge=-MAX_LENGTH, le=MAX_LENGTH, description="DH link offset [m]")
     theta_offset: float = Field(0.0, description="added to the joint variable [rad]")
     lower: float | None = Field(None, description="lower limit [rad] (none: unlimited)")
     upper: float | None = Field(None, description="upper limit [rad] (none: unlimited)")

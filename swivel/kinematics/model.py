@@ -31,6 +31,8 @@ DHConvention = Literal["modified", "standard"]
 
 #: Axes closer than this [m] count as meeting in a point (SRS check).
 AXIS_MEET_TOLERANCE = 1e-9
+#: Largest DH length |a|, |d| and base or tool offset [m]: far beyond any arm, and it keeps FK finite.
+MAX_LENGTH = 1000.0
 
 
 @dataclass(frozen=True)
@@ -187,6 +189,11 @@ def _validate(model: ArmModel) -> None:
         for attr in ("a", "alpha", "d", "theta_offset"):
             if not np.isfinite(getattr(joint, attr)):
                 raise InvalidModelError(f"joint {index} ({joint.name}): {attr} must be finite")
+        for attr in ("a", "d"):
+            if (length := abs(getattr(joint, attr))) > MAX_LENGTH:
+                raise InvalidModelError(
+                    f"joint {index} ({joint.name}): |{attr}| = {length:.6g} m exceeds {MAX_LENGTH:g} m"
+                )
         if np.isnan(joint.lower) or np.isnan(joint.upper):
             raise InvalidModelError(f"joint {index} ({joint.name}): limits must not be NaN")
         if not joint.lower <= joint.upper:
@@ -198,9 +205,11 @@ def _validate(model: ArmModel) -> None:
             raise InvalidModelError(f"joint {index} ({joint.name}): velocity limit must be positive and finite")
     for label in ("base", "tool"):
         try:
-            pose_from_matrix(getattr(model, label), label)
+            offset = np.abs(pose_from_matrix(getattr(model, label), label)[:3, 3]).max()
         except InvalidInputError as exc:
             raise InvalidModelError(str(exc)) from exc
+        if offset > MAX_LENGTH:
+            raise InvalidModelError(f"the {label} offset (largest component {offset:.6g} m) exceeds {MAX_LENGTH:g} m")
     up = np.asarray(model.up, dtype=float)
     if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) < 1e-12:
         raise InvalidModelError(f"up must be a finite non-zero 3-vector, got {up.tolist()}")

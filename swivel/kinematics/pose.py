@@ -10,6 +10,7 @@ from swivel.kinematics.rotation_kernel import (
     POSE_NOT_FINITE,
     POSE_NOT_ORTHONORMAL,
     POSE_OK,
+    POSE_TOO_FAR,
     check_poses,
 )
 from swivel.kinematics.rotations import (
@@ -19,6 +20,15 @@ from swivel.kinematics.rotations import (
     validated_quaternion,
 )
 
+#: Largest position component of a pose [m]: far beyond any arm's reach, and squares stay finite.
+MAX_POSITION = 1e6
+
+
+def _position_too_far(name: str, position: FloatArray) -> InvalidInputError:
+    return InvalidInputError(
+        f"{name} position {position.tolist()} m is beyond {MAX_POSITION:g} m in a component (no arm reaches it)"
+    )
+
 
 def _checked_matrices(array: FloatArray, what: str, indexed: bool) -> FloatArray:
     """Validated copies of the transforms (N, 4, 4); the first invalid one raises, named by index if
@@ -26,7 +36,7 @@ def _checked_matrices(array: FloatArray, what: str, indexed: bool) -> FloatArray
     flat = np.ascontiguousarray(array, dtype=float)
     out = np.empty_like(flat)
     codes, deviation = np.empty(flat.shape[0], dtype=np.int64), np.empty(flat.shape[0])
-    check_poses(flat, ORTHONORMAL_TOLERANCE, out, codes, deviation)
+    check_poses(flat, ORTHONORMAL_TOLERANCE, MAX_POSITION, out, codes, deviation)
     bad = np.flatnonzero(codes != POSE_OK)
     if bad.size:
         k = int(bad[0])
@@ -36,6 +46,8 @@ def _checked_matrices(array: FloatArray, what: str, indexed: bool) -> FloatArray
             raise InvalidInputError(f"{name} matrix contains a non-finite number (NaN or Infinity)")
         if code == POSE_LAST_ROW:
             raise InvalidInputError(f"{name} matrix last row must be [0, 0, 0, 1], got {flat[k, 3].tolist()}")
+        if code == POSE_TOO_FAR:
+            raise _position_too_far(name, flat[k, :3, 3])
         if code == POSE_NOT_ORTHONORMAL:
             raise InvalidInputError(
                 f"{name} rotation is not orthonormal: max |R^T R - I| = {deviation[k]:.3g} "
@@ -66,6 +78,8 @@ def pose_from_position_quaternion(position: object, quaternion: object, what: st
         raise InvalidInputError(f"{what} position must have 3 components, got shape {p.shape}")
     if not np.all(np.isfinite(p)):
         raise InvalidInputError(f"{what} position contains a non-finite number (NaN or Infinity)")
+    if np.abs(p).max() > MAX_POSITION:
+        raise _position_too_far(what, p)
     q = validated_quaternion(np.asarray(quaternion, dtype=float), f"{what} quaternion")
     out = np.eye(4)
     out[:3, :3] = quaternion_to_matrix(q)
@@ -87,8 +101,8 @@ def poses_from_positions_quaternions(positions: object, quaternions: object, wha
     if p.ndim != 2 or p.shape[1] != 3 or q.shape != (p.shape[0], 4):
         raise InvalidInputError(f"{what}: positions must be (N, 3) and quaternions (N, 4), got {p.shape}, {q.shape}")
     try:
-        if not np.all(np.isfinite(p)):
-            raise InvalidInputError("non-finite position")
+        if not (np.all(np.isfinite(p)) and np.all(np.abs(p) <= MAX_POSITION)):
+            raise InvalidInputError("non-finite or too distant position")
         out = np.tile(np.eye(4), (p.shape[0], 1, 1))
         out[:, :3, :3] = quaternion_to_matrix(validated_quaternion(q))
         out[:, :3, 3] = p

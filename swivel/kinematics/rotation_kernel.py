@@ -49,14 +49,15 @@ def project_rotations(r, out, deviation, determinant):
 
 
 # Codes of check_poses, per pose.
-POSE_OK, POSE_NOT_FINITE, POSE_LAST_ROW, POSE_NOT_ORTHONORMAL, POSE_REFLECTION = 0, 1, 2, 3, 4
+POSE_OK, POSE_NOT_FINITE, POSE_LAST_ROW, POSE_NOT_ORTHONORMAL, POSE_REFLECTION, POSE_TOO_FAR = 0, 1, 2, 3, 4, 5
 
 
 @njit(cache=True, nogil=True)
-def check_poses(poses, tolerance, out, codes, deviation):
+def check_poses(poses, tolerance, max_offset, out, codes, deviation):
     """Validate homogeneous transforms (N, 4, 4) in one pass: finite, last row [0, 0, 0, 1] (to 1e-9),
-    rotation block orthonormal to ``tolerance`` and proper; ``out`` gets the pose with its rotation replaced by
-    the nearest exact one. ``codes`` (N,) says what failed first, ``deviation`` (N,) the orthonormality error."""
+    translation components within ``max_offset``, rotation block orthonormal to ``tolerance`` and proper; ``out``
+    gets the pose with its rotation replaced by the nearest exact one. ``codes`` (N,) says what failed first,
+    ``deviation`` (N,) the orthonormality error."""
     n = poses.shape[0]
     rotation = poses[:, :3, :3].copy()
     projected = np.empty_like(rotation)
@@ -85,9 +86,34 @@ def check_poses(poses, tolerance, out, codes, deviation):
             or abs(poses[k, 3, 3] - 1.0) > 1e-9
         ):
             codes[k] = POSE_LAST_ROW
+        elif max(abs(poses[k, 0, 3]), abs(poses[k, 1, 3]), abs(poses[k, 2, 3])) > max_offset:
+            codes[k] = POSE_TOO_FAR
         elif deviation[k] > tolerance:
             codes[k] = POSE_NOT_ORTHONORMAL
         elif determinant[k] < 0.0:
             codes[k] = POSE_REFLECTION
         else:
             codes[k] = POSE_OK
+
+
+@njit(cache=True, nogil=True)
+def quaternions_of(r, out):
+    """Unit quaternions ``[w, x, y, z]`` (w >= 0) of rotation matrices r (N, 3, 3) into ``out`` (N, 4), by
+    Shepperd's method: the largest of the four candidate denominators keeps the division well conditioned."""
+    for n in range(r.shape[0]):
+        m = r[n]
+        trace = m[0, 0] + m[1, 1] + m[2, 2]
+        if trace >= m[0, 0] and trace >= m[1, 1] and trace >= m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + trace)
+            w, x, y, z = 0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
+        elif m[0, 0] >= m[1, 1] and m[0, 0] >= m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+            w, x, y, z = (m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s
+        elif m[1, 1] >= m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+            w, x, y, z = (m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s
+        else:
+            s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+            w, x, y, z = (m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s
+        sign = -1.0 if w < 0.0 else 1.0
+        out[n, 0], out[n, 1], out[n, 2], out[n, 3] = sign * w, sign * x, sign * y, sign * z

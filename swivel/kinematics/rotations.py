@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swivel.errors import InvalidInputError
+from swivel.kinematics.rotation_kernel import quaternions_of
 
 FloatArray = NDArray[np.float64]
 
@@ -48,52 +49,13 @@ def quaternion_to_matrix(quaternion: FloatArray) -> FloatArray:
 
 def matrix_to_quaternion(rotation: FloatArray) -> FloatArray:
     """Unit quaternions ``[w, x, y, z]`` (w >= 0) from rotation matrices (..., 3, 3)."""
-    r = np.asarray(rotation, dtype=float)
-    trace = r[..., 0, 0] + r[..., 1, 1] + r[..., 2, 2]
-    # Shepperd's method: pick the largest of 4 candidate denominators for stability.
-    candidates = np.stack([trace, r[..., 0, 0], r[..., 1, 1], r[..., 2, 2]], axis=-1)
-    choice = np.argmax(candidates, axis=-1)
-    q = np.empty((*r.shape[:-2], 4))
-    for case in range(4):
-        sel = choice == case
-        if not np.any(sel):
-            continue
-        m = r[sel]
-        if case == 0:
-            s = 2.0 * np.sqrt(1.0 + m[:, 0, 0] + m[:, 1, 1] + m[:, 2, 2])
-            vals = [
-                0.25 * s,
-                (m[:, 2, 1] - m[:, 1, 2]) / s,
-                (m[:, 0, 2] - m[:, 2, 0]) / s,
-                (m[:, 1, 0] - m[:, 0, 1]) / s,
-            ]
-        elif case == 1:
-            s = 2.0 * np.sqrt(1.0 + m[:, 0, 0] - m[:, 1, 1] - m[:, 2, 2])
-            vals = [
-                (m[:, 2, 1] - m[:, 1, 2]) / s,
-                0.25 * s,
-                (m[:, 0, 1] + m[:, 1, 0]) / s,
-                (m[:, 0, 2] + m[:, 2, 0]) / s,
-            ]
-        elif case == 2:
-            s = 2.0 * np.sqrt(1.0 + m[:, 1, 1] - m[:, 0, 0] - m[:, 2, 2])
-            vals = [
-                (m[:, 0, 2] - m[:, 2, 0]) / s,
-                (m[:, 0, 1] + m[:, 1, 0]) / s,
-                0.25 * s,
-                (m[:, 1, 2] + m[:, 2, 1]) / s,
-            ]
-        else:
-            s = 2.0 * np.sqrt(1.0 + m[:, 2, 2] - m[:, 0, 0] - m[:, 1, 1])
-            vals = [
-                (m[:, 1, 0] - m[:, 0, 1]) / s,
-                (m[:, 0, 2] + m[:, 2, 0]) / s,
-                (m[:, 1, 2] + m[:, 2, 1]) / s,
-                0.25 * s,
-            ]
-        q[sel] = np.stack(vals, axis=-1)
-    q *= np.where(q[..., :1] < 0, -1.0, 1.0)
-    return q
+    r = np.ascontiguousarray(rotation, dtype=float)
+    if r.shape[-2:] != (3, 3):
+        raise ValueError(f"rotation matrices must have shape (..., 3, 3), got {r.shape}")
+    flat = r.reshape(-1, 3, 3)
+    q = np.empty((flat.shape[0], 4))
+    quaternions_of(flat, q)
+    return q.reshape(*r.shape[:-2], 4)
 
 
 def rotation_angle(start: FloatArray, end: FloatArray) -> FloatArray:
