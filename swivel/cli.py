@@ -219,7 +219,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         return 0
     resolution = resolve(model, pose, _objective(args))
     check_reachable(model, resolution)
-    if resolution.status[0] == "infeasible":
+    if resolution.status_of(0) == "infeasible":
         raise CLIError(blocking_message(model, resolution, 0))
     ranked = resolution.ranked_branches(0)
     result = solve_at_phi(model, np.repeat(pose, len(ranked), 0), resolution.best_phi[0, ranked])

@@ -233,6 +233,18 @@ def test_unreachable_pose_status():
     assert resolve(model, pose[None]).status == ["unreachable"]
 
 
+def test_status_of_one_pose_agrees_with_the_list():
+    model = load_model("human-arm-left")
+    far, limited = np.eye(4), load_model({"id": "human-arm-left", "limits": [[0.0, 0.01]] * 7})
+    far[0, 3] = 2.0
+    poses = np.stack([forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose[0], far, np.eye(4)])
+    poses[2, :3, 3] = [0.2, 0.2, -0.3]
+    for arm in (model, limited):
+        resolution = resolve(arm, poses)
+        assert [resolution.status_of(row) for row in range(3)] == resolution.status
+    assert resolve(limited, poses).status == ["infeasible", "unreachable", "infeasible"]
+
+
 @pytest.mark.parametrize(
     "kwargs",
     [

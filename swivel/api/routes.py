@@ -160,7 +160,7 @@ def best_solutions(
 
 
 def check_feasible(model: ArmModel, resolution: Resolution, row: int = 0) -> None:
-    if resolution.status[row] == "infeasible":
+    if resolution.status_of(row) == "infeasible":
         raise InfeasibleError(
             blocking_message(model, resolution, row),
             closest={
@@ -320,10 +320,11 @@ def ik_batch(
     require_srs(model)
     poses = parse_poses(request.poses)
     resolution = resolve(model, poses, objective_of(request.objective), sequence=request.sequence)
-    rows = [i for i, status in enumerate(resolution.status) if status == "ok"]
+    statuses = resolution.status
+    rows = [i for i, status in enumerate(statuses) if status == "ok"]
     solutions = best_solutions(model, poses, resolution, rows, all_branches=False)
     results = []
-    for row, status in enumerate(resolution.status):
+    for row, status in enumerate(statuses):
         if status == "ok":
             results.append(schemas.BatchResult(status="ok", solution=solutions[row][0]))
         elif status == "unreachable":

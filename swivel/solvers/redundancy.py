@@ -113,8 +113,12 @@ class Resolution:
         """Per pose: ``ok``, ``unreachable`` or ``infeasible`` (reachable, but no branch inside the limits)."""
         return [
             "unreachable" if not r else ("ok" if b >= 0 else "infeasible")
-            for r, b in zip(self.reachable, self.best_branch, strict=True)
+            for r, b in zip(self.reachable.tolist(), self.best_branch.tolist(), strict=True)
         ]
+
+    def status_of(self, row: int) -> str:
+        """:attr:`status` of pose ``row`` alone."""
+        return "unreachable" if not self.reachable[row] else ("ok" if self.best_branch[row] >= 0 else "infeasible")
 
     def intervals_of(self, row: int) -> list[list[tuple[float, float]]]:
         """The feasible intervals of pose ``row``, one list per branch."""
