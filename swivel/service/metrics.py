@@ -52,7 +52,7 @@ class Metrics:
 
     def http(self, method: str, route: str, status: int) -> tuple[Counter, Histogram]:
         """The request counter and latency histogram of one label set (prometheus' ``labels`` costs ~3 us a call
-        in checks and locks; label sets are few: methods x route templates x statuses)."""
+        in checks and locks). Label sets are few: the HTTP parser's fixed methods x route templates x statuses."""
         key = (method, route, status)
         children = self._http_children.get(key)
         if children is None:
