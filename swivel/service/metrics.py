@@ -20,6 +20,8 @@ CONTENT_TYPE = "text/plain; version=0.0.4; charset=utf-8"
 # Seconds: single IK requests take ~1 ms, 10,000-pose batches ~1 s.
 LATENCY_BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
 
+_Children = tuple[Counter, Histogram, Counter | None, Histogram | None]
+
 
 class Metrics:
     def __init__(self) -> None:
@@ -34,7 +36,7 @@ class Metrics:
             buckets=LATENCY_BUCKETS,
             registry=self.registry,
         )
-        self._http_children: dict[tuple[str, str, int], tuple[Counter, Histogram]] = {}
+        self._children: dict[tuple[str, str, int, str | None], _Children] = {}
         self.in_flight = Gauge("swivel_http_requests_in_flight", "Requests being served", registry=self.registry)
         self.solver_time = Histogram(
             "swivel_solver_duration_seconds",
@@ -50,15 +52,28 @@ class Metrics:
             registry=self.registry,
         )
 
-    def http(self, method: str, route: str, status: int) -> tuple[Counter, Histogram]:
-        """The request counter and latency histogram of one label set (prometheus' ``labels`` costs ~3 us a call
-        in checks and locks). Label sets are few: the HTTP parser's fixed methods x route templates x statuses."""
-        key = (method, route, status)
-        children = self._http_children.get(key)
+    def record(self, method: str, route: str, status: int, problem: str | None, duration: float, work: float) -> None:
+        """One answered request: its count and ``duration`` [s] by method, route template and status; on /v1
+        routes also its outcome (``problem`` slug or ok) and ``work`` [s]. The labelled children are cached
+        (prometheus' ``labels`` costs ~3 us a call in checks and locks); label sets are few: the HTTP parser's
+        fixed methods x route templates x statuses x problem slugs."""
+        key = (method, route, status, problem)
+        children = self._children.get(key)
         if children is None:
             labels = (method, route, str(status))
-            children = self._http_children[key] = (self.requests.labels(*labels), self.latency.labels(*labels))
-        return children
+            per_route = route.startswith("/v1/")
+            children = self._children[key] = (
+                self.requests.labels(*labels),
+                self.latency.labels(*labels),
+                self.outcomes.labels(route, problem or "ok") if per_route else None,
+                self.solver_time.labels(route) if per_route else None,
+            )
+        requests, latency, outcomes, solver_time = children
+        requests.inc()
+        latency.observe(duration)
+        if outcomes is not None and solver_time is not None:
+            outcomes.inc()
+            solver_time.observe(work)
 
     def render(self) -> bytes:
         return generate_latest(self.registry)
@@ -96,10 +111,5 @@ class MetricsMiddleware:
             await self.app(scope, observed_receive, observed_send)
         finally:
             self.metrics.in_flight.dec()
-            route = route_template(scope)
-            requests, latency = self.metrics.http(scope["method"], route, status)
-            requests.inc()
-            latency.observe(time.perf_counter() - start)
-            if route.startswith("/v1/"):
-                self.metrics.outcomes.labels(route, scope.get(PROBLEM_SCOPE_KEY) or "ok").inc()
-                self.metrics.solver_time.labels(route).observe(work)
+            duration, problem = time.perf_counter() - start, scope.get(PROBLEM_SCOPE_KEY)
+            self.metrics.record(scope["method"], route_template(scope), status, problem, duration, work)
