@@ -299,3 +299,19 @@ def test_the_shapes_clients_rely_on(client):
     assert [set(r) for r in batch["results"]] == [{"status", "solution", "detail"}] * 2
     problem = client.post("/v1/ik", json={**IK, "model": "nope"}).json()
     assert set(problem) == {"type", "title", "status", "detail", "instance", "request_id"}
+
+
+def test_a_client_gone_before_its_body_is_counted_as_499(server):
+    """Not as a 500 (which would feed error-rate alerts): the client closed the request, nginx's 499."""
+    with socket.create_connection(("127.0.0.1", server.port), timeout=10) as sock:
+        head = b"POST /v1/ik HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 400\r\n\r\n"
+        sock.sendall(head + b"{")
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline:
+        metrics = httpx.get(server.url + "/metrics").text
+        if 'swivel_http_requests_total{method="POST",route="/v1/ik",status="499"}' in metrics:
+            break
+        time.sleep(0.1)
+    else:
+        raise AssertionError("no 499 counted for /v1/ik")
+    assert 'route="/v1/ik",status="500"' not in metrics

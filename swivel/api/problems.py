@@ -185,6 +185,29 @@ def swivel_error_response(request: Request, error: SwivelError) -> JSONResponse:
 _SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
 
 
+def http_error_response(request: Request, error: StarletteHTTPException) -> JSONResponse:
+    """The problem answer to an HTTP exception: Starlette's 404 and 405, FastAPI's 400 for a body it cannot read
+    (not UTF-8, nested too deeply, a number too long), the service middleware's 401, 413 and 415."""
+    if error.status_code == 404:
+        return problem_response("not-found", f"no route {request.method} {request.url.path}", request)
+    if error.status_code == 405:
+        return problem_response("method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request)
+    if error.status_code == 400:
+        detail = "the request body could not be read as JSON (not UTF-8, nested too deeply, or a number too long)"
+        return problem_response("malformed-json", detail, request)
+    slug = _SLUG_BY_STATUS.get(error.status_code)
+    if slug is not None:  # raised by the service middleware (body cap, auth) from inside the app
+        return problem_response(slug, str(error.detail), request, headers=error.headers)
+    body = {
+        "type": "about:blank",
+        "title": str(error.detail),
+        "status": error.status_code,
+        "detail": str(error.detail),
+        "instance": request.url.path,
+    }
+    return JSONResponse(body, status_code=error.status_code, media_type=PROBLEM_MEDIA_TYPE)
+
+
 def _body_not_json(request: Request, errors: Sequence[Any]) -> bool:
     """FastAPI leaves a non-JSON body as bytes, which then fails as "not an object": say what is wrong."""
     media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
@@ -225,25 +248,7 @@ def install_problem_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, error: StarletteHTTPException) -> JSONResponse:
-        if error.status_code == 404:
-            return problem_response("not-found", f"no route {request.method} {request.url.path}", request)
-        if error.status_code == 405:
-            return problem_response(
-                "method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request
-            )
-        if error.status_code == 400:  # FastAPI's answer to a body it cannot decode (not UTF-8)
-            return problem_response("malformed-json", "the request body is not valid JSON (is it UTF-8?)", request)
-        slug = _SLUG_BY_STATUS.get(error.status_code)
-        if slug is not None:  # raised by the service middleware (body cap, auth) from inside the app
-            return problem_response(slug, str(error.detail), request, headers=error.headers)
-        body = {
-            "type": "about:blank",
-            "title": str(error.detail),
-            "status": error.status_code,
-            "detail": str(error.detail),
-            "instance": request.url.path,
-        }
-        return JSONResponse(body, status_code=error.status_code, media_type=PROBLEM_MEDIA_TYPE)
+        return http_error_response(request, error)
 
     @app.exception_handler(Exception)
     async def internal_error(request: Request, error: Exception) -> JSONResponse:

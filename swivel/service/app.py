@@ -112,7 +112,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # metrics, CORS (so refusals carry its headers and preflights need no key), auth, body cap, readiness,
     # deadline, fast lane.
     if settings.fast_lane:
-        app.add_middleware(FastLane, routes=router.routes, paths=FAST_LANE_PATHS)  # the router has no prefix
+        # The routes as declared (the router is included without a prefix or dependencies).
+        app.add_middleware(
+            FastLane, routes=router.routes, paths=FAST_LANE_PATHS, app_dependencies=app.router.dependencies
+        )
     app.add_middleware(DeadlineMiddleware, timeout=settings.request_timeout)
     app.add_middleware(probes.ReadinessGate, state=app.state)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)

@@ -12,7 +12,7 @@ from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, disa
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import PROBLEM_SCOPE_KEY
-from swivel.service.request_id import route_template
+from swivel.service.request_id import CLIENT_CLOSED, NO_ANSWER, route_template
 
 # The *_created series double the output and no dashboard of ours reads them.
 disable_created_metrics()  # type: ignore[no-untyped-call]
@@ -89,7 +89,7 @@ class MetricsMiddleware:
             await self.app(scope, receive, send)
             return
         start = received = time.perf_counter()
-        status = 500
+        status = NO_ANSWER
         work = 0.0
 
         async def observed_receive() -> Message:
@@ -109,7 +109,11 @@ class MetricsMiddleware:
         self.metrics.in_flight.inc()
         try:
             await self.app(scope, observed_receive, observed_send)
+        except Exception:
+            status = status or 500  # the server's error handler answers it
+            raise
         finally:
+            status = status or CLIENT_CLOSED
             self.metrics.in_flight.dec()
             duration, problem = time.perf_counter() - start, scope.get(PROBLEM_SCOPE_KEY)
             self.metrics.record(scope["method"], route_template(scope), status, problem, duration, work)

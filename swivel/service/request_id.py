@@ -16,6 +16,9 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from swivel.api.problems import PROBLEM_SCOPE_KEY, REQUEST_ID_SCOPE_KEY
 
 HEADER = "x-request-id"
+#: The status logged and counted for a request that got no answer: 0 while none has started; nginx's 499
+#: ("client closed request") when the client went away before it (e.g. during its body).
+NO_ANSWER, CLIENT_CLOSED = 0, 499
 # Sane: short, printable, no spaces or quotes, so it is safe to echo in a header and a log line.
 _SANE = re.compile(r"[A-Za-z0-9._:/+=-]{1,128}")
 
@@ -75,7 +78,7 @@ class RequestIdMiddleware:
         request_id = request_id_of(scope["headers"])
         scope[REQUEST_ID_SCOPE_KEY] = request_id
         start = time.perf_counter()
-        status = 500
+        status = NO_ANSWER
         sent = 0
 
         async def tagged_send(message: Message) -> None:
@@ -89,7 +92,11 @@ class RequestIdMiddleware:
 
         try:
             await self.app(scope, receive, tagged_send)
+        except Exception:
+            status = status or 500  # the server's error handler answers it
+            raise
         finally:
+            status = status or CLIENT_CLOSED
             if self.access_log and access_log.enabled:
                 line: dict[str, Any] = {
                     "ts": round(time.time(), 3),
