@@ -120,10 +120,25 @@ SEVEN = [{"name": f"j{i}", "alpha": 1.5707963267948966 * (i % 2)} for i in range
             "less than or equal to 1000",
         ),
         (
+            {
+                "model": {"dh_convention": "modified", "joints": [{**j, "theta_offset": 1e308} for j in SEVEN]},
+                "q": [1e308] * 7,
+            },
+            422,
+            "invalid-model",
+            "|theta_offset| = 1e+308 rad exceeds 1000 rad",
+        ),
+        (
+            {"model": {"id": "kuka-iiwa14", "limits": [[1e300, 1e300]] * 7}, "q": [0] * 7},
+            422,
+            "invalid-model",
+            "1000 in size",
+        ),
+        (
             {"model": {"dh_convention": "modified", "joints": SEVEN, "base": {"matrix": FAR}}, "q": [0] * 7},
             422,
             "invalid-model",
-            "base position [0.0, 0.0, 1e+308] m is beyond 1e+06 m",
+            "base position [0.0, 0.0, 1e+308] m is beyond 1e+07 m",
         ),
     ],
 )
@@ -145,8 +160,8 @@ def test_fk_errors(client, body, status, kind, fragment):
         ({"position": [0, 0, 0.1], "quaternion": [2, 0, 0, 0]}, 0, 422, "validation", "unit quaternion"),
         ({"position": [0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "validation", "position"),
         ({"position": [3, 0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "unreachable", "m outside the reachable"),
-        ({"position": [1e308, 0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "validation", "beyond 1e+06 m"),  # was a 500
-        ({"matrix": [[1, 0, 0, -2e6], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, None, 422, "validation", "beyond"),
+        ({"position": [1e308, 0, 0], "quaternion": [1, 0, 0, 0]}, 0, 422, "validation", "beyond 1e+07 m"),  # was a 500
+        ({"matrix": [[1, 0, 0, -2e7], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, None, 422, "validation", "beyond"),
         ({"matrix": IDENTITY}, "x", 422, "validation", "phi"),
     ],
 )
@@ -231,6 +246,11 @@ def test_ik_objectives(client, objective):
         ({"type": "weighted"}, "positive weight"),
         ({"type": "nope"}, "objective"),
         ({"type": "closest_q", "q": [0] * 6}, "q"),
+        # Extreme but finite values overflowed the cost (a 500 from the infeasible answer's inf members):
+        ({"type": "closest_q", "q": [0] * 7, "joint_weights": [1e308] * 7}, "weights must be at most 1e+06"),
+        ({"type": "weighted", "q_weight": 1e308, "q": [0] * 7}, "weights must be at most 1e+06"),
+        ({"type": "closest_q", "q": [1e308] * 7}, "angles must be at most 1000 rad"),
+        ({"type": "natural", "head": [1e308, 0, 0]}, "head must be 3 coordinates"),
     ],
 )
 def test_bad_objectives(client, objective, fragment):

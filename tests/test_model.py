@@ -33,7 +33,9 @@ def test_a_valid_inline_chain_is_srs():
         ({"up": np.zeros(3)}, "up must be"),
         ({"joints": _joints(j3=Joint("j3", 0, 0, 1e308))}, r"\|d\| = 1e\+308 m exceeds 1000 m"),
         ({"joints": _joints(j5=Joint("j5", -1001.0, 0, 0))}, r"\|a\| = 1001 m exceeds"),
-        ({"base": np.diag([1.0, 1.0, 1.0, 1.0]) + np.eye(4, k=3) * 2e3}, r"base offset \(largest component 2000 m"),
+        ({"base": np.eye(4) + np.eye(4, k=3) * 2e7}, r"base position \[20000000.0, 0.0, 0.0\] m is beyond 1e\+07 m"),
+        ({"joints": _joints(j2=Joint("j2", 0, 1001.0, 0))}, r"\|alpha\| = 1001 rad exceeds 1000 rad"),
+        ({"joints": _joints(j2=Joint("j2", 0, 0, 0, lower=-2e3, upper=0))}, "limit -2000 rad exceeds 1000 in size"),
     ],
 )
 def test_malformed_models_are_rejected(kwargs, message):

@@ -79,12 +79,12 @@ def test_matrix_to_quaternion_in_each_of_shepperds_cases(rotation, expected):
     np.testing.assert_allclose(stacked[1, 0], expected, atol=1e-15)
 
 
-def test_poses_beyond_a_million_metres_are_refused_by_index():
+def test_poses_beyond_ten_thousand_kilometres_are_refused_by_index():
     near, far = np.eye(4), np.eye(4)
-    far[1, 3] = -1.5e6
-    with pytest.raises(InvalidInputError, match=r"poses\[1\] position \[0.0, -1500000.0, 0.0\] m is beyond 1e\+06 m"):
+    far[1, 3] = -1.5e7
+    with pytest.raises(InvalidInputError, match=r"poses\[1\] position \[0.0, -15000000.0, 0.0\] m is beyond 1e\+07 m"):
         poses_from_matrices([near, far])
     with pytest.raises(InvalidInputError, match=r"poses\[1\] position .* is beyond"):
-        poses_from_positions_quaternions([[0, 0, 0], [0, 2e6, 0]], [[1, 0, 0, 0]] * 2)
-    near[0, 3] = 1e6  # the bound itself is accepted
-    assert pose_from_matrix(near)[0, 3] == 1e6
+        poses_from_positions_quaternions([[0, 0, 0], [0, 2e7, 0]], [[1, 0, 0, 0]] * 2)
+    near[0, 3] = 1e7  # the bound itself is accepted (UTM northings fit)
+    assert pose_from_matrix(near)[0, 3] == 1e7

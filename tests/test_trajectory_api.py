@@ -58,6 +58,22 @@ def test_limits_must_be_positive_with_seven_values(client, bad):
     assert_problem(client.post("/v1/trajectories/joint", json=body), 422, "validation")
 
 
+@pytest.mark.parametrize(
+    "limits",
+    [
+        {"velocity": [1e-6] * 7, "acceleration": [1] * 7, "jerk": [10] * 7},  # a 14-hour motion
+        {"velocity": [1e-300] * 7, "acceleration": [1] * 7, "jerk": [10] * 7},
+        {"velocity": [1e308] * 7, "acceleration": [1e308] * 7, "jerk": [1e308] * 7},
+    ],
+    ids=["slow", "tiny", "huge"],
+)
+def test_limits_beyond_ruckigs_range_are_refused_clearly(client, limits):
+    """These were 500s: ruckig answered a result code its bindings do not know, or a plain error."""
+    body = {"model": "kuka-iiwa14", "waypoints": [[0] * 7, [0.5] * 7], "limits": limits}
+    response = client.post("/v1/trajectories/joint", json=body)
+    assert "ruckig finds no jerk-limited motion" in assert_problem(response, 422, "validation")["detail"]
+
+
 def test_human_arm_without_velocity_limits_needs_them(client):
     body = _example(CartesianTrajectoryRequest)
     del body["limits"]["velocity"]

@@ -31,8 +31,11 @@ DHConvention = Literal["modified", "standard"]
 
 #: Axes closer than this [m] count as meeting in a point (SRS check).
 AXIS_MEET_TOLERANCE = 1e-9
-#: Largest DH length |a|, |d| and base or tool offset [m]: far beyond any arm, and it keeps FK finite.
+#: Largest DH length |a|, |d| [m]: far beyond any arm's link, and it keeps FK finite.
 MAX_LENGTH = 1000.0
+#: Largest |angle| [rad] of a DH twist or offset, a finite joint limit, or a reference angle: ~160 turns, far
+#: beyond any joint, and it keeps sums, squares and normalised margins finite.
+MAX_ANGLE = 1000.0
 
 
 @dataclass(frozen=True)
@@ -189,6 +192,17 @@ def _validate(model: ArmModel) -> None:
         for attr in ("a", "alpha", "d", "theta_offset"):
             if not np.isfinite(getattr(joint, attr)):
                 raise InvalidModelError(f"joint {index} ({joint.name}): {attr} must be finite")
+        for attr in ("alpha", "theta_offset"):
+            if (angle := abs(getattr(joint, attr))) > MAX_ANGLE:
+                raise InvalidModelError(
+                    f"joint {index} ({joint.name}): |{attr}| = {angle:.6g} rad exceeds {MAX_ANGLE:g} rad"
+                )
+        for limit in (joint.lower, joint.upper):
+            if np.isfinite(limit) and abs(limit) > MAX_ANGLE:
+                raise InvalidModelError(
+                    f"joint {index} ({joint.name}): limit {limit:.6g} rad exceeds {MAX_ANGLE:g} in size "
+                    "(leave it out for an unlimited joint)"
+                )
         for attr in ("a", "d"):
             if (length := abs(getattr(joint, attr))) > MAX_LENGTH:
                 raise InvalidModelError(
@@ -205,11 +219,9 @@ def _validate(model: ArmModel) -> None:
             raise InvalidModelError(f"joint {index} ({joint.name}): velocity limit must be positive and finite")
     for label in ("base", "tool"):
         try:
-            offset = np.abs(pose_from_matrix(getattr(model, label), label)[:3, 3]).max()
+            pose_from_matrix(getattr(model, label), label)  # offsets up to MAX_POSITION: site or map frames
         except InvalidInputError as exc:
             raise InvalidModelError(str(exc)) from exc
-        if offset > MAX_LENGTH:
-            raise InvalidModelError(f"the {label} offset (largest component {offset:.6g} m) exceeds {MAX_LENGTH:g} m")
     up = np.asarray(model.up, dtype=float)
     if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) < 1e-12:
         raise InvalidModelError(f"up must be a finite non-zero 3-vector, got {up.tolist()}")

@@ -20,14 +20,13 @@ from swivel.kinematics.rotations import (
     validated_quaternion,
 )
 
-#: Largest position component of a pose [m]: far beyond any arm's reach, and squares stay finite.
-MAX_POSITION = 1e6
+#: Largest position component of a pose or frame offset [m]: about the Earth's radius, so site and map frames
+#: (UTM) fit, and squares stay finite.
+MAX_POSITION = 1e7
 
 
 def _position_too_far(name: str, position: FloatArray) -> InvalidInputError:
-    return InvalidInputError(
-        f"{name} position {position.tolist()} m is beyond {MAX_POSITION:g} m in a component (no arm reaches it)"
-    )
+    return InvalidInputError(f"{name} position {position.tolist()} m is beyond {MAX_POSITION:g} m in a component")
 
 
 def _checked_matrices(array: FloatArray, what: str, indexed: bool) -> FloatArray:

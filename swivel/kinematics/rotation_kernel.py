@@ -53,9 +53,9 @@ POSE_OK, POSE_NOT_FINITE, POSE_LAST_ROW, POSE_NOT_ORTHONORMAL, POSE_REFLECTION, 
 
 
 @njit(cache=True, nogil=True)
-def check_poses(poses, tolerance, max_offset, out, codes, deviation):
+def check_poses(poses, tolerance, max_position, out, codes, deviation):
     """Validate homogeneous transforms (N, 4, 4) in one pass: finite, last row [0, 0, 0, 1] (to 1e-9),
-    translation components within ``max_offset``, rotation block orthonormal to ``tolerance`` and proper; ``out``
+    translation components within ``max_position``, rotation block orthonormal to ``tolerance`` and proper; ``out``
     gets the pose with its rotation replaced by the nearest exact one. ``codes`` (N,) says what failed first,
     ``deviation`` (N,) the orthonormality error."""
     n = poses.shape[0]
@@ -86,7 +86,7 @@ def check_poses(poses, tolerance, max_offset, out, codes, deviation):
             or abs(poses[k, 3, 3] - 1.0) > 1e-9
         ):
             codes[k] = POSE_LAST_ROW
-        elif max(abs(poses[k, 0, 3]), abs(poses[k, 1, 3]), abs(poses[k, 2, 3])) > max_offset:
+        elif max(abs(poses[k, 0, 3]), abs(poses[k, 1, 3]), abs(poses[k, 2, 3])) > max_position:
             codes[k] = POSE_TOO_FAR
         elif deviation[k] > tolerance:
             codes[k] = POSE_NOT_ORTHONORMAL
@@ -104,7 +104,7 @@ def quaternions_of(r, out):
         m = r[n]
         trace = m[0, 0] + m[1, 1] + m[2, 2]
         if trace >= m[0, 0] and trace >= m[1, 1] and trace >= m[2, 2]:
-            s = 2.0 * math.sqrt(1.0 + trace)
+            s = 2.0 * math.sqrt(1.0 + m[0, 0] + m[1, 1] + m[2, 2])  # this order: the same bits as numpy's form
             w, x, y, z = 0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
         elif m[0, 0] >= m[1, 1] and m[0, 0] >= m[2, 2]:
             s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])

@@ -24,13 +24,18 @@ from typing import Literal
 import numpy as np
 
 from swivel.errors import InvalidInputError
-from swivel.kinematics.model import ArmModel
+from swivel.kinematics.model import MAX_ANGLE, ArmModel
+from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import kernel_constants
 from swivel.solvers.natural import natural_phi
 from swivel.solvers.redundancy_kernel import MAX_INTERVALS, resolve_batch
 
 ObjectiveKind = Literal["max_margin", "closest_phi", "closest_q", "natural", "weighted"]
+
+
+#: Largest objective weight: costs stay finite (beyond it only the weights' ratios matter anyway).
+MAX_WEIGHT = 1e6
 
 
 @dataclass(frozen=True)
@@ -77,6 +82,14 @@ class Objective:
             raise InvalidInputError("joint_weights must be non-negative")
         if self.phi is not None and not np.isfinite(self.phi):
             raise InvalidInputError("phi must be finite")
+        angles = (*((self.phi,) if self.phi is not None else ()), *(self.q or ()))
+        if angles and max(map(abs, angles)) > MAX_ANGLE:
+            raise InvalidInputError(f"objective angles must be at most {MAX_ANGLE:g} rad in size")
+        weights = (self.margin_weight, self.phi_weight, self.q_weight, *(self.joint_weights or ()))
+        if max(weights) > MAX_WEIGHT:
+            raise InvalidInputError(f"objective weights must be at most {MAX_WEIGHT:g}, got {max(weights):g}")
+        if self.head is not None and not (len(self.head) == 3 and np.all(np.abs(self.head) <= MAX_POSITION)):
+            raise InvalidInputError(f"head must be 3 coordinates of at most {MAX_POSITION:g} m, got {list(self.head)}")
 
 
 @dataclass(frozen=True)
@@ -111,14 +124,11 @@ class Resolution:
     @property
     def status(self) -> list[str]:
         """Per pose: ``ok``, ``unreachable`` or ``infeasible`` (reachable, but no branch inside the limits)."""
-        return [
-            "unreachable" if not r else ("ok" if b >= 0 else "infeasible")
-            for r, b in zip(self.reachable.tolist(), self.best_branch.tolist(), strict=True)
-        ]
+        return [_status(r, b) for r, b in zip(self.reachable.tolist(), self.best_branch.tolist(), strict=True)]
 
     def status_of(self, row: int) -> str:
         """:attr:`status` of pose ``row`` alone."""
-        return "unreachable" if not self.reachable[row] else ("ok" if self.best_branch[row] >= 0 else "infeasible")
+        return _status(bool(self.reachable[row]), int(self.best_branch[row]))
 
     def intervals_of(self, row: int) -> list[list[tuple[float, float]]]:
         """The feasible intervals of pose ``row``, one list per branch."""
@@ -129,6 +139,10 @@ class Resolution:
         """Feasible branches of pose ``row``, best first (ties in branch order)."""
         costs = self.best_cost[row].tolist()
         return sorted((b for b, c in enumerate(costs) if math.isfinite(c)), key=lambda b: (round(costs[b], 12), b))
+
+
+def _status(reachable: bool, best_branch: int) -> str:
+    return "unreachable" if not reachable else ("ok" if best_branch >= 0 else "infeasible")
 
 
 def _kernel_objective(

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import ruckig
 
-from swivel.errors import SwivelError
+from swivel.errors import InvalidInputError, SwivelError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import POSITION_TOLERANCE, KinematicLimits
 from swivel.trajectories.sampling_kernel import evaluate_phases, position_range_phases
@@ -57,10 +57,9 @@ class SegmentPlanner:
         given.target_position, given.target_velocity, given.target_acceleration = (s.tolist() for s in target)
         try:
             result = self._ruckig.calculate(given, self._trajectory)
-        except (
-            RuntimeError,
-            ruckig.RuckigError,
-        ):  # ruckig raises for target states its limits cannot hold (e.g. |v| > max)
+        except (RuntimeError, ruckig.RuckigError):  # target states its limits cannot hold (e.g. |v| > max)
+            return False
+        except ValueError:  # a result code the bindings do not know: -101, a duration beyond ruckig's range
             return False
         return result in (ruckig.Result.Working, ruckig.Result.Finished)
 
@@ -86,17 +85,20 @@ class SegmentPlanner:
         """The segment itself.
 
         Raises:
-            SwivelError: ruckig finds no motion, or the start state needs a braking phase.
+            InvalidInputError: ruckig finds no motion, or the start state needs a braking phase.
             PositionLimitError: The motion leaves the position limits (``joints`` says which).
         """
         if not self._calculate(start, target):
-            raise SwivelError("no jerk-limited motion between these states")
+            raise InvalidInputError(
+                "ruckig finds no jerk-limited motion between these states within these limits (a motion of more"
+                " than a few thousand seconds, or limits too extreme for its arithmetic)"
+            )
         return self._extract()
 
     def _extract(self) -> Segment:
         profiles = self._trajectory.profiles[0]
         if any(p.brake.duration > 0 or p.accel.duration > 0 for p in profiles):
-            raise SwivelError("a start state outside the velocity or acceleration limits needs a braking phase")
+            raise InvalidInputError("a start state outside the velocity or acceleration limits needs a braking phase")
         durations = np.array([p.t for p in profiles])
         segment = Segment(
             duration=float(self._trajectory.duration),

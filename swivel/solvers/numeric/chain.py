@@ -17,7 +17,8 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from swivel.errors import InvalidInputError, InvalidModelError
-from swivel.kinematics.model import MAX_LENGTH, ArmModel
+from swivel.kinematics.model import ArmModel
+from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray, rotation_angle
 
 #: Accepted numbers of joints.
@@ -68,8 +69,8 @@ class Chain:
                 raise InvalidModelError(f"chain {label} must have shape {shape}, got {np.shape(value)}")
         if not (np.all(np.isfinite(self.fixed)) and np.all(np.isfinite(self.axes))):
             raise InvalidModelError("chain transforms and axes must be finite")
-        if np.any(np.abs(self.fixed[:, :3, 3]) > MAX_LENGTH):
-            raise InvalidModelError(f"chain link offsets must not exceed {MAX_LENGTH:g} m")
+        if np.any(np.abs(self.fixed[:, :3, 3]) > 2 * MAX_POSITION):  # a frame offset plus links: FK stays finite
+            raise InvalidModelError(f"chain link offsets must not exceed {2 * MAX_POSITION:g} m")
         if not np.allclose(np.linalg.norm(self.axes, axis=1), 1.0, atol=1e-9):
             raise InvalidModelError("chain joint axes must be unit vectors")
         if np.any(np.isnan(self.lower) | np.isnan(self.upper)) or np.any(self.lower > self.upper):
