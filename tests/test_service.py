@@ -2,8 +2,11 @@
 the event loop staying free during a large batch, graceful shutdown, and the OpenAPI contract."""
 
 import json
+import os
 import signal
 import socket
+import subprocess
+import sys
 import threading
 import time
 
@@ -12,7 +15,7 @@ import numpy as np
 import pytest
 
 from swivel import forward_kinematics, load_model
-from tests.conftest import PROBLEM, Server, assert_problem
+from tests.conftest import PROBLEM, Server, _free_port, assert_problem
 
 POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
 IK = {"model": "kuka-iiwa14", "pose": POSE}
@@ -315,3 +318,37 @@ def test_a_client_gone_before_its_body_is_counted_as_499(server):
     else:
         raise AssertionError("no 499 counted for /v1/ik")
     assert 'route="/v1/ik",status="500"' not in metrics
+
+
+MOUNTED = """
+import sys, uvicorn
+from starlette.applications import Starlette
+from starlette.routing import Mount
+from swivel.service import create_app
+uvicorn.run(Starlette(routes=[Mount("/api", app=create_app())]), host="127.0.0.1", port=int(sys.argv[1]))
+"""
+
+
+def test_a_mounted_app_still_guards_its_v1_routes(tmp_path):
+    """Under a mount (root_path /api) the key check and the readiness gate see /v1/..., not /api/v1/..."""
+    port = _free_port()
+    env = {**os.environ, "SWIVEL_API_KEYS": "key-one"}
+    process = subprocess.Popen([sys.executable, "-c", MOUNTED, str(port)], env=env, stderr=subprocess.DEVNULL)
+    try:
+        url = f"http://127.0.0.1:{port}/api"
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                if httpx.get(url + "/healthz", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            assert time.monotonic() < deadline and process.poll() is None, "mounted server did not start"
+            time.sleep(0.1)
+        assert_problem(httpx.post(url + "/v1/ik", json=IK), 401, "unauthorised")
+        # Starlette runs no lifespan for a mounted app, so it never warms up: the gate answers.
+        keyed = httpx.post(url + "/v1/ik", json=IK, headers={"authorization": "Bearer key-one"})
+        assert_problem(keyed, 503, "not-ready")
+    finally:
+        process.terminate()
+        process.wait(timeout=15)

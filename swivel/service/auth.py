@@ -17,6 +17,13 @@ PROTECTED_PREFIX = "/v1"
 CHALLENGE = 'Bearer realm="swivel"'
 
 
+def app_path(scope: Scope) -> str:
+    """The path inside this app: without the ``root_path`` a mount or a proxy prefix puts in front of it."""
+    path: str = scope.get("path", "")
+    root: str = scope.get("root_path", "")
+    return path[len(root) :] if root and path.startswith(root) else path
+
+
 def bearer_token(scope: Scope) -> bytes | None:
     for name, value in scope["headers"]:
         if name == b"authorization":
@@ -39,7 +46,7 @@ class ApiKeyMiddleware:
         self.keys = tuple(key.encode() for key in keys)
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        path: str = scope.get("path", "")
+        path = app_path(scope)  # under a mount at /api, /api/v1/ik is protected too
         protected = path == PROTECTED_PREFIX or path.startswith(PROTECTED_PREFIX + "/")
         if scope["type"] != "http" or not protected or scope["method"] == "OPTIONS":
             await self.app(scope, receive, send)

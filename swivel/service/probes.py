@@ -10,6 +10,7 @@ from starlette.datastructures import State
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from swivel.api.problems import problem_response
+from swivel.service.auth import app_path
 from swivel.service.metrics import CONTENT_TYPE, Metrics
 
 router = APIRouter(tags=["service"])
@@ -53,7 +54,7 @@ class ReadinessGate:
         self.state = state
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http" and not self.state.ready and scope["path"].startswith("/v1/"):
+        if scope["type"] == "http" and not self.state.ready and app_path(scope).startswith("/v1/"):
             response = problem_response("not-ready", "warming up; retry shortly", Request(scope))
             response.headers["retry-after"] = "2"
             await response(scope, receive, send)
