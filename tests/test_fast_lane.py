@@ -110,12 +110,17 @@ def full_path():
     running.stop()
 
 
-def _answer(url: str, path: str, body: bytes, headers: object) -> tuple[int, str, object]:
+#: Headers that differ between any two answers (the problem bodies carry the request id, hence their length).
+VARYING = {"date", "x-request-id", "content-length"}
+
+
+def _answer(url: str, path: str, body: bytes, headers: object) -> tuple[int, dict[str, str], object]:
+    """Status, the headers that do not vary per request, and the body without its request id."""
     response = httpx.post(url + path, content=body, headers=headers, timeout=30)
     payload = response.json()
     if isinstance(payload, dict):
         payload.pop("request_id", None)
-    return response.status_code, response.headers["content-type"], payload
+    return response.status_code, {k: v for k, v in response.headers.items() if k not in VARYING}, payload
 
 
 @pytest.mark.parametrize("case", CASES)
