@@ -189,24 +189,24 @@ def _validate(model: ArmModel) -> None:
     if len(set(names)) != len(names) or any(not n for n in names):
         raise InvalidModelError(f"joint names must be non-empty and distinct, got {names}")
     for index, joint in enumerate(model.joints, start=1):
-        for attr in ("a", "alpha", "d", "theta_offset"):
-            if not np.isfinite(getattr(joint, attr)):
+        for attr, bound, unit in (
+            ("a", MAX_LENGTH, "m"),
+            ("alpha", MAX_ANGLE, "rad"),
+            ("d", MAX_LENGTH, "m"),
+            ("theta_offset", MAX_ANGLE, "rad"),
+        ):
+            value = abs(getattr(joint, attr))
+            if not np.isfinite(value):
                 raise InvalidModelError(f"joint {index} ({joint.name}): {attr} must be finite")
-        for attr in ("alpha", "theta_offset"):
-            if (angle := abs(getattr(joint, attr))) > MAX_ANGLE:
+            if value > bound:
                 raise InvalidModelError(
-                    f"joint {index} ({joint.name}): |{attr}| = {angle:.6g} rad exceeds {MAX_ANGLE:g} rad"
+                    f"joint {index} ({joint.name}): |{attr}| = {value:.6g} {unit} exceeds {bound:g} {unit}"
                 )
         for limit in (joint.lower, joint.upper):
             if np.isfinite(limit) and abs(limit) > MAX_ANGLE:
                 raise InvalidModelError(
                     f"joint {index} ({joint.name}): limit {limit:.6g} rad exceeds {MAX_ANGLE:g} in size "
                     "(leave it out for an unlimited joint)"
-                )
-        for attr in ("a", "d"):
-            if (length := abs(getattr(joint, attr))) > MAX_LENGTH:
-                raise InvalidModelError(
-                    f"joint {index} ({joint.name}): |{attr}| = {length:.6g} m exceeds {MAX_LENGTH:g} m"
                 )
         if np.isnan(joint.lower) or np.isnan(joint.upper):
             raise InvalidModelError(f"joint {index} ({joint.name}): limits must not be NaN")

@@ -11,7 +11,7 @@ stays one. The service middleware (request id, metrics, auth, body cap, readines
 from __future__ import annotations
 
 import typing
-from collections.abc import Awaitable, Callable, Collection, Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 from fastapi.routing import APIRoute
@@ -24,15 +24,13 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import http_error_response, swivel_error_response
 from swivel.errors import SwivelError
-
-Endpoint = Callable[[BaseModel], Awaitable[Response]]
+from swivel.service.auth import app_path
 
 
 @dataclass(frozen=True)
 class Lane:
     route: APIRoute  # put in the scope, as the router would: metrics and the access log label by its path
     body_model: type[BaseModel]
-    endpoint: Endpoint
 
 
 def lane_of(route: APIRoute) -> Lane:
@@ -54,7 +52,7 @@ def lane_of(route: APIRoute) -> Lane:
         or hints.get("return") is not Response
     ):
         raise TypeError(f"{route.path}: a fast-lane endpoint is `async def f(request: <BaseModel>) -> Response`")
-    return Lane(route, body_model, route.endpoint)
+    return Lane(route, body_model)
 
 
 def _takes_json_body(headers: Sequence[tuple[bytes, bytes]]) -> bool:
@@ -96,7 +94,7 @@ class FastLane:
             raise ValueError(f"no POST route for the fast lane at {sorted(missing)}")
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        lane = self.lanes.get(scope["path"]) if scope["type"] == "http" and scope["method"] == "POST" else None
+        lane = self.lanes.get(app_path(scope)) if scope["type"] == "http" and scope["method"] == "POST" else None
         if lane is None or not _takes_json_body(scope["headers"]):
             await self.app(scope, receive, send)
             return
@@ -121,7 +119,7 @@ class FastLane:
             await self.app(scope, _replay(body, receive), send)  # FastAPI's own 400 / 422 answer
             return
         try:
-            response = await lane.endpoint(request)
+            response: Response = await lane.route.endpoint(request)
         except SwivelError as error:
             response = swivel_error_response(Request(scope), error)
         await response(scope, receive, send)

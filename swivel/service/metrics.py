@@ -12,7 +12,7 @@ from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, disa
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import PROBLEM_SCOPE_KEY
-from swivel.service.request_id import CLIENT_CLOSED, NO_ANSWER, route_template
+from swivel.service.request_id import NO_ANSWER, answered_status, route_template
 
 # The *_created series double the output and no dashboard of ours reads them.
 disable_created_metrics()  # type: ignore[no-untyped-call]
@@ -109,11 +109,8 @@ class MetricsMiddleware:
         self.metrics.in_flight.inc()
         try:
             await self.app(scope, observed_receive, observed_send)
-        except Exception:
-            status = status or 500  # the server's error handler answers it
-            raise
         finally:
-            status = status or CLIENT_CLOSED
+            status = answered_status(status)
             self.metrics.in_flight.dec()
             duration, problem = time.perf_counter() - start, scope.get(PROBLEM_SCOPE_KEY)
             self.metrics.record(scope["method"], route_template(scope), status, problem, duration, work)

@@ -19,6 +19,16 @@ HEADER = "x-request-id"
 #: The status logged and counted for a request that got no answer: 0 while none has started; nginx's 499
 #: ("client closed request") when the client went away before it (e.g. during its body).
 NO_ANSWER, CLIENT_CLOSED = 0, 499
+
+
+def answered_status(status: int) -> int:
+    """The status to log and count, from a ``finally``: the one sent; if none was, 500 when the app raised (the
+    server's error handler answers it), else :data:`CLIENT_CLOSED`."""
+    if status != NO_ANSWER:
+        return status
+    return 500 if isinstance(sys.exc_info()[1], Exception) else CLIENT_CLOSED
+
+
 # Sane: short, printable, no spaces or quotes, so it is safe to echo in a header and a log line.
 _SANE = re.compile(r"[A-Za-z0-9._:/+=-]{1,128}")
 
@@ -92,11 +102,8 @@ class RequestIdMiddleware:
 
         try:
             await self.app(scope, receive, tagged_send)
-        except Exception:
-            status = status or 500  # the server's error handler answers it
-            raise
         finally:
-            status = status or CLIENT_CLOSED
+            status = answered_status(status)
             if self.access_log and access_log.enabled:
                 line: dict[str, Any] = {
                     "ts": round(time.time(), 3),

@@ -82,8 +82,8 @@ class Objective:
             raise InvalidInputError("joint_weights must be non-negative")
         if self.phi is not None and not np.isfinite(self.phi):
             raise InvalidInputError("phi must be finite")
-        angles = (*((self.phi,) if self.phi is not None else ()), *(self.q or ()))
-        if angles and max(map(abs, angles)) > MAX_ANGLE:
+        angles = [abs(a) for a in (self.phi, *(self.q or ())) if a is not None]
+        if angles and max(angles) > MAX_ANGLE:
             raise InvalidInputError(f"objective angles must be at most {MAX_ANGLE:g} rad in size")
         weights = (self.margin_weight, self.phi_weight, self.q_weight, *(self.joint_weights or ()))
         if max(weights) > MAX_WEIGHT:

@@ -57,9 +57,9 @@ class SegmentPlanner:
         given.target_position, given.target_velocity, given.target_acceleration = (s.tolist() for s in target)
         try:
             result = self._ruckig.calculate(given, self._trajectory)
-        except (RuntimeError, ruckig.RuckigError):  # target states its limits cannot hold (e.g. |v| > max)
-            return False
-        except ValueError:  # a result code the bindings do not know: -101, a duration beyond ruckig's range
+        # RuntimeError, RuckigError: target states its limits cannot hold (e.g. |v| > max); ValueError: a result
+        # code the bindings do not know (-101, a duration beyond ruckig's range).
+        except (RuntimeError, ruckig.RuckigError, ValueError):
             return False
         return result in (ruckig.Result.Working, ruckig.Result.Finished)
 
