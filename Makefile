@@ -8,7 +8,7 @@ INSTALL_RUNTIME := pip install --no-cache-dir -c constraints.txt -e .
 RUNTIME_STAMP := $(VENV)/.runtime-installed
 DEV_STAMP := $(VENV)/.dev-installed
 
-.PHONY: install serve test lint bench fuzz wrk load load-long clean
+.PHONY: install serve test lint bench fuzz wrk load load-long clean chromium viewer
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -31,7 +31,7 @@ lint: $(DEV_STAMP)
 	$(BIN)/ruff format --check swivel tests benchmarks
 	$(BIN)/mypy swivel
 
-test: lint
+test: lint chromium
 	$(BIN)/pytest
 
 bench: $(DEV_STAMP)
@@ -43,6 +43,14 @@ fuzz: $(DEV_STAMP)
 
 wrk:
 	@command -v wrk >/dev/null || (apt-get update -qq && apt-get install -y -qq wrk)
+
+# Debian's Chromium for the viewer's browser test (Playwright drives it; no browser download).
+chromium:
+	@command -v chromium >/dev/null || (apt-get update -qq && apt-get install -y -qq chromium)
+
+# Rebuild the viewer bundle and the offline manual's assets into swivel/viewer/static (commit the result).
+viewer:
+	cd viewer && npm ci --no-audit --no-fund && node build.mjs
 
 # Load test of the real server on loopback (not part of `make test`): the table in the README.
 load: $(DEV_STAMP) wrk

@@ -1,4 +1,4 @@
-"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan. Same core as the HTTP API.
+"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan, view. Same core as the HTTP API.
 
 Errors print one line on stderr (``swivel: error: ...``) and exit with status 2.
 """
@@ -350,6 +350,16 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_view(args: argparse.Namespace) -> int:
+    from swivel.viewer.launch import view
+
+    model = _model(args.model)  # a bad model is one line here, not an error page
+    spec = args.model if args.model in BUILTIN_MODEL_IDS else _read_json(args.model, "model")
+    if model.dof != 7:
+        raise CLIError(f"the viewer draws 7-joint models; {args.model!r} has {model.dof}")
+    return view(spec, args.host, args.port, browser=not args.no_browser)
+
+
 def _write(target: str | None, data: bytes) -> None:
     if target is None or target == "-":
         sys.stdout.buffer.write(data)
@@ -436,6 +446,15 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
     plan.set_defaults(func=cmd_plan)
+
+    view = sub.add_parser("view", help="open the 3D viewer in a browser (starts a local server if none runs)")
+    view.add_argument(
+        "model", nargs="?", default="human-arm-left", help="built-in id, a JSON model file, or inline JSON"
+    )
+    view.add_argument("--host", default="127.0.0.1")
+    view.add_argument("--port", type=int, default=8000)
+    view.add_argument("--no-browser", action="store_true", help="print the address only")
+    view.set_defaults(func=cmd_view)
     return parser
 
 

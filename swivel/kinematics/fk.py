@@ -83,3 +83,9 @@ def forward_kinematics(model: ArmModel, q: object) -> FKResult:
         phi_defined=defined,
         phi_fallback=fallback,
     )
+
+
+def joint_frames(model: ArmModel, q: object) -> FloatArray:
+    """Every joint frame ``transform_joint_i_to_world`` (z: joint i's axis) for joint values ``q`` [rad], shape (n,)
+    or (N, n). Returns shape (N, n, 4, 4) [m]."""
+    return _run(model, as_configurations(q, model.dof), np.arange(model.dof, dtype=np.int64))[1]

@@ -15,7 +15,7 @@ from fastapi.telemetry import TelemetryConfig
 from starlette.middleware.cors import CORSMiddleware
 
 import swivel
-from swivel.api import numeric_routes
+from swivel.api import frame_routes, numeric_routes
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.api.trajectory_routes import router as trajectory_router
@@ -33,6 +33,7 @@ from swivel.service.settings import Settings
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
 from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
+from swivel.viewer import install_viewer
 
 DESCRIPTION = """
 Inverse kinematics for 7-DOF arms with a spherical shoulder, a revolute elbow and a spherical wrist:
@@ -96,6 +97,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         description=DESCRIPTION,
         lifespan=lifespan,
         telemetry=NO_TELEMETRY,
+        docs_url=None,  # served from bundled files by install_viewer (no CDN)
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.ready = False
@@ -105,8 +108,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(router)
     app.include_router(trajectory_router)
     app.include_router(numeric_routes.router)
+    app.include_router(frame_routes.router)
     app.include_router(probes.router)
     install_contract(app)
+    install_viewer(app)  # /viewer, /docs, /redoc
     access_log.configure(settings.log_level)
     # add_middleware wraps: the last added is the outermost. Order, outside in: request id and access log,
     # metrics, CORS (so refusals carry its headers and preflights need no key), auth, body cap, readiness,

@@ -1,0 +1,335 @@
+"""The viewer in a real browser: Debian's Chromium, headless, driven by Playwright against the live server.
+
+Checks what a user sees and does: the arm renders and moves with phi, the phi slider keeps the hand on its
+target (to 1e-9, read back from the page and re-checked through /v1/fk), a dragged target is solved again, an
+unreachable or infeasible target shows the API's own reason, a planned and an uploaded trajectory play to their
+last sample, the screenshot button gives a PNG, and /docs and /redoc render with no request leaving the machine.
+Screenshots and the frame-rate measurement are kept under the artifacts folder printed at the start
+(``SWIVEL_TEST_ARTIFACTS`` to choose it).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import httpx
+import numpy as np
+import pytest
+from PIL import Image
+
+from swivel import load_model
+from swivel.kinematics.fk import forward_kinematics
+from swivel.trajectories.export import to_mot
+from swivel.trajectories.samples import Samples
+
+sync_api = pytest.importorskip("playwright.sync_api", reason="the dev extra installs playwright")
+
+CHROMIUM = "/usr/bin/chromium"  # Debian's package (make chromium); Playwright's bundled driver drives it
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+TOLERANCE = 1e-9
+VIEWPORT = {"width": 1280, "height": 800}
+
+if not Path(CHROMIUM).exists():
+    pytest.fail(f"{CHROMIUM} is missing: `make chromium` installs Debian's chromium", pytrace=False)
+
+
+@pytest.fixture(scope="module")
+def artifacts(tmp_path_factory) -> Path:
+    chosen = os.environ.get("SWIVEL_TEST_ARTIFACTS")
+    folder = Path(chosen) if chosen else tmp_path_factory.mktemp("viewer-artifacts")
+    folder.mkdir(parents=True, exist_ok=True)
+    print(f"\nviewer test artifacts: {folder}")
+    return folder
+
+
+class Browser:
+    """One Chromium with a fresh profile; requests to any host but the test server are refused and recorded."""
+
+    def __init__(self, playwright, server_url: str) -> None:
+        self.profile = tempfile.mkdtemp(prefix="swivel-chromium-")
+        self.context = playwright.chromium.launch_persistent_context(
+            self.profile,
+            executable_path=CHROMIUM,
+            args=[*CHROMIUM_ARGS],
+            headless=True,
+            viewport=VIEWPORT,
+            accept_downloads=True,
+        )
+        self.local_host = urlsplit(server_url).netloc
+        self.foreign: list[str] = []
+        self.errors: list[str] = []
+        self.context.route("**/*", self._route)
+        self.page = self.context.new_page()
+        self.page.on("pageerror", lambda err: self.errors.append(str(err)))
+        self.page.on("console", lambda msg: msg.type == "error" and self.errors.append(msg.text))
+
+    def _route(self, route) -> None:
+        parts = urlsplit(route.request.url)
+        if parts.scheme in ("data", "blob") or parts.netloc == self.local_host:
+            route.continue_()
+        else:
+            self.foreign.append(route.request.url)
+            route.abort()
+
+    def close(self) -> None:
+        self.context.close()
+        shutil.rmtree(self.profile, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def browser(server_url) -> Iterator[Browser]:
+    with sync_api.sync_playwright() as playwright:
+        running = Browser(playwright, server_url)
+        yield running
+        running.close()
+
+
+def idle(page) -> None:
+    """Wait until the page has shown the answer to everything it asked."""
+    page.wait_for_function("window.swivelViewer && window.swivelViewer.state.ready")
+    page.evaluate("window.swivelViewer.idle()")
+    page.wait_for_function("!window.swivelViewer.state.busy")
+
+
+def state(page) -> dict:
+    return page.evaluate(
+        "(() => { const s = window.swivelViewer.state; return JSON.parse(JSON.stringify({"
+        "q: s.q, phi: s.phi, target: s.target, poseError: s.poseError, error: s.error, errorKind: s.errorKind,"
+        "feasible: s.feasible, branch: s.branch, solves: s.solves, model: s.model,"
+        "configuration: s.configuration})); })()"
+    )
+
+
+def open_viewer(browser: Browser, server_url: str, model: str) -> dict:
+    browser.page.goto(f"{server_url}/viewer?model={model}")
+    idle(browser.page)
+    return state(browser.page)
+
+
+def canvas_png(page, path: Path) -> np.ndarray:
+    page.locator("#canvas").screenshot(path=str(path))
+    return np.asarray(Image.open(path).convert("RGB"), dtype=float)
+
+
+def set_phi(page, phi: float) -> None:
+    page.locator("#phi-slider").fill(f"{np.degrees(phi):.1f}")
+    idle(page)
+
+
+def interior_phis(feasible: list[dict], branch: dict) -> tuple[float, float]:
+    """Two phi a good way apart inside the selected branch's widest feasible interval."""
+    entry = next(f for f in feasible if f["branch"] == branch)
+    low, high = max(entry["intervals"], key=lambda i: i[1] - i[0])
+    return low + 0.3 * (high - low), low + 0.7 * (high - low)
+
+
+def slider_x(page, phi: float) -> tuple[float, float]:
+    box = page.locator("#phi-slider").bounding_box()
+    # a range input's thumb centre runs from half a thumb inside the left edge to half a thumb inside the right
+    thumb = 16
+    fraction = (np.degrees(phi) + 180) / 360
+    return box["x"] + thumb / 2 + fraction * (box["width"] - thumb), box["y"] + box["height"] / 2
+
+
+def test_arm_renders_and_differs_between_two_phi(browser, server_url, artifacts):
+    start = open_viewer(browser, server_url, "human-arm-left")
+    assert start["error"] is None, start["error"]
+    phi_a, phi_b = interior_phis(start["feasible"], start["branch"])
+    set_phi(browser.page, phi_a)
+    first = canvas_png(browser.page, artifacts / "human-arm-left-phi-a.png")
+    set_phi(browser.page, phi_b)
+    second = canvas_png(browser.page, artifacts / "human-arm-left-phi-b.png")
+    browser.page.screenshot(path=str(artifacts / "viewer-human-arm-left.png"))
+    background = first[2, 2]
+    drawn = np.abs(first - background).sum(axis=2) > 30
+    assert drawn.mean() > 0.02, "the canvas is (nearly) blank"
+    assert len(np.unique(first.reshape(-1, 3), axis=0)) > 50
+    changed = np.abs(first - second).sum(axis=2) > 30
+    assert changed.sum() > 200, f"the picture barely changes between phi {phi_a:.3f} and {phi_b:.3f} rad"
+    assert not browser.errors, browser.errors
+
+
+def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, client):
+    page = browser.page
+    start = open_viewer(browser, server_url, "human-arm-left")
+    phi_a, phi_b = interior_phis(start["feasible"], start["branch"])
+    set_phi(page, phi_a)
+    target = state(page)["target"]
+    page.evaluate("window.swivelViewer.state.trace = []; window.swivelViewer.view.frameTimes = []")
+    x0, y = slider_x(page, phi_a)
+    x1, _ = slider_x(page, phi_b)
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    steps = 60
+    for i in range(1, steps + 1):  # about 2 s of dragging, a move every ~33 ms as a hand would
+        page.mouse.move(x0 + (x1 - x0) * i / steps, y)
+        page.wait_for_timeout(33)
+    page.mouse.up()
+    idle(page)
+    measured = page.evaluate(
+        "(() => { const v = window.swivelViewer; const f = v.view.frameTimes; v.view.frameTimes = null;"
+        "const t = v.state.trace; v.state.trace = null; return {frames: f, trace: t}; })()"
+    )
+    trace, frames = measured["trace"], measured["frames"]
+    assert len(trace) >= 10, f"only {len(trace)} solves shown during the drag"
+    for entry in trace:
+        assert entry["poseError"]["position"] < TOLERANCE and entry["poseError"]["orientation"] < TOLERANCE, entry
+        assert abs(np.angle(np.exp(1j * (entry["fkPhi"] - entry["phi"])))) < 1e-8, entry  # FK's phi is the slider's
+    q = np.array([entry["q"] for entry in trace])
+    assert np.abs(q[-1] - q[0]).max() > 0.05, "q did not change along the drag"
+    final = state(page)
+    assert final["target"] == target
+    fk = client.post("/v1/fk", json={"model": final["model"], "q": final["q"]}).json()  # read back, checked apart
+    assert np.abs(np.array(fk["pose"]["matrix"]) - np.array(target)).max() < TOLERANCE
+    seconds = (frames[-1] - frames[0]) / 1000
+    fps = (len(frames) - 1) / seconds
+    span = (trace[-1]["at"] - trace[0]["at"]) / 1000
+    report = {
+        "model": "human-arm-left",
+        "drag_seconds": round(seconds, 3),
+        "frames_per_second": round(fps, 1),
+        "solves_shown": len(trace),
+        "solves_per_second": round((len(trace) - 1) / span, 1) if span > 0 else None,
+        "phi_from": phi_a,
+        "phi_to": phi_b,
+    }
+    (artifacts / "phi-drag-fps.json").write_text(json.dumps(report, indent=1))
+    print(f"\nphi drag: {report}")
+
+
+def test_dragging_the_target_solves_again(browser, server_url):
+    page = browser.page
+    before = open_viewer(browser, server_url, "kuka-iiwa14")
+    page.locator("#mode-translate").click()
+    handle = page.evaluate("window.swivelViewer.handlePoint('Z', 0.4)")
+    page.mouse.move(handle["x"], handle["y"])
+    page.mouse.down()
+    for i in range(1, 11):
+        page.mouse.move(handle["x"], handle["y"] - 3 * i)
+        page.wait_for_timeout(20)
+    page.mouse.up()
+    idle(page)
+    after = state(page)
+    moved = np.array(after["target"])[:3, 3] - np.array(before["target"])[:3, 3]
+    assert moved[2] > 1e-3 and np.abs(moved[:2]).max() < 1e-9, f"the target moved by {moved}"
+    assert after["error"] is None, after["error"]
+    assert after["solves"] > before["solves"]
+    assert after["q"] != before["q"]
+    assert after["poseError"]["position"] < TOLERANCE and after["poseError"]["orientation"] < TOLERANCE
+
+
+def test_unreachable_target_shows_the_api_reason(browser, server_url, client):
+    page = browser.page
+    open_viewer(browser, server_url, "kuka-iiwa14")
+    page.locator("#target-x").fill("5")
+    page.locator("#target-x").dispatch_event("change")
+    idle(page)
+    shown = state(page)
+    answer = client.post("/v1/ik", json={"model": "kuka-iiwa14", "pose": {"matrix": shown["target"]}})
+    assert answer.status_code == 422 and answer.json()["type"] == "/problems/unreachable"
+    assert shown["errorKind"] == "unreachable"
+    assert page.locator("#status").inner_text() == answer.json()["detail"]
+
+
+def test_infeasible_target_shows_the_api_reason(browser, server_url, client):
+    page = browser.page
+    open_viewer(browser, server_url, "kuka-iiwa14")
+    q = np.array(state(page)["q"])
+    narrow = {"id": "kuka-iiwa14", "limits": [[v - 0.02, v + 0.02] for v in q.tolist()]}  # a subject's own limits
+    page.locator("#model-json-box summary").click()
+    page.locator("#model-json").fill(json.dumps(narrow))
+    page.locator("#model-json-load").click()
+    page.wait_for_function("window.swivelViewer.state.model && typeof window.swivelViewer.state.model === 'object'")
+    idle(page)
+    assert state(page)["error"] is None
+    x = float(page.locator("#target-x").input_value())
+    page.locator("#target-x").fill(f"{x + 0.08:.4f}")
+    page.locator("#target-x").dispatch_event("change")
+    idle(page)
+    shown = state(page)
+    body = {
+        "model": narrow,
+        "pose": {"matrix": shown["target"]},
+        "objective": {"type": "closest_phi", "phi": shown["phi"]},
+    }
+    answer = client.post("/v1/ik", json=body)
+    assert answer.status_code == 422 and answer.json()["type"] == "/problems/infeasible", answer.text
+    assert shown["errorKind"] == "infeasible"
+    assert page.locator("#status").inner_text() == answer.json()["detail"]
+
+
+def _play_to_end(page) -> dict:
+    page.wait_for_function("window.swivelViewer.state.playback && !document.getElementById('play').disabled")
+    page.locator("#play").click()
+    page.wait_for_function("window.swivelViewer.state.playback.reachedEnd", timeout=20_000)
+    return page.evaluate(
+        "(() => { const p = window.swivelViewer.state.playback; return {index: p.index, n: p.t.length,"
+        "time: p.time, duration: p.duration, last: p.q[p.t.length - 1], shown: window.swivelViewer.state.q}; })()"
+    )
+
+
+def test_planned_and_uploaded_trajectories_play_to_the_last_sample(browser, server_url, artifacts, tmp_path):
+    page = browser.page
+    open_viewer(browser, server_url, "kuka-iiwa14")
+    page.locator("#plan-kind").select_option("joint")
+    page.locator("#plan").click()
+    played = _play_to_end(page)
+    assert played["n"] > 10 and played["index"] == played["n"] - 1
+    assert played["time"] == played["duration"] and played["shown"] == played["last"]
+    assert page.locator("#time-value").inner_text().endswith(f"sample {played['n']} of {played['n']}")
+    page.locator("#canvas").screenshot(path=str(artifacts / "kuka-iiwa14-trajectory-end.png"))
+
+    model = load_model("kuka-iiwa14")  # an OpenSim .mot export, as `swivel plan -o motion.mot` writes it
+    t = np.linspace(0.0, 0.6, 31)
+    q = np.array(played["last"])[None, :] + 0.3 * np.sin(np.pi * t / 0.6)[:, None] * np.ones(7)
+    zeros = np.zeros_like(q)
+    mot = tmp_path / "motion.mot"
+    mot.write_text(to_mot(model.joint_names, Samples(t=t, q=q, qd=zeros, qdd=zeros, qddd=zeros)))
+    page.locator("#trajectory-file").set_input_files(str(mot))
+    uploaded = _play_to_end(page)
+    assert uploaded["n"] == len(t) and uploaded["index"] == len(t) - 1
+    assert np.abs(np.array(uploaded["shown"]) - q[-1]).max() < 1e-6  # .mot keeps degrees to 1e-8 or so
+    assert forward_kinematics(model, q[-1]).pose is not None
+
+
+def test_screenshot_button_downloads_a_png(browser, server_url, artifacts):
+    page = browser.page
+    open_viewer(browser, server_url, "human-arm-right")
+    with page.expect_download() as download:
+        page.locator("#screenshot").click()
+    path = artifacts / download.value.suggested_filename
+    download.value.save_as(str(path))
+    image = Image.open(io.BytesIO(path.read_bytes()))
+    assert image.format == "PNG" and image.size[0] > 300 and image.size[1] > 300
+    assert path.name.startswith("swivel-human-arm-right")
+
+
+def test_manual_renders_offline(browser, server_url, artifacts):
+    page = browser.page
+    page.goto(f"{server_url}/docs")
+    page.wait_for_selector(".swagger-ui .info .title", timeout=20_000)
+    assert "Swivel" in page.locator(".swagger-ui .info .title").inner_text()
+    page.wait_for_selector("text=/v1/fk/frames")
+    page.screenshot(path=str(artifacts / "docs.png"))
+    page.goto(f"{server_url}/redoc")
+    page.wait_for_selector("h1:has-text('Swivel')", timeout=20_000)
+    page.screenshot(path=str(artifacts / "redoc.png"))
+    assert not browser.foreign, f"requests left the machine: {browser.foreign}"
+    assert not browser.errors, browser.errors
+    assert httpx.get(f"{server_url}/docs").status_code == 200

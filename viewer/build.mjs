@@ -1,0 +1,47 @@
+// Bundles the viewer (three.js and src/) and copies Swagger UI and ReDoc into swivel/viewer/static, then writes
+// BUILD.json: the SHA-256 of every input and output, so a test can tell that the committed bundle is current.
+import { build } from 'esbuild';
+import { createHash } from 'node:crypto';
+import { copyFileSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join, relative } from 'node:path';
+
+const here = new URL('.', import.meta.url).pathname;
+const out = join(here, '..', 'swivel', 'viewer', 'static');
+const sha256 = (path) => createHash('sha256').update(readFileSync(path)).digest('hex');
+const files = (dir) => readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? files(join(dir, e.name)) : [join(dir, e.name)]));
+
+mkdirSync(join(out, 'docs'), { recursive: true });
+await build({
+  entryPoints: [join(here, 'src', 'main.js')],
+  bundle: true,
+  minify: true,
+  format: 'esm',
+  target: ['es2022'],
+  legalComments: 'linked',
+  outfile: join(out, 'viewer.js'),
+  logLevel: 'warning',
+});
+for (const name of ['index.html', 'key.html', 'viewer.css']) copyFileSync(join(here, 'src', name), join(out, name));
+const docs = {
+  'swagger-ui-dist/swagger-ui-bundle.js': 'swagger-ui-bundle.js',
+  'swagger-ui-dist/swagger-ui.css': 'swagger-ui.css',
+  'swagger-ui-dist/favicon-32x32.png': 'favicon-32x32.png',
+  'swagger-ui-dist/LICENSE': 'swagger-ui.LICENSE.txt',
+  'redoc/bundles/redoc.standalone.js': 'redoc.standalone.js',
+  'redoc/bundles/redoc.standalone.js.LICENSE.txt': 'redoc.standalone.js.LICENSE.txt',
+  'redoc/LICENSE': 'redoc.LICENSE.txt',
+};
+for (const [from, to] of Object.entries(docs)) copyFileSync(join(here, 'node_modules', from, ), join(out, 'docs', to));
+
+const inputs = ['package.json', 'package-lock.json', 'build.mjs', ...files(join(here, 'src')).map((p) => relative(here, p))].sort();
+const outputs = files(out).map((p) => relative(out, p)).filter((p) => p !== 'BUILD.json').sort();
+const lock = JSON.parse(readFileSync(join(here, 'package-lock.json'), 'utf8'));
+const versions = Object.fromEntries(['three', 'swagger-ui-dist', 'redoc', 'esbuild'].map((n) => [n, lock.packages[`node_modules/${n}`].version]));
+const manifest = {
+  note: 'written by `make viewer` (viewer/build.mjs); tests/test_viewer_bundle.py checks these hashes',
+  versions,
+  inputs: Object.fromEntries(inputs.map((p) => [p.split('\\').join('/'), sha256(join(here, p))])),
+  outputs: Object.fromEntries(outputs.map((p) => [p.split('\\').join('/'), sha256(join(out, p))])),
+};
+writeFileSync(join(out, 'BUILD.json'), JSON.stringify(manifest, null, 1) + '\n');
+console.log(`viewer bundle: ${outputs.length} files in ${relative(process.cwd(), out) || out}`);
