@@ -117,9 +117,16 @@ def state(page) -> dict:
 
 
 def open_viewer(browser: Browser, server_url: str, model: str) -> dict:
-    browser.page.goto(f"{server_url}/viewer?model={model}")
-    idle(browser.page)
-    return state(browser.page)
+    """The viewer showing a built-in ``model``: the page is loaded once, then the model chosen in its menu."""
+    page = browser.page
+    if not page.url.startswith(f"{server_url}/viewer"):
+        page.goto(f"{server_url}/viewer?model={model}")
+        idle(page)
+    if page.evaluate("window.swivelViewer.state.model") != model:
+        page.locator("#model-select").select_option(model)
+        page.wait_for_function(f"window.swivelViewer.state.model === {json.dumps(model)}")
+    idle(page)
+    return state(page)
 
 
 def canvas_png(page, path: Path) -> np.ndarray:
@@ -159,7 +166,8 @@ def test_arm_renders_and_differs_between_two_phi(browser, server_url, artifacts)
     background = first[2, 2]
     drawn = np.abs(first - background).sum(axis=2) > 30
     assert drawn.mean() > 0.02, "the canvas is (nearly) blank"
-    assert len(np.unique(first.reshape(-1, 3), axis=0)) > 50
+    colours = first.astype(np.int64) @ np.array([1 << 16, 1 << 8, 1])
+    assert len(np.unique(colours)) > 50, "the canvas has almost no shading"
     changed = np.abs(first - second).sum(axis=2) > 30
     assert changed.sum() > 200, f"the picture barely changes between phi {phi_a:.3f} and {phi_b:.3f} rad"
     assert not browser.errors, browser.errors
@@ -176,8 +184,8 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     x1, _ = slider_x(page, phi_b)
     page.mouse.move(x0, y)
     page.mouse.down()
-    steps = 60
-    for i in range(1, steps + 1):  # about 2 s of dragging, a move every ~33 ms as a hand would
+    steps = 45
+    for i in range(1, steps + 1):  # about 1.5 s of dragging, a move every ~33 ms as a hand would
         page.mouse.move(x0 + (x1 - x0) * i / steps, y)
         page.wait_for_timeout(33)
     page.mouse.up()
@@ -217,17 +225,26 @@ def test_dragging_the_target_solves_again(browser, server_url):
     page = browser.page
     before = open_viewer(browser, server_url, "kuka-iiwa14")
     page.locator("#mode-translate").click()
-    handle = page.evaluate("window.swivelViewer.handlePoint('Z', 0.4)")
-    page.mouse.move(handle["x"], handle["y"])
+    # drag the gizmo's arrow along the world axis that points most towards the shoulder (stays reachable)
+    inwards = np.array(before["configuration"]["points"]["shoulder"]) - np.array(before["target"])[:3, 3]
+    axis = int(np.argmax(np.abs(inwards)))
+    name = "XYZ"[axis]
+    grip = page.evaluate(f"window.swivelViewer.handlePoint('{name}', 0.4)")
+    tip = page.evaluate(f"window.swivelViewer.handlePoint('{name}', 0.8)")
+    direction = np.array([tip["x"] - grip["x"], tip["y"] - grip["y"]])
+    direction *= np.sign(inwards[axis]) / np.linalg.norm(direction)
+    page.mouse.move(grip["x"], grip["y"])
     page.mouse.down()
     for i in range(1, 11):
-        page.mouse.move(handle["x"], handle["y"] - 3 * i)
+        page.mouse.move(grip["x"] + 3 * i * direction[0], grip["y"] + 3 * i * direction[1])
         page.wait_for_timeout(20)
     page.mouse.up()
     idle(page)
     after = state(page)
     moved = np.array(after["target"])[:3, 3] - np.array(before["target"])[:3, 3]
-    assert moved[2] > 1e-3 and np.abs(moved[:2]).max() < 1e-9, f"the target moved by {moved}"
+    others = [i for i in range(3) if i != axis]
+    assert moved[axis] * inwards[axis] > 0 and abs(moved[axis]) > 1e-3, f"the target moved by {moved}"
+    assert np.abs(moved[others]).max() < 1e-9, f"the target left the dragged axis: {moved}"
     assert after["error"] is None, after["error"]
     assert after["solves"] > before["solves"]
     assert after["q"] != before["q"]
@@ -237,6 +254,8 @@ def test_dragging_the_target_solves_again(browser, server_url):
 def test_unreachable_target_shows_the_api_reason(browser, server_url, client):
     page = browser.page
     open_viewer(browser, server_url, "kuka-iiwa14")
+    page.locator("#reset").click()
+    idle(page)
     page.locator("#target-x").fill("5")
     page.locator("#target-x").dispatch_event("change")
     idle(page)
@@ -258,9 +277,12 @@ def test_infeasible_target_shows_the_api_reason(browser, server_url, client):
     page.wait_for_function("window.swivelViewer.state.model && typeof window.swivelViewer.state.model === 'object'")
     idle(page)
     assert state(page)["error"] is None
-    x = float(page.locator("#target-x").input_value())
-    page.locator("#target-x").fill(f"{x + 0.08:.4f}")
-    page.locator("#target-x").dispatch_event("change")
+    start = state(page)
+    inwards = np.array(start["configuration"]["points"]["shoulder"]) - np.array(start["target"])[:3, 3]
+    axis = int(np.argmax(np.abs(inwards)))  # towards the shoulder: the elbow must bend, the hand stays reachable
+    field = page.locator(f"#target-{'xyz'[axis]}")
+    field.fill(f"{start['target'][axis][3] + 0.08 * np.sign(inwards[axis]):.4f}")
+    field.dispatch_event("change")
     idle(page)
     shown = state(page)
     body = {
@@ -325,7 +347,7 @@ def test_manual_renders_offline(browser, server_url, artifacts):
     page.goto(f"{server_url}/docs")
     page.wait_for_selector(".swagger-ui .info .title", timeout=20_000)
     assert "Swivel" in page.locator(".swagger-ui .info .title").inner_text()
-    page.wait_for_selector("text=/v1/fk/frames")
+    page.wait_for_selector(".opblock-summary-path[data-path='/v1/fk/frames']")
     page.screenshot(path=str(artifacts / "docs.png"))
     page.goto(f"{server_url}/redoc")
     page.wait_for_selector("h1:has-text('Swivel')", timeout=20_000)

@@ -30,10 +30,10 @@ from swivel.service.limits import BodyLimitMiddleware
 from swivel.service.metrics import Metrics, MetricsMiddleware
 from swivel.service.request_id import RequestIdMiddleware, access_log
 from swivel.service.settings import Settings
+from swivel.service.viewer import install_viewer
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
 from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
-from swivel.viewer import install_viewer
 
 DESCRIPTION = """
 Inverse kinematics for 7-DOF arms with a spherical shoulder, a revolute elbow and a spherical wrist:

@@ -1,8 +1,11 @@
-"""The browser viewer (``GET /viewer``) and the offline API manual (``/docs``, ``/redoc``), served from bundled files.
+"""The browser viewer's bundled files and its launcher (``swivel view``).
 
-The front-end source is in ``viewer/`` at the repository root; ``make viewer`` bundles it into ``static/``.
+``static/`` is built from ``viewer/`` at the repository root by ``make viewer`` and committed, so installing
+needs no node; swivel/service/viewer.py serves it at ``/viewer``, with the offline manual at ``/docs``, ``/redoc``.
 """
 
-from swivel.viewer.routes import STATIC, install_viewer
+from pathlib import Path
 
-__all__ = ["STATIC", "install_viewer"]
+STATIC = Path(__file__).parent / "static"
+
+__all__ = ["STATIC"]

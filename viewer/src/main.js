@@ -100,7 +100,7 @@ async function framesOf(qs) {
   return call('v1/fk/frames', { model: state.model, q: qs });
 }
 
-async function show(q, extra = {}) {
+async function show(q, extra = {}, requestedPhi = null) {
   const answer = await framesOf([q]);
   const configuration = answer.configurations[0];
   state.q = q;
@@ -109,7 +109,7 @@ async function show(q, extra = {}) {
   state.poseError = state.target ? poseErrors(configuration.pose, state.target) : null;
   Object.assign(state, extra);
   state.solves += 1;
-  if (state.trace) state.trace.push({ phi: state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, at: performance.now() });
+  if (state.trace) state.trace.push({ phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, at: performance.now() });
   view.show(configuration);
   renderPanel();
 }
@@ -139,18 +139,25 @@ async function solveAtPhi() {
   const phi = state.phi;
   const answer = await call('v1/ik', { model: state.model, pose: { matrix: state.target }, phi, respect_limits: false });
   const solution = answer.solutions.find((s) => branchKey(s.branch) === branchKey(state.branch)) || answer.solutions[0];
-  await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null });
+  await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null }, phi);
   view.setTarget(state.target, true);
   status(solution.within_limits ? '' : `phi = ${(phi * DEG).toFixed(1)} deg is outside the feasible set of this branch: a joint is past its limit`);
 }
 
 // --- the model ---
 function startConfiguration(joints) {
-  // 60% of the way through each joint's range (a bent, generic posture), 0.5 rad for an unlimited joint
-  return joints.map((j) => (j.lower !== null && j.upper !== null ? j.lower + 0.6 * (j.upper - j.lower) : 0.5));
+  // 70% of the way through each joint's range (a bent, generic posture), 0.5 rad for an unlimited joint
+  return joints.map((j) => (j.lower !== null && j.upper !== null ? j.lower + 0.7 * (j.upper - j.lower) : 0.5));
 }
 
-async function loadModel(model) {
+let loading = null; // the model load under way
+
+function loadModel(model) {
+  loading = loadModelNow(model).finally(() => (loading = null));
+  return loading;
+}
+
+async function loadModelNow(model) {
   state.model = model;
   state.phi = null;
   state.branch = null;
@@ -360,7 +367,7 @@ window.swivelViewer = {
   schedule,
   /** Resolves when every queued solve has been answered and shown. */
   idle: async () => {
-    while (running) await running;
+    while (running || loading) await (loading || running).catch(() => {});
   },
   screenPoint: (p) => view.screenPoint(p),
   handlePoint: (axis, t) => view.handlePoint(axis, t),

@@ -17,6 +17,15 @@ export function marginColour(margin) {
   return new THREE.Color().setHSL((t * 120) / 360, 0.75, 0.45);
 }
 
+/** Whether WebGL runs on a CPU rasteriser (SwiftShader, llvmpipe): headless browsers, machines without a GPU. */
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+
 function axes(length, radius, opacity = 1) {
   const group = new THREE.Group();
   const colours = [0xe03131, 0x2f9e44, 0x1c7ed6];
@@ -45,7 +54,9 @@ function cylinderBetween(mesh, a, b) {
 export class ArmView {
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.software = softwareRenderer();
+    // multisampling triples a software rasteriser's frame time (SwiftShader: ~55 -> ~85 ms a frame)
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f5f7);
@@ -113,10 +124,10 @@ export class ArmView {
     setMatrix4(chainBase.matrix, base);
     chainBase.matrixAutoUpdate = false;
     root.add(chainBase);
-    const segmentMaterial = new THREE.MeshStandardMaterial({ color: 0x4c6ef5, roughness: 0.55, metalness: 0.1 });
+    const segmentMaterial = new THREE.MeshLambertMaterial({ color: 0x4c6ef5 });
     const unit = new THREE.CylinderGeometry(radius, radius, 1, 16);
     const segments = [0, 1, 2, 3].map(() => new THREE.Mesh(unit, segmentMaterial));
-    const jointMaterial = new THREE.MeshStandardMaterial({ color: 0x343a40, roughness: 0.4 });
+    const jointMaterial = new THREE.MeshLambertMaterial({ color: 0x343a40 });
     const balls = [0, 1, 2].map(() => new THREE.Mesh(new THREE.SphereGeometry(radius * 1.6, 20, 12), jointMaterial));
     const chain = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x495057 }));
     chain.geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array((dof + 2) * 3), 3));
@@ -127,7 +138,7 @@ export class ArmView {
       frame.add(axes(size * 0.07, radius * 0.22));
       const axis = new THREE.Mesh(
         new THREE.CylinderGeometry(radius * 0.7, radius * 0.7, size * 0.12, 16),
-        new THREE.MeshStandardMaterial({ color: 0x8a8f98 }),
+        new THREE.MeshLambertMaterial({ color: 0x8a8f98 }),
       );
       axis.rotation.x = Math.PI / 2; // the cylinder's y onto the joint's z axis
       frame.add(axis);
@@ -189,7 +200,7 @@ export class ArmView {
   frameCamera(center, size) {
     const c = new THREE.Vector3(...center);
     this.orbit.target.copy(c);
-    this.camera.position.copy(c).add(new THREE.Vector3(2.2, 1.6, 1.1).multiplyScalar(size));
+    this.camera.position.copy(c).add(new THREE.Vector3(1.25, 0.95, 0.6).multiplyScalar(size));
     this.camera.near = size / 100;
     this.camera.far = size * 100;
     this.camera.updateProjectionMatrix();

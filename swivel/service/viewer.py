@@ -17,8 +17,8 @@ from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, Response
 
 from swivel.service.auth import CHALLENGE, bearer_token, key_matches
+from swivel.viewer import STATIC
 
-STATIC = Path(__file__).parent / "static"
 KEY_COOKIE = "swivel_key"
 #: Swagger UI's validator badge would call validator.swagger.io; the manual must work offline.
 SWAGGER_PARAMETERS = {"validatorUrl": None}
