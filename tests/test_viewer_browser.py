@@ -179,7 +179,10 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     phi_a, phi_b = interior_phis(start["feasible"], start["branch"])
     set_phi(page, phi_a)
     target = state(page)["target"]
-    page.evaluate("window.swivelViewer.state.trace = []; window.swivelViewer.view.frameTimes = []")
+    page.evaluate(
+        "(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];"
+        " v.view.renders = 0; v.view.renderMs = 0; })()"
+    )
     x0, y = slider_x(page, phi_a)
     x1, _ = slider_x(page, phi_b)
     page.mouse.move(x0, y)
@@ -205,17 +208,21 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     assert final["target"] == target
     fk = client.post("/v1/fk", json={"model": final["model"], "q": final["q"]}).json()  # read back, checked apart
     assert np.abs(np.array(fk["pose"]["matrix"]) - np.array(target)).max() < TOLERANCE
-    seconds = (frames[-1] - frames[0]) / 1000
-    fps = (len(frames) - 1) / seconds
+    intervals = np.diff(frames)
     span = (trace[-1]["at"] - trace[0]["at"]) / 1000
+    rendering = page.evaluate("(() => { const v = window.swivelViewer.view; return v.renderMs / v.renders; })()")
     report = {
         "model": "human-arm-left",
-        "drag_seconds": round(seconds, 3),
-        "frames_per_second": round(fps, 1),
-        "solves_shown": len(trace),
+        "drag_seconds": round((frames[-1] - frames[0]) / 1000, 2),
+        "frames_per_second": round(1000 * len(intervals) / intervals.sum(), 1),
+        "frame_interval_ms_median_p95": [
+            round(float(np.median(intervals)), 1),
+            round(float(np.percentile(intervals, 95)), 1),
+        ],
+        "render_ms_mean": round(rendering, 2),
+        "slider_events_solved_and_shown": len(trace),
         "solves_per_second": round((len(trace) - 1) / span, 1) if span > 0 else None,
-        "phi_from": phi_a,
-        "phi_to": phi_b,
+        "input_to_shown_ms_median": round(float(np.median([e["latency"] for e in trace])), 1),
     }
     (artifacts / "phi-drag-fps.json").write_text(json.dumps(report, indent=1))
     print(f"\nphi drag: {report}")

@@ -100,7 +100,7 @@ async function framesOf(qs) {
   return call('v1/fk/frames', { model: state.model, q: qs });
 }
 
-async function show(q, extra = {}, requestedPhi = null) {
+async function show(q, extra = {}, requestedPhi = null, inputAt = null) {
   const answer = await framesOf([q]);
   const configuration = answer.configurations[0];
   state.q = q;
@@ -109,7 +109,7 @@ async function show(q, extra = {}, requestedPhi = null) {
   state.poseError = state.target ? poseErrors(configuration.pose, state.target) : null;
   Object.assign(state, extra);
   state.solves += 1;
-  if (state.trace) state.trace.push({ phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, at: performance.now() });
+  if (state.trace) state.trace.push({ phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, at: performance.now(), latency: inputAt === null ? null : performance.now() - inputAt });
   view.show(configuration);
   renderPanel();
 }
@@ -137,9 +137,10 @@ async function solveForTarget({ objective } = {}) {
 /** The phi slider moved: the selected branch at that phi, inside its limits or not (the margins say). */
 async function solveAtPhi() {
   const phi = state.phi;
+  const inputAt = state.phiInputAt;
   const answer = await call('v1/ik', { model: state.model, pose: { matrix: state.target }, phi, respect_limits: false });
   const solution = answer.solutions.find((s) => branchKey(s.branch) === branchKey(state.branch)) || answer.solutions[0];
-  await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null }, phi);
+  await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null }, phi, inputAt);
   view.setTarget(state.target, true);
   status(solution.within_limits ? '' : `phi = ${(phi * DEG).toFixed(1)} deg is outside the feasible set of this branch: a joint is past its limit`);
 }
@@ -268,6 +269,7 @@ function setTarget(matrix) {
 function wire() {
   $('phi-slider').addEventListener('input', (event) => {
     state.phi = Number(event.target.value) / DEG;
+    state.phiInputAt = performance.now();
     schedule('phi');
   });
   $('branch-select').addEventListener('change', (event) => {
