@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import assert_problem
+
 from swivel import load_model
 from swivel.api.frame_routes import MAX_CONFIGURATIONS
 

@@ -12,8 +12,8 @@ from urllib.parse import quote
 
 import httpx
 import pytest
-
 from conftest import Server
+
 from swivel.viewer import STATIC
 
 KEY = "viewer-key-1"
