@@ -77,7 +77,12 @@ class Browser:
         self.context.route("**/*", self._route)
         self.page = self.context.new_page()
         self.page.on("pageerror", lambda err: self.errors.append(str(err)))
-        self.page.on("console", lambda msg: msg.type == "error" and self.errors.append(msg.text))
+        self.page.on("console", self._console)
+
+    def _console(self, message) -> None:
+        # a 4xx answer to the page's fetch is logged by Chromium; the page shows those problems (tested)
+        if message.type == "error" and not message.text.startswith("Failed to load resource: the server responded"):
+            self.errors.append(message.text)
 
     def _route(self, route) -> None:
         parts = urlsplit(route.request.url)

@@ -31,7 +31,14 @@ const docs = {
   'redoc/bundles/redoc.standalone.js.LICENSE.txt': 'redoc.standalone.js.LICENSE.txt',
   'redoc/LICENSE': 'redoc.LICENSE.txt',
 };
-for (const [from, to] of Object.entries(docs)) copyFileSync(join(here, 'node_modules', from, ), join(out, 'docs', to));
+for (const [from, to] of Object.entries(docs)) copyFileSync(join(here, 'node_modules', from), join(out, 'docs', to));
+// ReDoc's side menu always loads a "Built with Redocly" logo from its CDN: point it at an empty inline image so
+// the manual makes no request off the machine (the build fails if an upgrade moves the string).
+const redoc = join(out, 'docs', 'redoc.standalone.js');
+const logo = 'https://cdn.redoc.ly/redoc/logo-mini.svg';
+const source = readFileSync(redoc, 'utf8');
+if (!source.includes(logo)) throw new Error(`${logo} not found in redoc.standalone.js: check the patch`);
+writeFileSync(redoc, source.split(logo).join("data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg'/%3E"));
 
 const inputs = ['package.json', 'package-lock.json', 'build.mjs', ...files(join(here, 'src')).map((p) => relative(here, p))].sort();
 const outputs = files(out).map((p) => relative(out, p)).filter((p) => p !== 'BUILD.json').sort();

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated
 
+import anyio.to_thread
 import numpy as np
 from fastapi import APIRouter, Response
 from pydantic import BaseModel, ConfigDict, Field
 
 from swivel.api import schemas
-from swivel.api.routes import ERRORS, json_response, resolve_model
+from swivel.api.routes import ERRORS, _limit, json_response, resolve_model
 from swivel.kinematics.fk import forward_kinematics, joint_frames
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
@@ -18,6 +19,8 @@ router = APIRouter()
 
 #: Configurations per call: a 10 s trajectory at 100 Hz fits; the answer stays under ~20 MB.
 MAX_CONFIGURATIONS = 1_000
+#: Up to this many configurations are answered on the event loop (well under a millisecond each).
+ON_LOOP = 8
 
 
 class FramesRequest(schemas.Strict):
@@ -66,10 +69,6 @@ def joint_margins(model: ArmModel, q: FloatArray) -> FloatArray:
         return np.where(counted, distance / np.where(counted, half, 1.0), np.nan)
 
 
-def _limit(value: float) -> float | None:
-    return float(value) if np.isfinite(value) else None
-
-
 @router.post(
     "/v1/fk/frames",
     response_model=FramesResponse,
@@ -77,10 +76,17 @@ def _limit(value: float) -> float | None:
     summary="Every joint frame, the hand pose, the arm points and the limit margins of configurations",
     responses=ERRORS,
 )
-def fk_frames(request: FramesRequest) -> Response:
+async def fk_frames(request: FramesRequest) -> Response:
     """For drawing an arm: each joint's frame (its z axis is the joint axis), the chain base, the hand pose, the
-    shoulder/elbow/wrist/hand points (SRS models) and each joint's limit margin, for up to 1,000 configurations.
+    shoulder/elbow/wrist/hand points and each joint's limit margin, for up to 1,000 configurations.
     """
+    # A few configurations (a viewer's live solve) answer on the event loop like /v1/fk; more go to the pool.
+    if len(request.q) <= ON_LOOP:
+        return frames_answer(request)
+    return await anyio.to_thread.run_sync(frames_answer, request)
+
+
+def frames_answer(request: FramesRequest) -> Response:
     model = resolve_model(request.model)
     q = np.asarray(request.q, dtype=float)
     frames = joint_frames(model, q)
