@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 import time
@@ -16,6 +17,8 @@ from swivel.errors import SwivelError
 
 #: A cold start compiles the kernels (about a minute on a new machine; longer on a busy one).
 START_TIMEOUT = 300.0
+#: The first /openapi.json of a server builds the document (a second or more on a busy machine).
+OPENAPI_TIMEOUT = 15.0
 
 
 class ViewerLaunchError(SwivelError):
@@ -29,17 +32,23 @@ def viewer_url(base: str, model: str | dict[str, Any]) -> str:
     return f"{base}/viewer#model={quote(json.dumps(model, separators=(',', ':')))}"
 
 
-def _get_json(url: str) -> Any:
-    with urllib.request.urlopen(url, timeout=2) as response:
+def _get_json(url: str, timeout: float = 2.0) -> Any:
+    with urllib.request.urlopen(url, timeout=timeout) as response:
         return json.loads(response.read())
 
 
 def running_swivel(base: str) -> bool | None:
-    """True: a Swivel server with the viewer answers at ``base``; False: nothing answers; None: something else."""
+    """True: a Swivel server with the viewer answers at ``base``; False: nothing listens; None: something else."""
     try:
-        spec = _get_json(f"{base}/openapi.json")
+        spec = _get_json(f"{base}/openapi.json", timeout=OPENAPI_TIMEOUT)
+    except urllib.error.HTTPError:
+        return None
     except urllib.error.URLError as exc:
-        return None if isinstance(exc, urllib.error.HTTPError) else False
+        if isinstance(exc.reason, ConnectionRefusedError):
+            return False
+        raise ViewerLaunchError(f"{base} did not answer: {exc.reason}") from exc
+    except TimeoutError as exc:
+        raise ViewerLaunchError(f"{base} did not answer within {OPENAPI_TIMEOUT:.0f} s") from exc
     except (OSError, ValueError):
         return None
     return bool(spec.get("info", {}).get("title") == "Swivel" and "/v1/fk/frames" in spec.get("paths", {})) or None
@@ -66,6 +75,10 @@ def _open(url: str, browser: bool) -> None:
         print("(no browser found here: open that address in one)", flush=True)
 
 
+def _interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def view(model: str | dict[str, Any], host: str, port: int, browser: bool = True) -> int:
     """Open the viewer; start ``swivel serve`` on host:port first when nothing answers there (then serve until
     interrupted). Returns the exit status."""
@@ -79,6 +92,7 @@ def view(model: str | dict[str, Any], host: str, port: int, browser: bool = True
     print(f"starting a Swivel server on {base} (Ctrl-C stops it) ...", flush=True)
     command = [sys.executable, "-m", "swivel.cli", "serve", "--host", host, "--port", str(port)]
     server = subprocess.Popen(command)
+    signal.signal(signal.SIGTERM, _interrupt)  # a terminated `swivel view` stops its server too
     try:
         _wait_ready(base, server)
         _open(viewer_url(base, model), browser)
