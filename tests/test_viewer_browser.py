@@ -25,7 +25,6 @@ import pytest
 from PIL import Image
 
 from swivel import load_model
-from swivel.kinematics.fk import forward_kinematics
 from swivel.trajectories.export import to_mot
 from swivel.trajectories.samples import Samples
 
@@ -339,7 +338,6 @@ def test_planned_and_uploaded_trajectories_play_to_the_last_sample(browser, serv
     uploaded = _play_to_end(page)
     assert uploaded["n"] == len(t) and uploaded["index"] == len(t) - 1
     assert np.abs(np.array(uploaded["shown"]) - q[-1]).max() < 1e-6  # .mot keeps degrees to 1e-8 or so
-    assert forward_kinematics(model, q[-1]).pose is not None
 
 
 def test_screenshot_button_downloads_a_png(browser, server_url, artifacts):

@@ -52,9 +52,10 @@ def test_assets_are_the_bundled_files_and_nothing_else(client):
         assert client.get(f"/viewer/assets/{name}").status_code == 404, name
 
 
-def test_base_follows_the_mount_point(client):
-    page = client.get("/viewer", headers={"x-forwarded-prefix": "/ignored"})
-    assert '<base href="/">' in page.text
+def test_relative_urls_resolve_against_the_app_root(client):
+    # the page's asset and API URLs are relative to <base>: the app's root_path (empty here), so a mount works
+    page = client.get("/viewer").text
+    assert '<base href="/">' in page and 'src="viewer/assets/viewer.js"' in page
 
 
 def test_viewer_needs_the_key_when_keys_are_set(keyed):
