@@ -218,7 +218,7 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     report = {
         "model": "human-arm-left",
         "drag_seconds": round((frames[-1] - frames[0]) / 1000, 2),
-        "frames_per_second": round(1000 * len(intervals) / intervals.sum(), 1),
+        "frames_per_second": round(float(1000 * len(intervals) / intervals.sum()), 1),
         "frame_interval_ms_median_p95": [
             round(float(np.median(intervals)), 1),
             round(float(np.percentile(intervals, 95)), 1),

@@ -9,8 +9,9 @@ const LIMITS = { velocity: [1, 1, 1, 1, 1, 1, 1], acceleration: [4, 4, 4, 4, 4, 
 
 export function planRequest(kind, state) {
   if (kind === 'joint') {
-    const middle = state.joints.map((j, i) => (j.lower !== null && j.upper !== null ? (j.lower + j.upper) / 2 : state.q[i]));
-    return { model: state.model, waypoints: [state.q, middle], limits: LIMITS, sample_rate: 50 };
+    // halfway from q to the middle of each joint's range (the middle itself can be a singular, straight arm)
+    const halfway = state.joints.map((j, i) => (j.lower !== null && j.upper !== null ? (state.q[i] + (j.lower + j.upper) / 2) / 2 : state.q[i]));
+    return { model: state.model, waypoints: [state.q, halfway], limits: LIMITS, sample_rate: 50 };
   }
   const end = state.target.map((row) => [...row]);
   end[2][3] -= 0.1;
@@ -84,6 +85,7 @@ export function createPlayback({ state, view, call, status, display, fail }) {
       if (p.index === p.t.length - 1) {
         p.playing = false;
         p.reachedEnd = true;
+        status(`${p.source}: played to the last sample (t = ${p.duration.toFixed(3)} s)`);
         refresh();
         return;
       }
