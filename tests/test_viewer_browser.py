@@ -23,12 +23,11 @@ import httpx
 import numpy as np
 import pytest
 from PIL import Image
+from playwright import sync_api
 
 from swivel import load_model
 from swivel.trajectories.export import to_mot
 from swivel.trajectories.samples import Samples
-
-sync_api = pytest.importorskip("playwright.sync_api", reason="the dev extra installs playwright")
 
 CHROMIUM = "/usr/bin/chromium"  # Debian's package (make chromium); Playwright's bundled driver drives it
 CHROMIUM_ARGS = [

@@ -13,6 +13,8 @@ from urllib.parse import quote
 import httpx
 import pytest
 from conftest import Server
+from playwright import sync_api
+from test_viewer_browser import Browser, idle
 
 from swivel.viewer import STATIC
 
@@ -76,9 +78,6 @@ def test_viewer_needs_the_key_when_keys_are_set(keyed):
 
 
 def test_the_key_prompt_opens_the_viewer_in_a_browser(keyed):
-    sync_api = pytest.importorskip("playwright.sync_api", reason="the dev extra installs playwright")
-    from test_viewer_browser import Browser, idle
-
     with sync_api.sync_playwright() as playwright:
         browser = Browser(playwright, keyed.url)
         try:
