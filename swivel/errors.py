@@ -83,3 +83,7 @@ class NotConvergedError(SwivelError):
 
 class DeadlineError(NotConvergedError):
     """A numeric IK solve ran out of its time budget (``max_time``) before meeting the tolerance."""
+
+
+class ClusterError(SwivelError):
+    """A Dask cluster to compute on could not be reached or started (workspace maps)."""
