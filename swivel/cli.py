@@ -1,4 +1,4 @@
-"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan. Same core as the HTTP API.
+"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan, map. Same core as the HTTP API.
 
 Errors print one line on stderr (``swivel: error: ...``) and exit with status 2.
 """
@@ -26,8 +26,9 @@ from swivel.solvers.redundancy import Objective, blocking_message, resolve
 from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 
-class CLIError(Exception):
-    """A user error to report in one line."""
+class CLIError(SwivelError):
+    """A user error to report in one line (a SwivelError, so that it is caught under ``python -m swivel.cli`` too,
+    where the subcommand modules raise ``swivel.cli``'s class and ``main`` runs in ``__main__``)."""
 
 
 def _read_json(text_or_path: str, what: str) -> Any:
@@ -436,6 +437,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
     plan.set_defaults(func=cmd_plan)
+
+    from swivel.maps_cli import add_map_parser  # here: it imports this module
+
+    add_map_parser(sub)
     return parser
 
 

@@ -118,3 +118,23 @@ def server_url(server: Server) -> str:
 def client(server_url) -> Iterator[httpx.Client]:
     with httpx.Client(base_url=server_url, timeout=30) as http:
         yield http
+
+
+@pytest.fixture(scope="session")
+def dask_cluster_client():  # type: ignore[no-untyped-def]
+    """A Dask LocalCluster of 2 single-thread workers for the workspace-map tests (swivel.maps).
+
+    Worker threads in this process (processes=False) start in well under a second, where worker processes take
+    ~10 s each on this shared machine (each imports swivel, numba and scipy); over ``tcp`` (not the in-process
+    transport) every task, the scattered model and every result still go through distributed's serialisation
+    and a socket, as on a real cluster, and the scheduler has an address a CLI subprocess can connect to.
+    """
+    from distributed import Client, LocalCluster
+
+    with (
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=False, protocol="tcp", dashboard_address=":0"
+        ) as cluster,
+        Client(cluster) as dask_client,
+    ):
+        yield dask_client

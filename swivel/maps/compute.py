@@ -11,6 +11,7 @@ and any number of workers give the same numbers as :func:`map_in_process`.
 from __future__ import annotations
 
 import logging
+import math
 import os
 import re
 import time
@@ -36,6 +37,8 @@ if TYPE_CHECKING:
 
 #: Hand poses per task: a few seconds of work here, and enough tasks to balance the workers and show progress.
 CHUNK_POSES = 16_384
+#: Fewest chunks per worker when the grid allows (the last chunks finish while the others still run).
+CHUNKS_PER_WORKER = 4
 #: Most workers of a local cluster.
 MAX_LOCAL_WORKERS = 64
 #: How long to wait for a scheduler given by address [s].
@@ -79,9 +82,10 @@ def orientation_set(orientations: int | FloatArray) -> FloatArray:
     return np.asarray(quaternions / norms)
 
 
-def chunk_slices(cells: int, orientations: int, chunk_poses: int = CHUNK_POSES) -> list[slice]:
-    """Consecutive runs of whole cells of about ``chunk_poses`` poses each (at least one cell)."""
-    per_chunk = max(1, chunk_poses // orientations)
+def chunk_slices(cells: int, orientations: int, workers: int = 1, chunk_poses: int = CHUNK_POSES) -> list[slice]:
+    """Consecutive runs of whole cells: at most about ``chunk_poses`` poses each (at least one cell), and at least
+    ``CHUNKS_PER_WORKER`` chunks per worker when there are cells enough (balance: cells differ in cost)."""
+    per_chunk = max(1, min(chunk_poses // orientations, math.ceil(cells / (CHUNKS_PER_WORKER * workers))))
     return [slice(start, min(start + per_chunk, cells)) for start in range(0, cells, per_chunk)]
 
 
@@ -114,13 +118,13 @@ def dask_client(scheduler: str | None = None, workers: int | None = None, proces
     count = len(os.sched_getaffinity(0)) if workers is None else workers
     if not 1 <= count <= MAX_LOCAL_WORKERS:
         raise InvalidInputError(f"workers must be 1 to {MAX_LOCAL_WORKERS}, got {count}")
-    # One thread per worker: the Python between the compiled kernels holds the GIL. No dashboard: its port would
-    # clash between concurrent runs on one machine.
+    # One thread per worker: the Python between the compiled kernels holds the GIL. The scheduler's HTTP server
+    # on a free port: a fixed one would clash between concurrent runs on one machine.
     cluster = LocalCluster(
         n_workers=count,
         threads_per_worker=1,
         processes=processes,
-        dashboard_address=None,
+        dashboard_address=":0",
         silence_logs=logging.ERROR,
     )
     with cluster, Client(cluster) as client:
@@ -131,7 +135,8 @@ def _gather(client: Client, model: ArmModel, grid: Grid, quaternions: FloatArray
     from distributed import as_completed
 
     positions = grid.positions()
-    slices = chunk_slices(grid.cells, quaternions.shape[0])
+    threads = max(1, sum(client.nthreads().values()))  # a remote cluster may still be gaining workers
+    slices = chunk_slices(grid.cells, quaternions.shape[0], threads)
     model_future, quaternion_future = client.scatter([model, quaternions], broadcast=True, hash=False)
     futures = [client.submit(map_cells, model_future, positions[s], quaternion_future, pure=False) for s in slices]
     where = {future.key: s for future, s in zip(futures, slices, strict=True)}
@@ -183,9 +188,9 @@ def _run(client: Client, model: ArmModel, grid: Grid, quaternions: FloatArray, p
     start = time.perf_counter()
     values, chunks = _gather(client, model, grid, quaternions, progress)
     seconds = time.perf_counter() - start
-    workers = len(client.scheduler_info()["workers"])
+    workers = len(client.nthreads())
     dataset = map_dataset(model, grid, quaternions, values)
-    return MapRun(dataset, workers, str(client.scheduler_info()["address"]), seconds, chunks)
+    return MapRun(dataset, workers, str(client.scheduler_info(n_workers=0)["address"]), seconds, chunks)
 
 
 def map_in_process(model: ArmModel, grid: Grid, orientations: int | FloatArray = 32) -> MapRun:

@@ -79,8 +79,8 @@ def _is_zarr_store(path: Path) -> bool:
     return (path / "zarr.json").is_file() or (path / ".zgroup").is_file()
 
 
-def write_map(dataset: xr.Dataset, path: str | Path) -> Path:
-    """Write ``dataset`` to a Zarr store at ``path`` (an existing Zarr store there is replaced).
+def check_target(path: str | Path) -> Path:
+    """``path`` as a Path if a map may be written there: new, or an existing Zarr store (replaced).
 
     Raises:
         InvalidInputError: ``path`` exists and is not a Zarr store (nothing else is ever overwritten).
@@ -88,6 +88,12 @@ def write_map(dataset: xr.Dataset, path: str | Path) -> Path:
     target = Path(path)
     if target.exists() and not _is_zarr_store(target):
         raise InvalidInputError(f"{target} exists and is not a Zarr store; not overwriting it")
+    return target
+
+
+def write_map(dataset: xr.Dataset, path: str | Path) -> Path:
+    """Write ``dataset`` to a Zarr store at ``path`` (see :func:`check_target`)."""
+    target = check_target(path)
     encoding = {name: {"chunks": tuple(min(n, 64) for n in dataset[name].shape)} for name in VARIABLES}
     dataset.to_zarr(target, mode="w", encoding=encoding, consolidated=False, zarr_format=3)
     return target

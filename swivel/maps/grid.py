@@ -69,8 +69,8 @@ def _axis(text: str, name: str) -> FloatArray:
         raise InvalidInputError(f"grid axis {name} must be min:max:n with numbers, got {text!r}") from exc
     if not (math.isfinite(lo) and math.isfinite(hi)) or max(abs(lo), abs(hi)) > MAX_POSITION:
         raise InvalidInputError(f"grid axis {name}: min and max must be finite and at most {MAX_POSITION:g} m")
-    if n_float != int(n_float) or n_float < 1:
-        raise InvalidInputError(f"grid axis {name}: n must be a whole number >= 1, got {parts[2]!r}")
+    if not math.isfinite(n_float) or n_float != int(n_float) or n_float < 1:
+        raise InvalidInputError(f"grid axis {name}: n (points) must be a whole number >= 1, got {parts[2]!r}")
     n = int(n_float)
     if n > MAX_CELLS:
         raise TooLargeError(f"grid axis {name} points", n, MAX_CELLS)
