@@ -4,6 +4,7 @@ the in-process one."""
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -37,29 +38,32 @@ def map_rows() -> list[Row]:
             "baseline",
         )
     ]
+    load = os.getloadavg()[0]
     rates = {}
-    for workers in (1, 2):
+    for workers, processes in ((1, True), (2, True), (2, False)):
         start = time.perf_counter()
-        with dask_client(workers=workers) as client:
+        with dask_client(workers=workers, processes=processes) as client:
             started = time.perf_counter() - start
             compute_map(model, default_grid(model, 3), ORIENTATIONS, client=client)  # warm-up: every worker
             run = compute_map(model, grid, ORIENTATIONS, client=client)
-        rates[workers] = grid.cells / run.seconds
+        rates[workers, processes] = grid.cells / run.seconds
         same = "equal to in-process" if _equal(run.dataset, reference.dataset) else "DIFFERS from in-process"
+        kind = "process(es)" if processes else "threads in one process"
         rows.append(
             (
-                f"  LocalCluster, {workers} worker process(es), {run.chunks} chunks",
+                f"  LocalCluster, {workers} worker {kind}, {run.chunks} chunks",
                 f"{run.seconds:.2f} s",
-                f"{rates[workers]:.0f} cells/s",
-                f"{same}; start-up {started:.1f} s",
+                f"{rates[workers, processes]:.0f} cells/s",
+                f"{same}; cluster start-up {started:.1f} s",
             )
         )
     rows.append(
         (
-            "  speed-up, 2 workers over 1",
+            "  speed-up, 2 worker processes over 1",
             "",
-            f"{rates[2] / rates[1]:.2f}x",
-            f"1 worker / in process: {rates[1] * reference.seconds / grid.cells:.2f}x",
+            f"{rates[2, True] / rates[1, True]:.2f}x",
+            f"1 worker / in process {rates[1, True] * reference.seconds / grid.cells:.2f}x; "
+            f"load average {load:.1f} on {os.cpu_count()} cores at the start",
         )
     )
     return rows

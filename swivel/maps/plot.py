@@ -76,6 +76,7 @@ def slice_plot(dataset: xr.Dataset, image_format: str = "png", variable: str = "
     title = f"{model}: {dataset[variable].attrs['long_name']}, {count} per cell; planes through the shoulder"
     figure.suptitle(title, fontsize=11)
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=image_format, dpi=110)
+    with matplotlib.rc_context({"svg.fonttype": "none"}):  # SVG text stays text (searchable, selectable)
+        figure.savefig(buffer, format=image_format, dpi=110)
     plt.close(figure)
     return buffer.getvalue()
