@@ -23,8 +23,8 @@ from swivel.solvers.closed_form import require_srs
 #: Most cells in one map: bounds the time (about a minute per 10,000 cells per core at 32 orientations here) and
 #: the memory of the gathered result (under 100 bytes a cell).
 MAX_CELLS = 1_000_000
-#: Points per axis of the default grid: 19^3 = 6,859 cells, about a minute at 32 orientations on this machine.
-DEFAULT_POINTS = 19
+#: Points per axis of the default grid: 21^3 = 9,261 cells, 296,352 hand poses at 32 orientations (times in README).
+DEFAULT_POINTS = 21
 
 AXES = ("x", "y", "z")
 

@@ -22,7 +22,7 @@ def _edges(centres: FloatArray) -> FloatArray:
     return np.concatenate([[2 * centres[0] - middle[0]], middle, [2 * centres[-1] - middle[-1]]])
 
 
-def _panel(axis: Any, dataset: xr.Dataset, fixed: str, across: str, up: str, variable: str) -> Any:
+def _panel(axis: Any, dataset: xr.Dataset, fixed: str, across: str, up: str, variable: str, top: float) -> Any:
     import matplotlib
 
     shoulder = dict(zip(("x", "y", "z"), dataset.attrs["shoulder_m"], strict=True))
@@ -36,7 +36,7 @@ def _panel(axis: Any, dataset: xr.Dataset, fixed: str, across: str, up: str, var
         np.ma.masked_where(~(values > 0), values),
         cmap=colours,
         vmin=0.0,
-        vmax=1.0,
+        vmax=top,
         shading="flat",
     )
     reach, offset = float(dataset.attrs["hand_reach_m"]), abs(at - shoulder[fixed])
@@ -56,7 +56,8 @@ def _panel(axis: Any, dataset: xr.Dataset, fixed: str, across: str, up: str, var
 
 def slice_plot(dataset: xr.Dataset, image_format: str = "png", variable: str = "reachable_fraction") -> bytes:
     """The map's planes through the shoulder (horizontal, then the two vertical ones), colour = ``variable``
-    (a fraction, 0..1); the dashed circle is the hand's largest reach. Returns the image bytes."""
+    (a fraction, 0 to the map's largest value rounded up to a tenth; grey where 0); the dashed circle is the
+    hand's largest reach. Returns the image bytes."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -67,8 +68,10 @@ def slice_plot(dataset: xr.Dataset, image_format: str = "png", variable: str = "
         raise InvalidInputError("a slice plot needs at least two grid points along two axes")
     figure, axes = plt.subplots(1, len(planes), figsize=(5.2 * len(planes), 5.0), constrained_layout=True)
     axes = np.atleast_1d(axes)
+    # the colour scale ends at the map's largest value, rounded up to a tenth: low fractions stay distinguishable
+    top = max(0.1, float(np.ceil(np.nan_to_num(float(dataset[variable].max())) * 10) / 10))
     for axis, (fixed, across, up) in zip(axes, planes, strict=True):
-        image = _panel(axis, dataset, fixed, across, up, variable)
+        image = _panel(axis, dataset, fixed, across, up, variable, top)
     count = dataset.attrs["orientation_count"]
     bar = figure.colorbar(image, ax=list(axes), shrink=0.85)
     bar.set_label(f"{variable.replace('_', ' ')} (grey: 0)")
