@@ -1,16 +1,20 @@
 """Workspace-map benchmarks: cells/s in this process (no Dask, the baseline) and on LocalClusters of 1 and 2
-worker processes, and the speed-up of 2 workers over 1, all in the same run; each cluster's answer must equal
-the in-process one."""
+worker processes (and 2 threads), and the speed-up of 2 workers over 1, all in the same run; each cluster's
+answer must equal the in-process one. The machine's own parallel speed-up at that moment (two plain processes,
+no Dask, each mapping half the cells) is the yardstick for the Dask one: on a shared machine it can be far
+below 2."""
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 from swivel import load_model
-from swivel.maps import compute_map, dask_client, default_grid, map_in_process
+from swivel.maps import compute_map, dask_client, default_grid, map_cells, map_in_process, super_fibonacci
 
 Row = tuple[str, str, str, str]
 
@@ -22,6 +26,23 @@ ORIENTATIONS = 32
 
 def _equal(a, b) -> bool:  # type: ignore[no-untyped-def]
     return all(np.array_equal(a[name].values, b[name].values, equal_nan=True) for name in a.data_vars)
+
+
+def _half(part: int) -> float:
+    """Map half the benchmark's cells in this (pool) process; its compute time [s]."""
+    model = load_model(MODEL_ID)
+    positions, quaternions = default_grid(model, POINTS).positions(), super_fibonacci(ORIENTATIONS)
+    map_cells(model, positions[:1], quaternions)  # warm-up: kernels loaded
+    half = positions.shape[0] // 2
+    start = time.perf_counter()
+    map_cells(model, positions[:half] if part == 0 else positions[half:], quaternions)
+    return time.perf_counter() - start
+
+
+def _plain_processes_speedup(seconds_alone: float) -> float:
+    """In-process time over the slower of two spawned processes mapping one half each, at the same time."""
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        return seconds_alone / max(pool.map(_half, (0, 1)))
 
 
 def map_rows() -> list[Row]:
@@ -39,6 +60,7 @@ def map_rows() -> list[Row]:
         )
     ]
     load = os.getloadavg()[0]
+    plain = _plain_processes_speedup(reference.seconds)
     rates = {}
     for workers, processes in ((1, True), (2, True), (2, False)):
         start = time.perf_counter()
@@ -65,6 +87,9 @@ def map_rows() -> list[Row]:
             f"1 worker / in process {rates[1, True] * reference.seconds / grid.cells:.2f}x; "
             f"load average {load:.1f} on {os.cpu_count()} cores at the start",
         )
+    )
+    rows.append(
+        ("  yardstick: 2 plain processes, half the cells each, no Dask", "", f"{plain:.2f}x", "over in process")
     )
     return rows
 
