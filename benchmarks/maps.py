@@ -62,7 +62,7 @@ def map_rows() -> list[Row]:
     load = os.getloadavg()[0]
     plain = _plain_processes_speedup(reference.seconds)
     rates = {}
-    for workers, processes in ((1, True), (2, True), (2, False)):
+    for workers, processes in ((1, False), (2, False), (1, True), (2, True)):
         start = time.perf_counter()
         with dask_client(workers=workers, processes=processes) as client:
             started = time.perf_counter() - start
@@ -70,7 +70,7 @@ def map_rows() -> list[Row]:
             run = compute_map(model, grid, ORIENTATIONS, client=client)
         rates[workers, processes] = grid.cells / run.seconds
         same = "equal to in-process" if _equal(run.dataset, reference.dataset) else "DIFFERS from in-process"
-        kind = "process(es)" if processes else "threads in one process"
+        kind = "process(es)" if processes else "thread(s) in this process"
         rows.append(
             (
                 f"  LocalCluster, {workers} worker {kind}, {run.chunks} chunks",
@@ -79,17 +79,22 @@ def map_rows() -> list[Row]:
                 f"{same}; cluster start-up {started:.1f} s",
             )
         )
+    for processes, kind in ((False, "threads (the default)"), (True, "processes")):
+        rows.append(
+            (
+                f"  speed-up, 2 workers over 1, {kind}",
+                "",
+                f"{rates[2, processes] / rates[1, processes]:.2f}x",
+                f"1 worker / in process {rates[1, processes] * reference.seconds / grid.cells:.2f}x",
+            )
+        )
     rows.append(
         (
-            "  speed-up, 2 worker processes over 1",
+            "  yardstick: 2 plain processes, half the cells each, no Dask",
             "",
-            f"{rates[2, True] / rates[1, True]:.2f}x",
-            f"1 worker / in process {rates[1, True] * reference.seconds / grid.cells:.2f}x; "
-            f"load average {load:.1f} on {os.cpu_count()} cores at the start",
+            f"{plain:.2f}x",
+            f"over in process; load average {load:.1f} on {os.cpu_count()} cores at the start",
         )
-    )
-    rows.append(
-        ("  yardstick: 2 plain processes, half the cells each, no Dask", "", f"{plain:.2f}x", "over in process")
     )
     return rows
 

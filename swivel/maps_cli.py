@@ -37,8 +37,13 @@ def add_map_parser(sub: Any) -> None:
         f"at most {MAX_ORIENTATIONS})",
     )
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, help="local cluster worker processes (default: one per core)")
+    where.add_argument("--workers", type=int, help="local cluster workers (default: one per core)")
     where.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:PORT")
+    p.add_argument(
+        "--processes",
+        action="store_true",
+        help="local workers in their own processes (default: threads in this process; the kernels release the GIL)",
+    )
     p.add_argument("-o", "--output", required=True, help="the Zarr store to write (e.g. map.zarr)")
     p.add_argument("--plot", help="also write slice plots through the shoulder to this .png or .svg")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -101,7 +106,13 @@ def cmd_map(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     try:
         run = compute_map(
-            model, grid, args.orientations, scheduler=args.scheduler, workers=args.workers, progress=progress
+            model,
+            grid,
+            args.orientations,
+            scheduler=args.scheduler,
+            workers=args.workers,
+            processes=args.processes,
+            progress=progress,
         )
     except KeyboardInterrupt as exc:
         raise CLIError("interrupted; nothing written") from exc

@@ -1,4 +1,4 @@
-"""``swivel map``: end to end in a subprocess with its own worker process, on a given scheduler, and bad input."""
+"""``swivel map``: end to end in a subprocess on its own local cluster, on a given scheduler, and bad input."""
 
 from __future__ import annotations
 
@@ -15,16 +15,16 @@ from swivel.maps import map_in_process, open_map, parse_grid
 GRID = "0.1:0.5:3,-0.2:0.2:3,-0.1:0.3:2"
 
 
-def test_map_end_to_end_with_a_local_worker_process(tmp_path):
+def test_map_end_to_end_on_a_local_cluster(tmp_path):
     out, plot = tmp_path / "map.zarr", tmp_path / "map.png"
-    args = ["map", "human-arm-left", "--grid", GRID, "--orientations", "6", "--workers", "1", "-o", out, "--plot", plot]
+    args = ["map", "human-arm-left", "--grid", GRID, "--orientations", "6", "--workers", "2", "-o", out, "--plot", plot]
     result = subprocess.run(
         [sys.executable, "-m", "swivel.cli", *map(str, args)], capture_output=True, text=True, timeout=300
     )
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert lines[0] == f"human-arm-left: 18 cells x 6 orientations = 108 hand poses; grid {GRID}"
-    assert lines[1].startswith("computed on 1 worker(s) at tcp://127.0.0.1:") and "cells/s" in lines[1]
+    assert lines[1].startswith("computed on 2 worker(s) at inproc://") and "cells/s" in lines[1]
     assert lines[-1] == f"map -> {out}; slice plot -> {plot}"
     expected = map_in_process(load_model("human-arm-left"), parse_grid(GRID), 6).dataset
     xr.testing.assert_identical(open_map(out), expected)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -9,7 +11,7 @@ from distributed import get_task_stream
 
 from swivel import load_model
 from swivel.errors import ClusterError, InvalidInputError, NotSRSError
-from swivel.maps import compute_map, map_in_process, parse_grid
+from swivel.maps import compute_map, dask_client, map_in_process, parse_grid
 from swivel.models.franka import FRANKA_PANDA_SPEC
 
 
@@ -38,6 +40,15 @@ def test_given_quaternions_are_used_and_recorded(dask_cluster_client):
     xr.testing.assert_identical(
         run.dataset, map_in_process(model, parse_grid(run.dataset.attrs["grid"]), quaternions).dataset
     )
+
+
+def test_a_local_cluster_of_worker_processes():
+    """``processes=True`` (``swivel map --processes``): workers in processes of their own, same answer."""
+    model, grid = load_model("human-arm-left"), parse_grid("0.1:0.4:2,0.1:0.3:2,-0.3:0:2")
+    with dask_client(workers=1, processes=True) as client:
+        assert os.getpid() not in client.run(os.getpid).values()
+        run = compute_map(model, grid, 4, client=client)
+    xr.testing.assert_identical(run.dataset, map_in_process(model, grid, 4).dataset)
 
 
 def test_cluster_options_are_checked():

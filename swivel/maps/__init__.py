@@ -7,8 +7,9 @@ computed in chunks on a Dask ``distributed`` cluster, stored as an xarray Datase
     >>> run = maps.compute_map(arm, maps.parse_grid("-0.6:0.6:13,-0.6:0.6:13,0:0:1"), 32, workers=2)
     >>> maps.write_map(run.dataset, "map.zarr"); png = maps.slice_plot(run.dataset)
 
-A script that starts a LocalCluster of processes (``workers=``) must do it under ``if __name__ == "__main__":``
-(the worker processes re-import the main module); ``client=`` takes an existing ``distributed.Client``.
+The local cluster's workers are threads of this process (the kernels release the GIL) unless
+``processes=True``; a script that starts worker processes must do it under ``if __name__ == "__main__":``
+(they re-import the main module). ``client=`` takes an existing ``distributed.Client``.
 """
 
 from swivel.maps.cells import VARIABLES, map_cells

@@ -98,10 +98,10 @@ def check_scheduler_address(address: str) -> str:
 
 
 @contextmanager
-def dask_client(scheduler: str | None = None, workers: int | None = None, processes: bool = True) -> Iterator[Client]:
+def dask_client(scheduler: str | None = None, workers: int | None = None, processes: bool = False) -> Iterator[Client]:
     """A Client of the scheduler at ``scheduler``, else of a new LocalCluster of ``workers`` workers (default:
-    one per CPU core of this process), one thread each, in their own processes unless ``processes`` is False;
-    closed on exit."""
+    one per CPU core of this process) of one thread each, in this process, or each in its own process with
+    ``processes``; closed on exit."""
     from distributed import Client, LocalCluster
 
     if scheduler is not None and workers is not None:
@@ -118,8 +118,10 @@ def dask_client(scheduler: str | None = None, workers: int | None = None, proces
     count = len(os.sched_getaffinity(0)) if workers is None else workers
     if not 1 <= count <= MAX_LOCAL_WORKERS:
         raise InvalidInputError(f"workers must be 1 to {MAX_LOCAL_WORKERS}, got {count}")
-    # One thread per worker: the Python between the compiled kernels holds the GIL. The scheduler's HTTP server
-    # on a free port: a fixed one would clash between concurrent runs on one machine.
+    # Threads by default: the compiled kernels release the GIL, the cluster starts at once (worker processes each
+    # import swivel, numba and scipy: 10-30 s on this shared machine) and scripts need no __main__ guard; the
+    # README's bench rows compare both. The scheduler's HTTP server on a free port: a fixed one would clash
+    # between concurrent runs on one machine.
     cluster = LocalCluster(
         n_workers=count,
         threads_per_worker=1,
@@ -160,6 +162,7 @@ def compute_map(
     client: Client | None = None,
     scheduler: str | None = None,
     workers: int | None = None,
+    processes: bool = False,
     progress: Progress | None = None,
 ) -> MapRun:
     """A workspace map of ``model`` over ``grid`` computed on a Dask cluster.
@@ -169,7 +172,8 @@ def compute_map(
         grid: Hand positions [m, world frame].
         orientations: A count (the super-Fibonacci set) or quaternions (N, 4) [w, x, y, z].
         client: An existing Dask Client to use (left open); else ``scheduler`` (``tcp://HOST:PORT``) or a new
-            LocalCluster of ``workers`` processes (default one per core).
+            LocalCluster of ``workers`` workers (default one per core): threads in this process, or processes
+            with ``processes`` (then a script must start it under ``if __name__ == "__main__":``).
         progress: Called as ``progress(cells_done, cells_total)`` after each chunk.
 
     Returns:
@@ -180,7 +184,7 @@ def compute_map(
     quaternions = orientation_set(orientations)
     if client is not None:
         return _run(client, model, grid, quaternions, progress)
-    with dask_client(scheduler, workers) as own:
+    with dask_client(scheduler, workers, processes) as own:
         return _run(own, model, grid, quaternions, progress)
 
 
