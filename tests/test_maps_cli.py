@@ -48,6 +48,10 @@ def test_map_on_a_running_scheduler(tmp_path, capsys, dask_cluster_client):
         (["--grid", "0:1:0,0:1:2,0:1:2"], "grid axis x: n (points) must be a whole number >= 1, got '0'"),
         (["--grid", "0:1:200,0:1:100,0:1:100"], "grid cells: 2000000 exceeds the cap of 1000000"),
         (["--orientations", "0"], "orientations must be at least 1, got 0"),
+        (
+            ["--grid", "0:1:100,0:1:100,0:1:100", "--orientations", "101"],
+            "hand poses (grid cells x orientations): 101000000 exceeds the cap of 100000000",
+        ),
         (["--orientations", "5000"], "orientations: 5000 exceeds the cap of 4096"),
         (["--scheduler", "localhost:8786"], "scheduler must be tcp://HOST:PORT, got 'localhost:8786'"),
         (["--workers", "0"], "workers must be 1 to 64, got 0"),

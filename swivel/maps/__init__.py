@@ -15,13 +15,14 @@ The local cluster's workers are threads of this process (the kernels release the
 from swivel.maps.cells import VARIABLES, map_cells
 from swivel.maps.compute import MapRun, compute_map, dask_client, map_in_process, orientation_set
 from swivel.maps.dataset import map_dataset, open_map, write_map
-from swivel.maps.grid import MAX_CELLS, Grid, default_grid, hand_reach, parse_grid
+from swivel.maps.grid import MAX_CELLS, MAX_POSES, Grid, default_grid, hand_reach, parse_grid
 from swivel.maps.orientations import MAX_ORIENTATIONS, super_fibonacci
 from swivel.maps.plot import slice_plot
 
 __all__ = [
     "MAX_CELLS",
     "MAX_ORIENTATIONS",
+    "MAX_POSES",
     "VARIABLES",
     "Grid",
     "MapRun",

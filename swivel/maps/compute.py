@@ -180,8 +180,8 @@ def compute_map(
         The :class:`MapRun`; raises ClusterError when no cluster can be reached.
     """
     require_srs(model)
-    check_size(grid)
     quaternions = orientation_set(orientations)
+    check_size(grid, quaternions.shape[0])
     if client is not None:
         return _run(client, model, grid, quaternions, progress)
     with dask_client(scheduler, workers, processes) as own:
@@ -200,8 +200,8 @@ def _run(client: Client, model: ArmModel, grid: Grid, quaternions: FloatArray, p
 def map_in_process(model: ArmModel, grid: Grid, orientations: int | FloatArray = 32) -> MapRun:
     """The same map computed in this process, without Dask (the reference the cluster's result must equal)."""
     require_srs(model)
-    check_size(grid)
     quaternions = orientation_set(orientations)
+    check_size(grid, quaternions.shape[0])
     start = time.perf_counter()
     values = map_cells(model, grid.positions(), quaternions)
     seconds = time.perf_counter() - start

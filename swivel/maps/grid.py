@@ -23,6 +23,8 @@ from swivel.solvers.closed_form import require_srs
 #: Most cells in one map: bounds the time (about a minute per 10,000 cells per core at 32 orientations here) and
 #: the memory of the gathered result (under 100 bytes a cell).
 MAX_CELLS = 1_000_000
+#: Most hand poses (cells x orientations) in one map: about 4 core-hours here.
+MAX_POSES = 100_000_000
 #: Points per axis of the default grid: 21^3 = 9,261 cells, 296,352 hand poses at 32 orientations (times in README).
 DEFAULT_POINTS = 21
 
@@ -93,10 +95,12 @@ def parse_grid(text: str) -> Grid:
     return grid
 
 
-def check_size(grid: Grid) -> None:
-    """Raise TooLargeError when the grid has more than :data:`MAX_CELLS` cells."""
+def check_size(grid: Grid, orientations: int = 1) -> None:
+    """Raise TooLargeError over :data:`MAX_CELLS` cells or :data:`MAX_POSES` cells x ``orientations``."""
     if grid.cells > MAX_CELLS:
         raise TooLargeError("grid cells", grid.cells, MAX_CELLS)
+    if grid.cells * orientations > MAX_POSES:
+        raise TooLargeError("hand poses (grid cells x orientations)", grid.cells * orientations, MAX_POSES)
 
 
 def hand_reach(model: ArmModel) -> float:
