@@ -1,4 +1,4 @@
-"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan, map. Same core as the HTTP API.
+"""The ``swivel`` command line: serve, models, fk, ik, sweep, plan. Same core as the HTTP API.
 
 Errors print one line on stderr (``swivel: error: ...``) and exit with status 2.
 """
