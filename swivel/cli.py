@@ -26,8 +26,9 @@ from swivel.solvers.redundancy import Objective, blocking_message, resolve
 from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 
-class CLIError(Exception):
-    """A user error to report in one line."""
+class CLIError(SwivelError):
+    """A user error to report in one line (a SwivelError, so that it is caught under ``python -m swivel.cli`` too,
+    where the subcommand modules raise ``swivel.cli``'s class and ``main`` runs in ``__main__``)."""
 
 
 def _read_json(text_or_path: str, what: str) -> Any:
@@ -455,6 +456,10 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--port", type=int, default=8000)
     view.add_argument("--no-browser", action="store_true", help="print the address only")
     view.set_defaults(func=cmd_view)
+
+    from swivel.maps_cli import add_map_parser  # here: it imports this module
+
+    add_map_parser(sub)
     return parser
 
 
