@@ -8,6 +8,7 @@ Defaults are those of Bellaera (2021, Politecnico di Torino MSc thesis on hinged
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -43,6 +44,7 @@ def _design(spec: LowPass, rate: float) -> tuple[FloatArray, FloatArray]:
     return np.asarray(b, dtype=float), np.asarray(a, dtype=float)
 
 
+@lru_cache(maxsize=64)
 def effective_cutoff(spec: LowPass, rate: float) -> float:
     """The -3 dB frequency [Hz] of the filter applied forward and backward (magnitude squared = 1/sqrt(2))."""
     from scipy.optimize import brentq

@@ -2,7 +2,7 @@
 (FHA, Chasles) axes, each as a point, a unit direction, a rotation and a translation along the axis.
 
 IHA: ω = vee(Ṙ Rᵀ), n = ω/|ω|, s = d + ω × ḋ / |ω|² (the axis point nearest the distal origin d),
-axial speed v = n·ḋ. Velocities by central differences (one-sided at the ends) of poses that should be
+axial speed v = n·ḋ. Velocities by second-order central differences (one-sided at the ends) of poses that should be
 low-pass filtered first; frames with |ω| below ``min_speed`` are masked, since the axis is ill-posed there.
 
 FHA between poses (R, p), with x ↦ R(x − s) + s + h u: u and ϕ from the rotation's quaternion (well
@@ -64,8 +64,8 @@ def instantaneous_axes(
     if not min_speed > 0:
         raise InvalidInputError(f"min_speed must be positive [rad/s], got {min_speed}")
     dt = 1.0 / rate
-    rotation_rate = np.gradient(rotation, dt, axis=0)
-    velocity = np.gradient(translation, dt, axis=0)
+    rotation_rate = np.gradient(rotation, dt, axis=0, edge_order=2)
+    velocity = np.gradient(translation, dt, axis=0, edge_order=2)
     omega = vee(rotation_rate @ rotation.transpose(0, 2, 1))
     speed = np.linalg.norm(omega, axis=1)
     valid = speed >= min_speed

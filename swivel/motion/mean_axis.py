@@ -17,7 +17,7 @@ import numpy as np
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 
-#: Q's second-smallest eigenvalue below this: the lines are parallel (to ~1e-5 rad) and c_opt is not unique.
+#: Q's smallest eigenvalue (mean sin² of the tilt) below this: the lines are parallel (to ~1e-5 rad) and c_opt is not unique.
 PARALLEL_EIGENVALUE = 1e-10
 
 
@@ -68,7 +68,7 @@ def mean_axis(points: FloatArray, directions: FloatArray, reference: FloatArray 
     aligned = n * np.where(n @ direction < 0, -1.0, 1.0)[:, None]  # n and −n are one line; the mean needs a sign
     if direction @ aligned.mean(axis=0) < 0:
         direction = -direction
-    parallel = bool(eigenvalues[1] < PARALLEL_EIGENVALUE)
+    parallel = bool(eigenvalues[0] < PARALLEL_EIGENVALUE)
     origin = np.zeros(3) if reference is None else np.asarray(reference, dtype=float)
     if parallel:
         inverse = sum(np.outer(v, v) / e for e, v in zip(eigenvalues[1:], eigenvectors[:, 1:].T, strict=True))
@@ -77,7 +77,9 @@ def mean_axis(points: FloatArray, directions: FloatArray, reference: FloatArray 
         point = np.linalg.solve(q, rhs)
     offset = point - points
     d_eff = float(np.sqrt(np.einsum("fi,fij,fj->f", offset, q_i, offset).mean()))
-    chi = float(np.arcsin(np.sqrt(np.clip(eigenvalues[0], 0.0, 1.0))))
+    # λ_min = n_optᵀ Q n_opt = mean |n_i × n_opt|², summed from the cross products: no sqrt(eps) floor.
+    sin_squared = float(np.mean(np.sum(np.cross(n, direction) ** 2, axis=1)))
+    chi = float(np.arcsin(np.sqrt(min(sin_squared, 1.0))))
     return MeanAxis(point, direction, d_eff, chi, parallel, int(points.shape[0]))
 
 

@@ -117,10 +117,10 @@ def sara(proximal: ClusterPoses, distal: ClusterPoses, mode: Mode = "axis") -> J
 
 
 def _check_centre(s: FloatArray) -> None:
-    if s[5] < MIN_MOTION_RATIO * s[0]:
+    if s[5] < AXIS_RANK_RATIO * s[4]:
         raise InvalidInputError(
-            f"the motion is about one axis only (sigma6/sigma1 = {s[5] / s[0]:.1e}): no unique centre; "
-            "rotate about more axes, or ask for the axis"
+            f"the motion is about one axis only (sigma6/sigma5 = {s[5] / s[4]:.1e} < {AXIS_RANK_RATIO}): no unique "
+            "centre; rotate about more axes, or ask for the axis"
         )
 
 
@@ -128,7 +128,7 @@ def score(proximal: ClusterPoses, distal: ClusterPoses) -> JointFit:
     """SCoRE: the centre of a ball joint, the full-rank least-squares point fixed in both segments.
 
     Raises:
-        InvalidInputError: the motion is (nearly) about one axis, so the centre is not unique.
+        InvalidInputError: the motion is (nearly) about one axis (σ6/σ5 < 0.1), so the centre is not unique.
     """
     matrix, rhs = _system(proximal, distal)
     u, s, vt = np.linalg.svd(matrix, full_matrices=False)
