@@ -5,8 +5,16 @@ import numpy as np
 import pytest
 
 from swivel.errors import InvalidInputError, TooLargeError
-from swivel.motion import MarkerData, Options, functional_axis, functional_centre, prepare, read_markers
-from swivel.motion import synthetic_trial, write_markers
+from swivel.motion import (
+    MarkerData,
+    Options,
+    functional_axis,
+    functional_centre,
+    prepare,
+    read_markers,
+    synthetic_trial,
+    write_markers,
+)
 from swivel.motion.analysis import check_budget
 from tests.motion_helpers import axis_errors
 

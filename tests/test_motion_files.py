@@ -86,7 +86,7 @@ def test_bad_number_in_a_trc_row_names_the_line():
 
 
 def test_missing_marker_name_is_named():
-    with pytest.raises(InvalidInputError, match="marker\\(s\\) NOPE not in the trial"):
+    with pytest.raises(InvalidInputError, match=r"marker\(s\) NOPE not in the trial"):
         _markers(3).select(["P1", "NOPE"], "proximal")
 
 

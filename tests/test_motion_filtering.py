@@ -25,7 +25,7 @@ def _amplitude_ratio(frequency):
 def test_passband_stopband_and_no_lag():
     assert _amplitude_ratio(1.0) > 0.99
     assert 20 * np.log10(_amplitude_ratio(20.0)) < -40
-    t, signal = _sine(1.0)
+    _, signal = _sine(1.0)
     out = lowpass(signal, RATE).data
     kept = signal[20:-20]
     lag = np.argmax(np.correlate(out[200:-200], kept[200:-200], "full")) - (kept[200:-200].size - 1)

@@ -44,7 +44,7 @@ def test_auto_mode_chooses_the_axis_for_a_hinge_and_score_refuses_it():
         score(prepared.proximal, prepared.distal)
 
 
-def _mean_errors(noise, rom=np.radians(50.0), seeds=4):
+def _mean_errors(noise, rom=0.8726646259971648, seeds=4):  # 50 deg
     angles, distances = [], []
     for seed in range(seeds):
         trial = synthetic_trial("hinge", noise=noise, range_of_motion=rom, suspended=True, seed=seed)

@@ -71,7 +71,7 @@ def test_range_limit_and_the_less_restrictive_root():
     assert np.degrees(travel_limit(R, r, PHI)) == pytest.approx(36.4435, abs=5e-5)
     k_root = np.degrees(np.arccos((R + r - R / np.sin(PHI)) / r))
     assert k_root == pytest.approx(49.64, abs=5e-3) and k_root > 36.4435
-    with pytest.raises(InvalidInputError, match="t_max = 36.4435"):
+    with pytest.raises(InvalidInputError, match=r"t_max = 36\.4435"):
         SubtalarJoint("H2").centre(np.radians(37.0))
     with pytest.raises(InvalidInputError, match="unknown subtalar hypothesis"):
         SubtalarJoint("H4")  # type: ignore[arg-type]

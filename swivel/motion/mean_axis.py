@@ -17,7 +17,8 @@ import numpy as np
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 
-#: Q's smallest eigenvalue (mean sin² of the tilt) below this: the lines are parallel (to ~1e-5 rad) and c_opt is not unique.
+#: Q's smallest eigenvalue (mean sin² of the tilts) below this: the lines are parallel (to ~1e-5 rad), c_opt
+#: is not unique.
 PARALLEL_EIGENVALUE = 1e-10
 
 
