@@ -93,5 +93,5 @@ def test_missing_marker_name_is_named():
 def test_unknown_unit_and_write_suffix():
     with pytest.raises(InvalidInputError, match="unknown length unit"):
         write_markers("x.trc", _markers(3), units="inch")
-    with pytest.raises(InvalidInputError, match="use .c3d or .trc"):
+    with pytest.raises(InvalidInputError, match=r"use \.c3d or \.trc"):
         write_markers("x.csv", _markers(3))
