@@ -436,6 +436,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
     plan.set_defaults(func=cmd_plan)
+
+    from swivel.motion_cli import add_parsers  # swivel axis, swivel centre (motion capture)
+
+    add_parsers(sub)
     return parser
 
 

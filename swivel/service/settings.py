@@ -26,6 +26,8 @@ class Settings(BaseSettings):
     cors_origins: str = Field("", description="comma-separated allowed origins; empty: no CORS headers")
     max_body_bytes: int = Field(8 * MIB, ge=1024, description="request body cap [bytes]")
     max_batch_poses: int = Field(10_000, ge=1, le=100_000, description="poses per /v1/ik/batch call")
+    max_motion_frames: int = Field(100_000, ge=10, description="frames per /v1/motion request or upload")
+    max_motion_markers: int = Field(200, ge=6, description="markers per /v1/motion request or upload")
     thread_pool_size: int = Field(8, ge=1, le=256, description="threads running the CPU-bound handlers")
     request_timeout: float = Field(30.0, gt=0, description="deadline per request [s]; then a 504 problem")
     fast_lane: bool = Field(True, description="serve /v1/ik and /v1/fk on the lean path (same answers)")
