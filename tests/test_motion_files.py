@@ -48,6 +48,18 @@ def test_c3d_round_trip_keeps_float32_precision(tmp_path):
     assert parse_markers(path.read_bytes()).names == markers.names  # the upload path: bytes
 
 
+def test_c3d_longer_than_the_16_bit_header(tmp_path):
+    """POINT:LONG_FRAMES carries the length; ezc3d alone stops at 65,535 frames."""
+    trial = synthetic_trial("hinge", frames=70_000, seed=4)
+    positions = trial.markers.positions[:, :3].copy()
+    positions[69_000, 1] = np.nan
+    markers = MarkerData(trial.markers.names[:3], positions, 100.0)
+    write_markers(tmp_path / "long.c3d", markers)
+    back = read_markers(tmp_path / "long.c3d")
+    assert back.frames == 70_000 and np.isnan(back.positions[69_000, 1]).all()
+    assert np.nanmax(np.abs(back.positions - positions)) < 1e-7  # float32 of mm
+
+
 def test_vicon_csv_reads_names_units_and_gaps():
     markers = _markers(10)
     text = format_vicon_csv(markers, subject="Laura", units="mm")
