@@ -15,7 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from benchmarks import trajectories  # noqa: E402
+from benchmarks import motion, trajectories  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
 from benchmarks.service import service_rows  # noqa: E402
@@ -205,6 +205,7 @@ def main() -> None:
     _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
     _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
     _print(service_rows(), ("service, whole app in-process", "per request", "baseline", "ratio / check"))
+    _print(motion.sara_rows() + motion.c3d_rows(), motion.HEADER)  # motion capture vs plain numpy
 
 
 if __name__ == "__main__":

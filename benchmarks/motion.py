@@ -87,8 +87,8 @@ def sara_rows() -> list[Row]:
     ]
 
 
-def _numpy_c3d(path: Path) -> tuple[np.ndarray, float]:
-    """Baseline reader of a float, Intel-order C3D: header words 1-12 and the point block; frames from the size."""
+def _numpy_c3d(path: Path, frames: int) -> tuple[np.ndarray, float]:
+    """Baseline reader of a float, Intel-order C3D of ``frames`` frames: header words 1-12 and the point block."""
     data = path.read_bytes()
     points, analogs = struct.unpack_from("<HH", data, 2)
     data_start = struct.unpack_from("<H", data, 16)[0]
@@ -96,7 +96,6 @@ def _numpy_c3d(path: Path) -> tuple[np.ndarray, float]:
     assert scale < 0, "integer C3D: the baseline reads floats only"
     per_frame = 4 * points + analogs
     body = np.frombuffer(data, dtype="<f4", offset=(data_start - 1) * 512)
-    frames = body.size // per_frame
     values = body[: frames * per_frame].reshape(frames, per_frame)[:, : 4 * points].reshape(frames, points, 4)
     xyz = values[:, :, :3].astype(float)
     xyz[values[:, :, 3] < 0] = np.nan
@@ -110,7 +109,7 @@ def c3d_rows() -> list[Row]:
         write_markers(path, trial.markers, units="mm")
         size = path.stat().st_size
         ours_time, markers = _best(lambda: read_markers(path))
-        numpy_time, (baseline, rate) = _best(lambda: _numpy_c3d(path))
+        numpy_time, (baseline, rate) = _best(lambda: _numpy_c3d(path, 100_000))
     difference = float(np.nanmax(np.abs(markers.positions - baseline)))
     return [
         (

@@ -87,7 +87,7 @@ def test_mean_axis_and_segment_poses_examples_answer(client):
         json={
             "axes": [
                 {"point": [0, 0, 0], "direction": [np.sin(0.1), np.cos(0.1), 0]},
-                {"point": [0, 0, 0], "direction": [-np.sin(0.1), -np.cos(0.1), 0]},
+                {"point": [0, 0, 0], "direction": [np.sin(0.1), -np.cos(0.1), 0]},  # -0.1 rad, sign flipped
             ]
         },
     ).json()
@@ -101,8 +101,8 @@ def test_segment_poses_of_a_cluster_are_rigid_fits(client):
     ).json()
     rotation = np.array(answer["rotation"])
     np.testing.assert_allclose(np.linalg.det(rotation), 1, atol=1e-12)
-    relative = rotation[0].T @ rotation
-    truth = trial.proximal_rotation[0].T @ trial.proximal_rotation
+    relative = rotation @ rotation[0].T  # the template is the cluster at its first pose
+    truth = trial.proximal_rotation @ trial.proximal_rotation[0].T
     np.testing.assert_allclose(relative, truth, atol=1e-12)
     assert max(answer["rms"]) < 1e-12
 
@@ -187,7 +187,7 @@ def test_caps_are_413_naming_the_setting(tmp_path):
             form = {"proximal": "P1,P2,P3", "distal": "D1,D2,D3", "method": "sara"}
             response = http.post("/v1/motion/axis/file", data=form, files={"file": ("t.trc", path.read_bytes())})
             assert "SWIVEL_MAX_MOTION_FRAMES" in assert_problem(response, 413, "too-large")["detail"]
-            big = synthetic_trial("hinge", frames=400)
+            big = synthetic_trial("hinge", frames=1500)
             write_markers(path, big.markers)
             response = http.post("/v1/motion/axis/file", data=form, files={"file": ("t.trc", path.read_bytes())})
             assert "SWIVEL_MAX_BODY_BYTES" in assert_problem(response, 413, "too-large")["detail"]
