@@ -192,7 +192,7 @@ def motion_axis_file(
     gaps: Annotated[Literal["longest", "mask"], Form()] = "longest",
     min_speed: Annotated[float, Form(gt=0)] = 0.1745,
     min_angle: Annotated[float, Form(gt=0, le=3.14)] = 0.0873,
-    half_width: Annotated[float | None, Form(gt=0)] = None,
+    half_width: Annotated[float | None, Form(gt=0, le=1e7)] = None,
 ) -> ms.AxisResponse:
     """``/v1/motion/axis`` on an uploaded file (multipart/form-data): rate and units come from the file, the
     answer is in the file's units (mm for cm files). The upload counts against the body cap (413)."""

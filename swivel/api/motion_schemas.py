@@ -8,11 +8,18 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import ConfigDict, Field
 
-from swivel.api.schemas import Strict, Vector3, _examples
+from swivel.api.schemas import Strict, _examples
 from swivel.motion.synthetic import synthetic_trial
 
 Units = Literal["mm", "m"]
-MaybeCoordinate = Annotated[list[float | None], Field(min_length=3, max_length=3, description="x, y, z or nulls")]
+#: Bounds that keep every sum of squares finite (a lab is not 1e7 units across).
+Coordinate = Annotated[float, Field(ge=-1e7, le=1e7)]
+Component = Annotated[float, Field(ge=-1e6, le=1e6)]
+Vector3 = Annotated[list[Coordinate], Field(min_length=3, max_length=3, description="x, y, z [units], |.| <= 1e7")]
+Direction3 = Annotated[list[Component], Field(min_length=3, max_length=3, description="components <= 1e6")]
+MaybeCoordinate = Annotated[
+    list[Coordinate | None], Field(min_length=3, max_length=3, description="x, y, z or nulls (a gap)")
+]
 FrameMarkers = Annotated[list[MaybeCoordinate], Field(min_length=1, description="one frame: markers x 3")]
 MarkerArray = Annotated[list[FrameMarkers], Field(min_length=1, description="frames x markers x 3 [units]")]
 
@@ -54,7 +61,10 @@ class AxisOptions(TrialOptions):
     min_angle: float = Field(0.0873, gt=0, le=3.14, description="FHA: rotation between the paired poses [rad]")
     step: int | None = Field(None, ge=1, description="FHA: pair frames i, i+step instead (frames)")
     half_width: float | None = Field(
-        None, gt=0, description="also give where the axis crosses the planes y = +-half_width of the proximal frame"
+        None,
+        gt=0,
+        le=1e7,
+        description="also give where the axis crosses the planes y = +-half_width of the proximal frame",
     )
 
 
@@ -86,7 +96,7 @@ class CentreRequest(CentreOptions):
 
 class Line(Strict):
     point: Vector3 = Field(description="[units]")
-    direction: Vector3 = Field(description="any length, any sign")
+    direction: Direction3 = Field(description="any length, any sign")
 
 
 class FramesUsed(Strict):
@@ -170,7 +180,7 @@ class MeanAxisRequest(Strict):
     units: Units = "mm"
     axes: list[Line] = Field(min_length=1, max_length=100_000)
     reference: Vector3 | None = Field(None, description="parallel bundles: c_opt is nearest it [units]")
-    half_width: float | None = Field(None, gt=0, description="crossings with y = +-half_width [units]")
+    half_width: float | None = Field(None, gt=0, le=1e7, description="crossings with y = +-half_width [units]")
 
 
 class MeanAxisResponse(Dispersion):

@@ -10,6 +10,8 @@ import numpy as np
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 
+#: [m] larger coordinates are refused: sums of their squares must stay finite (no lab is that large).
+MAX_COORDINATE = 1e7
 #: Length units accepted in files and requests, as metres per unit.
 UNIT_SCALE = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
 
@@ -50,6 +52,7 @@ class MarkerData:
             raise InvalidInputError(f"the sampling rate must be positive and finite, got {self.rate}")
         if len(set(self.names)) != len(self.names):
             raise InvalidInputError("marker names must be unique")
+        check_coordinates(self.positions, "markers")
 
     @property
     def frames(self) -> int:
@@ -66,6 +69,13 @@ class MarkerData:
         return self.positions[:, [index[n] for n in names], :]
 
 
+def check_coordinates(positions: FloatArray, what: str) -> None:
+    """Raise unless every coordinate is NaN (a gap) or finite within ±1e7 m."""
+    magnitude = np.abs(positions[~np.isnan(positions)])
+    if magnitude.size and not magnitude.max() <= MAX_COORDINATE:
+        raise InvalidInputError(f"{what}: coordinates must be finite and within 1e7 m of the lab origin")
+
+
 def as_marker_array(values: object, units: str = "m", what: str = "markers") -> FloatArray:
     """A (frames, markers, 3) float array [m] from nested lists in ``units``; NaN/None allowed for gaps."""
     try:
@@ -74,6 +84,6 @@ def as_marker_array(values: object, units: str = "m", what: str = "markers") -> 
         raise InvalidInputError(f"{what}: expected a frames x markers x 3 array of numbers") from exc
     if array.ndim != 3 or array.shape[2] != 3:
         raise InvalidInputError(f"{what}: expected shape (frames, markers, 3), got {array.shape}")
-    if np.isinf(array).any():
-        raise InvalidInputError(f"{what}: infinite coordinates")
-    return array * unit_scale(units)
+    array = array * unit_scale(units)
+    check_coordinates(array, what)
+    return array
