@@ -28,6 +28,7 @@ from swivel.motion import (
 )
 from swivel.motion.analysis import AxisAnalysis, check_budget
 from swivel.motion.markers import MarkerData, as_marker_array, unit_scale
+from swivel.motion.mean_axis import MeanAxis
 
 router = APIRouter(tags=["motion capture"])
 ERRORS = error_responses(
@@ -77,21 +78,35 @@ def _cluster_rms(prepared: Prepared, scale: float) -> dict[str, float]:
     }
 
 
+def _dispersion(spread: MeanAxis, scale: float) -> dict[str, Any]:
+    return {
+        "point": (spread.point / scale).tolist(),
+        "direction": spread.direction.tolist(),
+        "d_eff": spread.d_eff / scale,
+        "chi_eff": spread.chi_eff,
+        "parallel": spread.parallel,
+        "count": spread.count,
+    }
+
+
+def _crossings(point: FloatArray, direction: FloatArray, half_width: float | None, scale: float) -> ms.Crossings | None:
+    """Where the line crosses y = +-half_width ([units]; None without a half-width)."""
+    if half_width is None:
+        return None
+    c = plane_crossings(point, direction, half_width * scale)
+    return ms.Crossings(
+        positive=(c.positive / scale).tolist(),
+        negative=(c.negative / scale).tolist(),
+        transverse=c.transverse,
+        frontal=c.frontal,
+    )
+
+
 def axis_response(
     analysis: AxisAnalysis, units: str, half_width: float | None, first_frame: int = 1
 ) -> ms.AxisResponse:
     """The answer to an axis request (in ``units``), shared with ``swivel axis --json``."""
     scale = unit_scale(units)
-    spread = analysis.dispersion
-    crossings = None
-    if half_width is not None:
-        c = plane_crossings(analysis.point, analysis.direction, half_width * scale)
-        crossings = ms.Crossings(
-            positive=(c.positive / scale).tolist(),
-            negative=(c.negative / scale).tolist(),
-            transverse=c.transverse,
-            frontal=c.frontal,
-        )
     fit = analysis.fit
     return ms.AxisResponse(
         method=analysis.method,
@@ -100,15 +115,8 @@ def axis_response(
         axis_lab=ms.LabLines(points=(analysis.point_lab / scale).tolist(), directions=analysis.direction_lab.tolist()),
         singular_values=None if fit is None else fit.singular_values.tolist(),
         residual_rms=None if fit is None else fit.rms_residual / scale,
-        dispersion=ms.Dispersion(
-            point=(spread.point / scale).tolist(),
-            direction=spread.direction.tolist(),
-            d_eff=spread.d_eff / scale,
-            chi_eff=spread.chi_eff,
-            parallel=spread.parallel,
-            count=spread.count,
-        ),
-        crossings=crossings,
+        dispersion=ms.Dispersion(**_dispersion(analysis.dispersion, scale)),
+        crossings=_crossings(analysis.point, analysis.direction, half_width, scale),
         cluster_rms=_cluster_rms(analysis.prepared, scale),
         frames_used=_frames_used(analysis.prepared, first_frame),
         effective_cutoff=analysis.prepared.effective_cutoff,
@@ -231,24 +239,10 @@ def motion_mean_axis(body: ms.MeanAxisRequest) -> ms.MeanAxisResponse:
     directions = np.array([a.direction for a in body.axes])
     reference = None if body.reference is None else np.asarray(body.reference) * scale
     result = mean_axis(points, directions, reference)
-    crossings = None
-    if body.half_width is not None:
-        c = plane_crossings(result.point, result.direction, body.half_width * scale)
-        crossings = ms.Crossings(
-            positive=(c.positive / scale).tolist(),
-            negative=(c.negative / scale).tolist(),
-            transverse=c.transverse,
-            frontal=c.frontal,
-        )
     return ms.MeanAxisResponse(
         units=body.units,
-        point=(result.point / scale).tolist(),
-        direction=result.direction.tolist(),
-        d_eff=result.d_eff / scale,
-        chi_eff=result.chi_eff,
-        parallel=result.parallel,
-        count=result.count,
-        crossings=crossings,
+        crossings=_crossings(result.point, result.direction, body.half_width, scale),
+        **_dispersion(result, scale),
     )
 
 

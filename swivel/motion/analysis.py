@@ -115,6 +115,23 @@ def _to_lab(prepared: Prepared, point: FloatArray, direction: FloatArray) -> tup
     return np.einsum("fij,j->fi", rotation, point) + origin, np.einsum("fij,j->fi", rotation, direction)
 
 
+def _assemble(
+    method: str,
+    prepared: Prepared,
+    point: FloatArray,
+    direction: FloatArray,
+    points: FloatArray,
+    directions: FloatArray,
+    dispersion: MeanAxis,
+    fit: JointFit | None = None,
+    helical: HelicalAxes | None = None,
+) -> AxisAnalysis:
+    point_lab, direction_lab = _to_lab(prepared, point, direction)
+    return AxisAnalysis(
+        method, point, direction, point_lab, direction_lab, points, directions, dispersion, fit, helical, prepared
+    )
+
+
 def functional_axis(prepared: Prepared, method: AxisMethod, options: Options) -> AxisAnalysis:
     """The axis by SARA (bilateral, no velocities), IHA (per frame) or FHA (between frame pairs)."""
     if method == "sara":
@@ -122,19 +139,8 @@ def functional_axis(prepared: Prepared, method: AxisMethod, options: Options) ->
         assert fit.direction_proximal is not None and fit.direction_lab is not None
         points, directions = _to_proximal(prepared, fit.point_lab, fit.direction_lab)
         dispersion = mean_axis(points, directions, reference=fit.point_proximal)
-        point_lab, direction_lab = _to_lab(prepared, fit.point_proximal, fit.direction_proximal)
-        return AxisAnalysis(
-            method,
-            fit.point_proximal,
-            fit.direction_proximal,
-            point_lab,
-            direction_lab,
-            points,
-            directions,
-            dispersion,
-            fit,
-            None,
-            prepared,
+        return _assemble(
+            method, prepared, fit.point_proximal, fit.direction_proximal, points, directions, dispersion, fit
         )
     rotation, translation = relative_poses(prepared.proximal, prepared.distal)
     if method == "iha":
@@ -149,19 +155,8 @@ def functional_axis(prepared: Prepared, method: AxisMethod, options: Options) ->
         raise InvalidInputError(f"not enough motion for {method}: {int(helical.valid.sum())} axis(es) with {what}")
     points, directions = helical.point[helical.valid], helical.direction[helical.valid]
     dispersion = mean_axis(points, directions)
-    point_lab, direction_lab = _to_lab(prepared, dispersion.point, dispersion.direction)
-    return AxisAnalysis(
-        method,
-        dispersion.point,
-        dispersion.direction,
-        point_lab,
-        direction_lab,
-        points,
-        directions,
-        dispersion,
-        None,
-        helical,
-        prepared,
+    return _assemble(
+        method, prepared, dispersion.point, dispersion.direction, points, directions, dispersion, helical=helical
     )
 
 
