@@ -99,3 +99,18 @@ def test_work_caps_name_the_setting():
         check_budget(200_001, 8, 200_000, 100)
     with pytest.raises(TooLargeError, match="SWIVEL_MAX_MOTION_MARKERS"):
         check_budget(10, 101, 200_000, 100)
+
+
+def test_templates_from_a_static_trial():
+    from swivel.motion.synthetic import DISTAL_TEMPLATE, PROXIMAL_TEMPLATE
+
+    trial = synthetic_trial("hinge", suspended=True, seed=5)
+    prox, dist = trial.markers.select(trial.proximal), trial.markers.select(trial.distal)
+    static = prepare(prox, dist, 100.0, RAW, (PROXIMAL_TEMPLATE, DISTAL_TEMPLATE))
+    np.testing.assert_allclose(static.proximal.rotation, trial.proximal_rotation, atol=1e-12)  # the segment frame
+    angle, distance = axis_errors(functional_axis(static, "sara", RAW), trial.truth)
+    assert angle < 1e-8 and distance < 1e-9
+    with pytest.raises(InvalidInputError, match="cluster positions must have shape"):
+        prepare(prox, dist, 100.0, RAW, (PROXIMAL_TEMPLATE[:3], None))
+    with pytest.raises(InvalidInputError, match="proximal template: the markers are collinear"):
+        prepare(prox, dist, 100.0, RAW, (np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0.0]]), None))

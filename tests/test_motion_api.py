@@ -193,3 +193,20 @@ def test_caps_are_413_naming_the_setting(tmp_path):
             assert "SWIVEL_MAX_BODY_BYTES" in assert_problem(response, 413, "too-large")["detail"]
     finally:
         server.stop()
+
+
+def test_axis_with_static_templates_in_the_body(client):
+    from swivel.motion.synthetic import DISTAL_TEMPLATE, PROXIMAL_TEMPLATE
+
+    trial = synthetic_trial("hinge", frames=200, suspended=True)
+    body = _body(trial)
+    body["proximal"]["template"] = (PROXIMAL_TEMPLATE * 1e3).tolist()
+    body["distal"]["template"] = (DISTAL_TEMPLATE * 1e3).tolist()
+    answer = client.post("/v1/motion/axis", json=body).json()
+    np.testing.assert_allclose(abs(np.array(answer["axis"]["direction"]) @ trial.truth.direction), 1, atol=1e-12)
+    assert (
+        point_line_distance(np.array(answer["axis"]["point"]) * 1e-3, trial.truth.point, trial.truth.direction)[0]
+        < 1e-9
+    )  # in the proximal segment's own frame, since the template is it
+    body["distal"]["template"] = body["distal"]["template"][:3]
+    assert "shape" in assert_problem(client.post("/v1/motion/axis", json=body), 422, "validation")["detail"]

@@ -54,6 +54,14 @@ def _axis_options(spec: ms.AxisOptions) -> Options:
     return _options(spec, min_speed=spec.min_speed, min_angle=spec.min_angle, step=spec.step)
 
 
+def _templates(body: ms.AxisRequest | ms.CentreRequest) -> tuple[FloatArray | None, FloatArray | None]:
+    scale = unit_scale(body.units)
+    return tuple(  # type: ignore[return-value]
+        None if c.template is None else np.asarray(c.template, dtype=float) * scale
+        for c in (body.proximal, body.distal)
+    )
+
+
 def _clusters(request: Request, body: ms.AxisRequest | ms.CentreRequest) -> tuple[FloatArray, FloatArray]:
     frames = [len(body.proximal.markers), len(body.distal.markers)]
     markers = max(len(f) for c in (body.proximal, body.distal) for f in c.markers)
@@ -147,7 +155,7 @@ def motion_axis(request: Request, body: ms.AxisRequest) -> ms.AxisResponse:
     """The functional axis of the distal cluster relative to the proximal one: SARA (Ehrig et al. 2007), the
     mean of instantaneous helical axes, or of finite helical axes; with the bundle's dispersion (Woltring)."""
     proximal, distal = _clusters(request, body)
-    prepared = prepare(proximal, distal, body.rate, _axis_options(body))
+    prepared = prepare(proximal, distal, body.rate, _axis_options(body), _templates(body))
     return axis_response(functional_axis(prepared, body.method, _axis_options(body)), body.units, body.half_width)
 
 
@@ -155,7 +163,8 @@ def motion_axis(request: Request, body: ms.AxisRequest) -> ms.AxisResponse:
 def motion_centre(request: Request, body: ms.CentreRequest) -> ms.CentreResponse:
     """The centre of a ball joint: SCoRE (Ehrig et al. 2006), or SARA with the rank from the singular values."""
     proximal, distal = _clusters(request, body)
-    return centre_response(prepare(proximal, distal, body.rate, _options(body)), body.method, body.units)
+    prepared = prepare(proximal, distal, body.rate, _options(body), _templates(body))
+    return centre_response(prepared, body.method, body.units)
 
 
 def _names(text: str, what: str) -> list[str]:

@@ -33,6 +33,11 @@ def _example_trial(kind: Literal["hinge", "ball"]) -> dict[str, object]:
 
 class Cluster(Strict):
     markers: MarkerArray = Field(description="positions of one rigid cluster (>= 3 non-collinear markers)")
+    template: list[Vector3] | None = Field(
+        None,
+        description="the cluster's markers in its own frame, e.g. from a static trial [units]; default: "
+        "from this trial (see template)",
+    )
 
 
 class FilterSpec(Strict):

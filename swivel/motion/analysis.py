@@ -54,8 +54,17 @@ def check_budget(frames: int, markers: int, max_frames: int, max_markers: int) -
         raise TooLargeError("markers (SWIVEL_MAX_MOTION_MARKERS)", markers, max_markers)
 
 
-def prepare(proximal: FloatArray, distal: FloatArray, rate: float, options: Options) -> Prepared:
+def prepare(
+    proximal: FloatArray,
+    distal: FloatArray,
+    rate: float,
+    options: Options,
+    templates: tuple[FloatArray | None, FloatArray | None] = (None, None),
+) -> Prepared:
     """Cluster poses over the usable frames of two clusters (each (frames, markers, 3) [m]).
+
+    ``templates``: each cluster's template (markers, 3) [m], e.g. from a static trial; None: from this trial
+    (``options.template``).
 
     Raises:
         InvalidInputError: a cluster with fewer than 3 or collinear markers, too few gap-free frames, or a
@@ -80,9 +89,12 @@ def prepare(proximal: FloatArray, distal: FloatArray, rate: float, options: Opti
         p, d, cutoff = filtered_p.data, filtered_d.data, filtered_p.effective_cutoff
         frames = frames[options.lowpass.trim : frames.size - options.lowpass.trim]
     poses = []
-    for what, cluster in (("proximal", p), ("distal", d)):
+    for what, cluster, given in (("proximal", p, templates[0]), ("distal", d, templates[1])):
         check_cluster(cluster[0] - cluster[0].mean(axis=0), f"{what} cluster")
-        poses.append(fit_poses(template_from(cluster, options.template), cluster))
+        if given is not None:
+            check_cluster(np.asarray(given, dtype=float), f"{what} template")
+        template = template_from(cluster, options.template) if given is None else np.asarray(given, dtype=float)
+        poses.append(fit_poses(template, cluster))
     return Prepared(poses[0], poses[1], frames, rate, cutoff)
 
 
