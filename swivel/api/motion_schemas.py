@@ -137,7 +137,8 @@ class AxisResponse(Strict):
     method: str
     units: Units
     frame: str = Field(
-        "proximal cluster: origin at the template centroid, axes those of the lab at the template pose",
+        "the proximal template's frame: a given template's own frame, else origin at the cluster centroid and "
+        "the lab's axes at the first frame used",
         description="the frame of ``axis``, ``dispersion`` and ``crossings``",
     )
     axis: Line
