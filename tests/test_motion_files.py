@@ -102,8 +102,9 @@ def test_missing_marker_name_is_named():
         _markers(3).select(["P1", "NOPE"], "proximal")
 
 
-def test_unknown_unit_and_write_suffix():
+def test_unknown_unit_and_write_suffix(tmp_path):
     with pytest.raises(InvalidInputError, match="unknown length unit"):
-        write_markers("x.trc", _markers(3), units="inch")
+        write_markers(tmp_path / "x.trc", _markers(3), units="inch")
+    assert not (tmp_path / "x.trc").exists()
     with pytest.raises(InvalidInputError, match=r"use \.c3d or \.trc"):
-        write_markers("x.csv", _markers(3))
+        write_markers(tmp_path / "x.csv", _markers(3))

@@ -88,5 +88,6 @@ def format_trc(markers: MarkerData, units: str = "mm", name: str = "markers.trc"
 
 def write_trc(path: str, markers: MarkerData, units: str = "mm") -> None:
     """Write ``markers`` to a ``.trc`` file (see :func:`format_trc`)."""
+    text = format_trc(markers, units, name=path.rsplit("/", 1)[-1])  # first: a bad unit leaves no empty file
     with open(path, "w", encoding="utf-8") as handle:
-        handle.write(format_trc(markers, units, name=path.rsplit("/", 1)[-1]))
+        handle.write(text)
