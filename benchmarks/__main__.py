@@ -15,7 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from benchmarks import trajectories  # noqa: E402
+from benchmarks import motion, trajectories  # noqa: E402
 from benchmarks.maps import map_rows  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
@@ -207,6 +207,7 @@ def main() -> None:
     _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
     _print(service_rows(), ("service, whole app in-process", "per request", "baseline", "ratio / check"))
     _print(map_rows(), ("workspace maps on Dask", "compute", "rate", "check / ratio"))
+    _print(motion.sara_rows() + motion.c3d_rows(), motion.HEADER)  # motion capture vs plain numpy
 
 
 if __name__ == "__main__":

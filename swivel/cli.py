@@ -460,6 +460,10 @@ def build_parser() -> argparse.ArgumentParser:
     from swivel.maps_cli import add_map_parser  # here: it imports this module
 
     add_map_parser(sub)
+
+    from swivel.motion_cli import add_parsers  # swivel axis, swivel centre (motion capture)
+
+    add_parsers(sub)
     return parser
 
 
