@@ -89,19 +89,25 @@ def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 
 def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
+    from pydantic import ValidationError
 
+    from swivel.service.server import raise_descriptor_limit, uvicorn_options
     from swivel.service.settings import Settings
 
-    settings = Settings()
+    try:  # a configuration error refuses to start, in one line
+        settings = Settings()
+        raise_descriptor_limit(settings.max_connections)
+    except (ValidationError, ValueError) as error:
+        errors = error.errors() if isinstance(error, ValidationError) else []
+        message = "; ".join(str(e["msg"]) for e in errors) if errors else str(error)
+        print(f"swivel: error: configuration: {message}", file=sys.stderr)
+        return 2
     uvicorn.run(
         "swivel.service.app:create_app",
-        factory=True,
         host=args.host or settings.host,
         port=args.port or settings.port,
-        log_level=settings.log_level,
         workers=args.workers or settings.workers,
-        timeout_graceful_shutdown=settings.graceful_shutdown,  # in-flight requests finish, then exit
-        access_log=False,  # swivel.service.request_id logs one JSON line per request instead
+        **uvicorn_options(settings),  # header cap and timeout, keep-alive, connection limit, graceful shutdown
     )
     return 0
 

@@ -62,10 +62,12 @@ class PathError(SwivelError):
 
 
 class TooLargeError(InvalidInputError):
-    """An input exceeds a size cap (e.g. the poses of one batch); the message names the cap."""
+    """An input, or the work it asks for, exceeds a cap (e.g. the poses of one batch, the samples of an answer);
+    the message names the cap and, when given, the ``setting`` that raises it."""
 
-    def __init__(self, what: str, count: int, cap: int) -> None:
-        super().__init__(f"{what}: {count} exceeds the cap of {cap}")
+    def __init__(self, what: str, count: int, cap: int, setting: str | None = None) -> None:
+        hint = f" ({setting} raises it)" if setting else ""
+        super().__init__(f"{what}: {count} exceeds the cap of {cap}{hint}")
         self.count = count
         self.cap = cap
 
@@ -83,3 +85,7 @@ class NotConvergedError(SwivelError):
 
 class DeadlineError(NotConvergedError):
     """A numeric IK solve ran out of its time budget (``max_time``) before meeting the tolerance."""
+
+
+class DeadlineExceeded(SwivelError):
+    """Work stopped because its :class:`~swivel.deadline.Deadline` expired or was cancelled (the service: 504)."""

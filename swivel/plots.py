@@ -41,6 +41,9 @@ def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> byte
             if np.isfinite(lo) and np.isfinite(hi):
                 # shade the limit band at every 2*pi shift the unwrapped curve visits
                 low, high = np.nanmin(values), np.nanmax(values)
+                if hi - lo >= 2 * np.pi:  # every angle has a shift inside: one band (limits of +-1000 rad were
+                    axis.axhspan(low, high, color="0.88", zorder=0)  # hundreds of thousands of bands, 28 s)
+                    continue
                 first = int(np.floor((low - np.degrees(hi)) / 360))
                 last = int(np.ceil((high - np.degrees(lo)) / 360))
                 for shift in range(first, last + 1):

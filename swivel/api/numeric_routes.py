@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+from typing import Annotated
+
 import numpy as np
-from fastapi import APIRouter
+from fastapi import APIRouter, Depends, Response
 
 from swivel.api import numeric_schemas as ns
 from swivel.api import schemas
-from swivel.api.routes import error_responses, parse_pose, resolve_model
+from swivel.api.routes import error_responses, json_response, parse_pose, resolve_model
+from swivel.api.work import Work, guarded
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model
-from swivel.solvers.numeric.ipopt import AxisTolerance, warm_up
+from swivel.solvers.numeric.ipopt import MAX_ITERATIONS, AxisTolerance, warm_up
+from swivel.solvers.numeric.mink_ik import MinkIKInput
 from swivel.solvers.numeric.result import NumericSolution, check_converged
 from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 from swivel.solvers.numeric.urdf import chain_from_urdf
@@ -74,7 +78,7 @@ def warm_up_builtins() -> None:
     summary="Numeric IK for any chain: IPOPT (multi-start, phi constraints) or mink (differential IK)",
     responses=_RESPONSES,
 )
-def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
+def ik_numeric(request: ns.NumericIKRequest, work: Annotated[Work, Depends(guarded("numeric"))]) -> Response:
     """Joint values reaching ``pose`` within ``tolerance`` (default 1e-6 m and 1e-6 rad) inside the limits.
 
     ``ipopt`` minimises the weighted pose error with the limits as bounds, from ``q0``, the closed-form
@@ -85,8 +89,15 @@ def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
     hand frame or the world, as constraints (null: a free axis, e.g. any rotation about the tool z axis); each
     solution then reports its ``axis_errors``. ``mink`` iterates differential IK from ``q0`` with position and
     velocity limits. No solution within ``max_time`` or at all: a 504 ``deadline`` / 422 ``not-converged`` problem
-    with ``best``, the smallest residual reached.
+    with ``best``, the smallest residual reached. More than ``SWIVEL_MAX_NUMERIC_ITERATIONS`` (starts x
+    iterations per start) is a 413 before any work.
     """  # a sync endpoint: FastAPI runs it in its thread pool, off the event loop
+    work.budget.check(
+        f"numeric IK iterations (starts x {iterations_per_start(request)} per start)",
+        (1 if request.method == "mink" else request.starts) * iterations_per_start(request),
+        work.budget.numeric_iterations,
+        "SWIVEL_MAX_NUMERIC_ITERATIONS",
+    )
     chain = _chain(request.model)
     pose = parse_pose(request.pose)
     weights = request.weights or ns.Weights()
@@ -112,11 +123,23 @@ def ik_numeric(request: ns.NumericIKRequest) -> ns.NumericIKResponse:
             all_solutions=request.all,
             axis_tolerance=_axis_tolerance(request.axis_tolerance),
         ),
+        deadline=work.deadline,
     )
     check_converged(result)
-    return ns.NumericIKResponse(
-        method=result.method,
-        solutions=[_solution(s) for s in result.solutions],
-        starts_tried=result.starts_tried,
-        elapsed=result.elapsed,
+    return json_response(
+        ns.NumericIKResponse(
+            method=result.method,
+            solutions=[_solution(s) for s in result.solutions],
+            starts_tried=result.starts_tried,
+            elapsed=result.elapsed,
+        )
     )
+
+
+def iterations_per_start(request: ns.NumericIKRequest) -> int:
+    """The most iterations one start may take (mink: its steps; IPOPT: by the constraints' kind)."""
+    if request.method == "mink":
+        return MinkIKInput().max_iterations
+    axis = "axis" if request.axis_tolerance is not None else ""
+    phi = "phi" if request.phi is not None or request.phi_interval is not None else ""
+    return MAX_ITERATIONS["_".join(part for part in (axis, phi) if part) or "free"]

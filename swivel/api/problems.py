@@ -13,6 +13,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from swivel.errors import (
     DeadlineError,
+    DeadlineExceeded,
     InfeasibleError,
     InvalidInputError,
     InvalidModelError,
@@ -29,6 +30,8 @@ PROBLEM_MEDIA_TYPE = "application/problem+json"
 #: ASGI scope keys shared with the service middleware: the problem slug answered, the request id.
 PROBLEM_SCOPE_KEY = "swivel.problem"
 REQUEST_ID_SCOPE_KEY = "swivel.request_id"
+#: Set by the body cap when the client disconnected while its body was read.
+DISCONNECTED_SCOPE_KEY = "swivel.disconnected"
 
 
 @dataclass(frozen=True)
@@ -113,6 +116,25 @@ KINDS = {
         ),
         ProblemKind("not-ready", "Not ready", 503, "The service is still loading models and compiling its kernels."),
         ProblemKind(
+            "overloaded",
+            "Overloaded",
+            503,
+            "Every slot for this kind of work (trajectories, sweeps, numeric IK, batches) is taken and its queue is "
+            "full (SWIVEL_BULKHEAD_*); retry after `Retry-After` seconds.",
+        ),
+        ProblemKind(
+            "headers-too-large",
+            "Headers too large",
+            431,
+            "The request line and headers exceed SWIVEL_MAX_HEADER_BYTES; the connection is closed.",
+        ),
+        ProblemKind(
+            "header-timeout",
+            "Headers too slow",
+            408,
+            "The request's headers did not arrive within SWIVEL_HEADER_TIMEOUT; the connection is closed.",
+        ),
+        ProblemKind(
             "unsupported-media-type",
             "Unsupported media type",
             415,
@@ -155,7 +177,7 @@ def _slug_for(error: SwivelError) -> str:
         return "infeasible"
     if isinstance(error, PathError):
         return "path-blocked"
-    if isinstance(error, DeadlineError):
+    if isinstance(error, DeadlineError | DeadlineExceeded):
         return "deadline"
     if isinstance(error, NotConvergedError):
         return "not-converged"
@@ -182,7 +204,7 @@ def swivel_error_response(request: Request, error: SwivelError) -> JSONResponse:
     return problem_response(_slug_for(error), str(error), request, **extra)
 
 
-_SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type"}
+_SLUG_BY_STATUS = {401: "unauthorised", 413: "too-large", 415: "unsupported-media-type", 503: "overloaded"}
 
 
 def http_error_response(request: Request, error: StarletteHTTPException) -> JSONResponse:
@@ -190,8 +212,14 @@ def http_error_response(request: Request, error: StarletteHTTPException) -> JSON
     (not UTF-8, nested too deeply, a number too long), the service middleware's 401, 413 and 415."""
     if error.status_code == 404:
         return problem_response("not-found", f"no route {request.method} {request.url.path}", request)
-    if error.status_code == 405:
-        return problem_response("method-not-allowed", f"{request.method} is not allowed on {request.url.path}", request)
+    if error.status_code == 405:  # Starlette's exception carries the Allow header
+        detail = f"{request.method} is not allowed on {request.url.path}"
+        return problem_response("method-not-allowed", detail, request, headers=error.headers)
+    if error.status_code == 400 and request.scope.get(DISCONNECTED_SCOPE_KEY):
+        # FastAPI reports a client gone mid-body as a body it could not parse: nobody reads this answer, and the
+        # log and metrics count it as nginx's 499 (client closed request).
+        request.scope[PROBLEM_SCOPE_KEY] = "client-closed"
+        return JSONResponse(None, status_code=499)
     if error.status_code == 400:
         detail = "the request body could not be read as JSON (not UTF-8, nested too deeply, or a number too long)"
         return problem_response("malformed-json", detail, request)

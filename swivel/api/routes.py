@@ -5,13 +5,14 @@ from __future__ import annotations
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Depends, Response
+from fastapi import APIRouter, Depends, Request, Response
 from pydantic import BaseModel
 
 from swivel.api import schemas
 from swivel.api.limits import check_count, max_batch_poses
-from swivel.api.problems import KINDS
-from swivel.errors import InfeasibleError, UnknownModelError
+from swivel.api.problems import KINDS, problem_response
+from swivel.api.work import Work, body_schema, guarded, json_body
+from swivel.errors import InfeasibleError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.pose import (
@@ -34,7 +35,7 @@ from swivel.solvers.closed_form import (
 from swivel.solvers.closed_form_kernel import JOINTS
 from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
 from swivel.solvers.redundancy_kernel import limit_margin
-from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
+from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi, sweep_points
 
 router = APIRouter()
 
@@ -171,7 +172,7 @@ def check_feasible(model: ArmModel, resolution: Resolution, row: int = 0) -> Non
         )
 
 
-@router.get("/healthz", tags=["service"], summary="Liveness")
+@router.api_route("/healthz", methods=["GET", "HEAD"], tags=["service"], summary="Liveness")
 async def healthz() -> dict[str, str]:  # async: answers on the event loop even when the thread pool is busy
     return {"status": "ok"}
 
@@ -183,16 +184,12 @@ async def healthz() -> dict[str, str]:  # async: answers on the event loop even 
     summary="What a problem type means",
     responses={404: {"description": "No such problem type"}},
 )
-def problem_type(slug: str) -> schemas.ProblemType:
+def problem_type(slug: str, request: Request) -> Response | schemas.ProblemType:
     kind = KINDS.get(slug)
     if kind is None:
-        raise UnknownProblem(slug)
+        shown = slug if len(slug) <= 64 else f"{slug[:64]}..."
+        return problem_response("not-found", f"no problem type {shown!r}; known: {', '.join(KINDS)}", request)
     return schemas.ProblemType(type=kind.type, title=kind.title, status=kind.status, description=kind.description)
-
-
-class UnknownProblem(UnknownModelError):
-    def __init__(self, slug: str) -> None:
-        super().__init__(f"no problem type {slug!r}; known: {', '.join(KINDS)}")
 
 
 @router.get("/v1/models", response_model=schemas.ModelList, tags=["models"], summary="List built-in models")
@@ -299,27 +296,37 @@ async def ik(request: schemas.IKRequest) -> Response:
     )
 
 
+def _batch_precheck(request: Request, data: Any) -> None:
+    """The pose cap, on the parsed JSON before the full validation (100,001 poses are a 413, not a 422)."""
+    poses = data.get("poses") if isinstance(data, dict) else None
+    if isinstance(poses, list):
+        check_count("poses", len(poses), max_batch_poses(request))
+
+
 @router.post(
     "/v1/ik/batch",
     response_model=schemas.BatchResponse,
     tags=["kinematics"],
     summary="IK with phi optimised, for many poses (vectorised)",
     responses=ERRORS,
+    openapi_extra=body_schema(schemas.BatchRequest),
 )
 def ik_batch(
-    request: schemas.BatchRequest, max_poses: Annotated[int, Depends(max_batch_poses)]
-) -> schemas.BatchResponse:
+    request: Annotated[schemas.BatchRequest, Depends(json_body(schemas.BatchRequest, _batch_precheck))],
+    work: Annotated[Work, Depends(guarded("batch"))],
+) -> Response:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
 
     With ``sequence``, each pose after the first minimises the joint distance to the previous answer, so a
     sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
-    more is a 413 ``too-large`` naming the cap.
+    more is a 413 ``too-large`` naming the cap (checked before the poses are validated).
     """
-    check_count("poses", len(request.poses), max_poses)
     model = resolve_model(request.model)
     require_srs(model)
     poses = parse_poses(request.poses)
-    resolution = resolve(model, poses, objective_of(request.objective), sequence=request.sequence)
+    resolution = resolve(
+        model, poses, objective_of(request.objective), sequence=request.sequence, deadline=work.deadline
+    )
     statuses = resolution.status
     rows = [i for i, status in enumerate(statuses) if status == "ok"]
     solutions = best_solutions(model, poses, resolution, rows, all_branches=False)
@@ -334,7 +341,8 @@ def ik_batch(
             results.append(
                 schemas.BatchResult(status="infeasible", solution=None, detail=blocking_message(model, resolution, row))
             )
-    return schemas.BatchResponse(results=results)
+    work.deadline.check()
+    return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
 
 
 @router.post(
@@ -350,30 +358,44 @@ def ik_batch(
         },
     },
 )
-def ik_sweep(request: schemas.SweepRequest, format: Literal["json", "png", "svg"] = "json") -> Any:
+def ik_sweep(
+    request: schemas.SweepRequest,
+    work: Annotated[Work, Depends(guarded("sweep"))],
+    format: Literal["json", "png", "svg"] = "json",
+) -> Response:
     """theta_1..theta_7 over phi in [-pi, pi) for every branch, with the limits and the exact feasible intervals.
 
     ``?format=png`` or ``svg`` returns the plot: one panel per joint, limits shaded, feasible phi marked, angles
-    unwrapped along phi for display.
+    unwrapped along phi for display. At most ``SWIVEL_MAX_SWEEP_POINTS`` angles (2 pi / step) and, as JSON,
+    ``SWIVEL_MAX_ANSWER_VALUES`` numbers: past either a 413 before any work.
     """
+    points = sweep_points(request.step)
+    work.budget.check("sweep angles (2 pi / step)", points, work.budget.sweep_points, "SWIVEL_MAX_SWEEP_POINTS")
+    if format == "json":  # per angle: phi, and per branch 7 joint values and a within-limits flag
+        per_angle = 1 + len(BRANCHES) * (7 + 1)
+        what = f"sweep answer values ({per_angle} per angle)"
+        work.budget.check(what, points * per_angle, work.budget.answer_values, "SWIVEL_MAX_ANSWER_VALUES")
     model = resolve_model(request.model)
     require_srs(model)
     pose = parse_pose(request.pose)[None]
-    sweep = sweep_phi(model, pose[0], request.step)
+    sweep = sweep_phi(model, pose[0], request.step, deadline=work.deadline)
     check_reachable(model, sweep)
+    work.deadline.check()
     if format != "json":
         return Response(content=sweep_plot(model, sweep, format), media_type=PLOT_MEDIA_TYPES[format])
-    return schemas.SweepResponse(
-        phi=sweep.phi.tolist(),
-        joint_names=model.joint_names,
-        limits=[[_limit(j.lower), _limit(j.upper)] for j in model.joints],
-        branches=[
-            schemas.SweepBranch(
-                branch=BRANCH_LABELS[b],
-                q=sweep.q_unwrapped[:, b].tolist(),
-                within_limits=sweep.within_limits[:, b].tolist(),
-                intervals=[list(i) for i in sweep.intervals[b]],
-            )
-            for b in range(len(BRANCHES))
-        ],
+    return json_response(
+        schemas.SweepResponse(
+            phi=sweep.phi.tolist(),
+            joint_names=model.joint_names,
+            limits=[[_limit(j.lower), _limit(j.upper)] for j in model.joints],
+            branches=[
+                schemas.SweepBranch(
+                    branch=BRANCH_LABELS[b],
+                    q=sweep.q_unwrapped[:, b].tolist(),
+                    within_limits=sweep.within_limits[:, b].tolist(),
+                    intervals=[list(i) for i in sweep.intervals[b]],
+                )
+                for b in range(len(BRANCHES))
+            ],
+        )
     )

@@ -16,9 +16,11 @@ JointVector = Annotated[list[float], Field(min_length=7, max_length=7, descripti
 
 
 class Strict(BaseModel):
-    """Base: unknown fields and non-finite numbers are validation errors."""
+    """Base of every request schema: unknown fields, non-finite numbers and values of another JSON type are
+    validation errors (strict: ``false`` or ``"0.1"`` is not a number, ``"off"`` not a boolean; an integer is a
+    number)."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, strict=True)
 
 
 class MatrixPose(Strict):

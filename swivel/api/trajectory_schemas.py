@@ -132,7 +132,9 @@ class SamplesOut(BaseModel):
     qd: list[list[float]] = Field(description="[rad/s]")
     qdd: list[list[float]] = Field(description="[rad/s^2]")
     qddd: list[list[float]] = Field(description="[rad/s^3], piecewise constant")
-    phi: list[float] | None = Field(None, description="swivel angle [rad] per sample (include phi)")
+    phi: list[float | None] | None = Field(
+        None, description="swivel angle [rad] per sample (include phi); null where undefined (a straight arm)"
+    )
     hand_pose: list[PoseOut] | None = Field(None, description="hand pose per sample (include hand_pose)")
 
 

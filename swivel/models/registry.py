@@ -26,6 +26,9 @@ from swivel.models.kuka import KUKA_IDS, kuka_iiwa
 _HUMAN_IDS = {"human-arm-left": "left", "human-arm-right": "right"}
 BUILTIN_MODEL_IDS: tuple[str, ...] = (*_HUMAN_IDS, *KUKA_IDS)
 
+#: An unknown id is echoed in the error up to this many characters (a 7 MB id was echoed whole).
+MAX_ECHOED_ID = 64
+
 
 def _builtin_factory(model_id: str) -> Callable[..., ArmModel]:
     if model_id in _HUMAN_IDS:
@@ -33,7 +36,12 @@ def _builtin_factory(model_id: str) -> Callable[..., ArmModel]:
         return lambda **kw: human_arm(side=side, **kw)
     if model_id in KUKA_IDS:
         return lambda **kw: kuka_iiwa(model_id)
-    raise UnknownModelError(f"unknown model {model_id!r}; built-in models are {', '.join(BUILTIN_MODEL_IDS)}")
+    shown = (
+        repr(model_id)
+        if len(model_id) <= MAX_ECHOED_ID
+        else f"{model_id[:MAX_ECHOED_ID]!r}... ({len(model_id)} characters)"
+    )
+    raise UnknownModelError(f"unknown model {shown}; built-in models are {', '.join(BUILTIN_MODEL_IDS)}")
 
 
 def _limits(value: Any, dof: int) -> list[tuple[float, float]]:

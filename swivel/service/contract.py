@@ -12,6 +12,7 @@ from typing import Any
 from fastapi import FastAPI
 
 from swivel.api.problems import KINDS, PROBLEM_MEDIA_TYPE
+from swivel.api.work import BODY_MODELS
 
 _PROBLEM_REF = {"$ref": "#/components/schemas/Problem"}
 _MARK = "x-swivel-contract"
@@ -57,7 +58,12 @@ def shape_contract(spec: dict[str, Any]) -> dict[str, Any]:
                         description = _describe("validation", "invalid-model", "not-srs")
                     responses[status] = _problem(description)
     components = spec.setdefault("components", {})
-    schemas = components.get("schemas", {})
+    schemas = components.setdefault("schemas", {})
+    for name, model in BODY_MODELS.items():  # bodies parsed off the event loop (swivel.api.work.json_body)
+        schema = model.model_json_schema(ref_template="#/components/schemas/{model}")
+        for sub_name, sub_schema in schema.pop("$defs", {}).items():
+            schemas.setdefault(sub_name, sub_schema)
+        schemas.setdefault(name, schema)
     for unused in ("HTTPValidationError", "ValidationError"):
         schemas.pop(unused, None)
     components.setdefault("securitySchemes", {})["bearer"] = {

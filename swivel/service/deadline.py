@@ -1,8 +1,10 @@
-"""Per-request deadline: past it the client gets a 504 ``deadline`` problem at once.
+"""Per-request deadline: past it the client gets a 504 ``deadline`` problem at once, and the work stops.
 
-A handler running in a worker thread cannot be interrupted (numpy and numba offer no cancellation points),
-so it is left to finish and its late response is dropped; the thread pool's size bounds how much such work
-can pile up. Per request this costs one timer, not a task (the hot path stays cheap).
+A handler running in a worker thread cannot be interrupted from outside, so each request carries a
+:class:`~swivel.deadline.Deadline` in its scope (``swivel.api.work``): the planners, the sweep, the numeric
+solvers and the batch resolve check it in their loops, and the 504 cancels it, so the thread is free soon
+after (their checks are at most a few tens of ms apart). Its late response is dropped. Per request this costs
+one timer and one small object, not a task (the hot path stays cheap).
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import problem_response
+from swivel.api.work import DEADLINE_SCOPE_KEY
+from swivel.deadline import Deadline
 
 log = logging.getLogger("swivel.service")
 
@@ -30,6 +34,7 @@ class DeadlineMiddleware:
             return
         started = False
         expired = False
+        deadline = scope[DEADLINE_SCOPE_KEY] = Deadline(self.timeout)
 
         async def guarded_send(message: Message) -> None:
             nonlocal started
@@ -43,6 +48,7 @@ class DeadlineMiddleware:
             if started:  # a response is already on its way: let it finish
                 return
             expired = True
+            deadline.cancel(f"the request was answered 504 after {self.timeout:g} s")
             detail = f"the request did not finish within {self.timeout:g} s (SWIVEL_REQUEST_TIMEOUT)"
             answer = asyncio.ensure_future(problem_response("deadline", detail, Request(scope))(scope, receive, send))
             self._answers.add(answer)

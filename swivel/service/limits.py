@@ -6,7 +6,7 @@ from starlette.exceptions import HTTPException
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from swivel.api.problems import problem_response
+from swivel.api.problems import DISCONNECTED_SCOPE_KEY, problem_response
 
 
 def _declared_length(scope: Scope) -> int | None:
@@ -42,7 +42,9 @@ class BodyLimitMiddleware:
         async def capped_receive() -> Message:
             nonlocal received
             message = await receive()
-            if message["type"] == "http.request":
+            if message["type"] == "http.disconnect":
+                scope[DISCONNECTED_SCOPE_KEY] = True  # the app's 400 for the body becomes a 499 (client closed)
+            elif message["type"] == "http.request":
                 received += len(message.get("body", b""))
                 if received > self.max_bytes:
                     # Raised inside the app's body read: FastAPI re-raises it, the problem handler answers 413.

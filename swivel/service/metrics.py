@@ -23,6 +23,16 @@ LATENCY_BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0
 _Children = tuple[Counter, Histogram, Counter | None, Histogram | None]
 
 
+def outcome_of(status: int, problem: str | None) -> str:
+    """The outcome label: the problem's slug, ``ok`` for a success only (a bare 500 is ``internal``, a request
+    the client abandoned ``client-closed``)."""
+    if problem is not None:
+        return problem
+    if status < 400:
+        return "ok"
+    return "client-closed" if status == 499 else "internal" if status >= 500 else f"status-{status}"
+
+
 class Metrics:
     def __init__(self) -> None:
         self.registry = CollectorRegistry()
@@ -65,7 +75,7 @@ class Metrics:
             children = self._children[key] = (
                 self.requests.labels(*labels),
                 self.latency.labels(*labels),
-                self.outcomes.labels(route, problem or "ok") if per_route else None,
+                self.outcomes.labels(route, outcome_of(status, problem)) if per_route else None,
                 self.solver_time.labels(route) if per_route else None,
             )
         requests, latency, outcomes, solver_time = children

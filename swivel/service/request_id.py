@@ -11,11 +11,13 @@ import sys
 import time
 from typing import Any
 
+from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from swivel.api.problems import PROBLEM_SCOPE_KEY, REQUEST_ID_SCOPE_KEY
+from swivel.api.problems import PROBLEM_SCOPE_KEY, REQUEST_ID_SCOPE_KEY, problem_response
 
 HEADER = "x-request-id"
+log = logging.getLogger("swivel.service")
 #: The status logged and counted for a request that got no answer: 0 while none has started; nginx's 499
 #: ("client closed request") when the client went away before it (e.g. during its body).
 NO_ANSWER, CLIENT_CLOSED = 0, 499
@@ -102,6 +104,14 @@ class RequestIdMiddleware:
 
         try:
             await self.app(scope, receive, tagged_send)
+        except Exception:
+            if status != NO_ANSWER:
+                raise  # an answer is on its way: the server ends the connection
+            # A bug: answered here, not by Starlette's outer error handler, so the 500 carries the request id.
+            log.exception("request %s %s failed", request_id, scope.get("path"))
+            status = 500
+            answer = problem_response("internal", "unexpected error; quote the request id", Request(scope))
+            await answer(scope, receive, tagged_send)
         finally:
             status = answered_status(status)
             if self.access_log and access_log.enabled:

@@ -18,11 +18,12 @@ Ties between branches go to the earlier branch of ``BRANCHES``; flat optima to t
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Literal
 
 import numpy as np
 
+from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError
 from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
@@ -166,18 +167,50 @@ def _kernel_objective(
     return np.array(weights, dtype=float), phi0, q_ref, q_weights
 
 
+#: Poses per kernel call when a deadline is given: it is checked between chunks (a chunk takes ~25 ms).
+RESOLVE_CHUNK = 256
+
+
 def resolve(
-    model: ArmModel, poses: FloatArray, objective: Objective | None = None, sequence: bool = False
+    model: ArmModel,
+    poses: FloatArray,
+    objective: Objective | None = None,
+    sequence: bool = False,
+    *,
+    deadline: Deadline | None = None,
 ) -> Resolution:
     """Feasible phi intervals and the best solution of every branch for hand poses (N, 4, 4).
 
     With ``sequence``, each pose after the first minimises the joint distance to the previous answer
-    (``closest_q``), so that a sequence of poses gives a continuous arm motion.
+    (``closest_q``), so that a sequence of poses gives a continuous arm motion. With a ``deadline`` the poses are
+    solved in chunks of :data:`RESOLVE_CHUNK` with a check between them (a sequence carries over exactly).
+
+    Raises:
+        InvalidInputError: poses of the wrong shape or not finite.
+        DeadlineExceeded: ``deadline`` expired or was cancelled.
     """
     objective = objective or Objective()
     poses = np.ascontiguousarray(poses, dtype=float)
     if poses.ndim != 3 or poses.shape[1:] != (4, 4) or not np.all(np.isfinite(poses)):
         raise InvalidInputError(f"poses must be finite with shape (N, 4, 4), got {poses.shape}")
+    if deadline is None or poses.shape[0] <= RESOLVE_CHUNK:
+        check(deadline)
+        return _resolve(model, poses, objective, sequence, None)
+    parts: list[Resolution] = []
+    previous = None
+    for start in range(0, poses.shape[0], RESOLVE_CHUNK):
+        deadline.check()
+        part = _resolve(model, poses[start : start + RESOLVE_CHUNK], objective, sequence, previous)
+        parts.append(part)
+        last = int(part.best_branch[-1])
+        previous = part.best_q[-1, last] if last >= 0 else None
+    return Resolution(*(np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Resolution)))
+
+
+def _resolve(
+    model: ArmModel, poses: FloatArray, objective: Objective, sequence: bool, previous: FloatArray | None
+) -> Resolution:
+    """One kernel call; ``previous``: the answer before these poses in a sequence (None: none)."""
     constants = kernel_constants(model)
     weights, phi0, q_ref, q_weights = _kernel_objective(model, poses, objective)
     n = poses.shape[0]
@@ -195,6 +228,8 @@ def resolve(
         q_ref,
         q_weights,
         sequence,
+        np.zeros(7) if previous is None else np.ascontiguousarray(previous, dtype=float),
+        sequence and previous is not None,
         intervals,
         counts,
         best_phi,

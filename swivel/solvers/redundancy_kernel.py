@@ -845,6 +845,8 @@ def resolve_batch(
     q_ref,
     q_weights,
     sequence,
+    previous,
+    previous_given,
     intervals_out,
     interval_count_out,
     best_phi_out,
@@ -860,7 +862,8 @@ def resolve_batch(
     """Feasible phi intervals of every branch and the best phi per branch, for each pose.
 
     With ``sequence``, pose n > 0 minimises the weighted joint distance to the best answer of pose n - 1
-    (``q_weights``), whatever ``weights`` say, so that a sequence of poses gives a continuous motion.
+    (``q_weights``), whatever ``weights`` say, so that a sequence of poses gives a continuous motion; with
+    ``previous_given``, pose 0 too, to ``previous`` (7,) (the answer before this chunk of a longer sequence).
     """
     joints = model[JOINTS]
     frame, rotation7, m = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
@@ -889,8 +892,8 @@ def resolve_batch(
         np.zeros((2, 2), dtype=np.int64),
         np.zeros(2, dtype=np.int64),
     )
-    reference = np.empty(7)
-    have_previous = False
+    reference = previous.copy()
+    have_previous = previous_given
     for n in range(poses.shape[0]):
         x4, excess, reachable, _ = pose_setup(poses[n], model, frame, rotation7)
         reachable_out[n] = reachable

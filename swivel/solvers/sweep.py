@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swivel.deadline import Deadline, check
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import solve_at_phi
@@ -36,16 +37,35 @@ class Sweep:
     reach_excess: FloatArray
 
 
-def sweep_phi(model: ArmModel, pose: FloatArray, step: float) -> Sweep:
-    """Sample phi in [-pi, pi) at ``step`` [rad] for hand pose (4, 4); intervals are exact, not sampled."""
+#: Swivel angles per closed-form call: ``deadline`` is checked between chunks.
+SWEEP_CHUNK = 4096
+
+
+def sweep_points(step: float) -> int:
+    """How many swivel angles a sweep at ``step`` [rad] samples (known before the work: the budget)."""
+    return int(np.arange(-np.pi, np.pi, step).size)
+
+
+def sweep_phi(model: ArmModel, pose: FloatArray, step: float, *, deadline: Deadline | None = None) -> Sweep:
+    """Sample phi in [-pi, pi) at ``step`` [rad] for hand pose (4, 4); intervals are exact, not sampled.
+
+    Raises:
+        DeadlineExceeded: ``deadline`` expired or was cancelled (checked between chunks of angles).
+    """
     phi = np.arange(-np.pi, np.pi, step)
-    result = solve_at_phi(model, np.repeat(pose[None], phi.size, 0), phi)
+    q, within = [], []
+    for start in range(0, phi.size, SWEEP_CHUNK):
+        check(deadline)
+        part = phi[start : start + SWEEP_CHUNK]
+        result = solve_at_phi(model, np.repeat(pose[None], part.size, 0), part)
+        q.append(result.q)
+        within.append(result.within_limits)
     resolution = resolve(model, pose[None])
     return Sweep(
         phi=phi,
-        q=result.q,
-        q_unwrapped=np.unwrap(result.q, axis=0),
-        within_limits=result.within_limits,
+        q=np.concatenate(q),
+        q_unwrapped=np.unwrap(np.concatenate(q), axis=0),
+        within_limits=np.concatenate(within),
         intervals=resolution.intervals_of(0),
         reachable=resolution.reachable,
         reach_excess=resolution.reach_excess,

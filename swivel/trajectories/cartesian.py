@@ -23,6 +23,7 @@ from typing import Literal
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError, PathError
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
@@ -366,6 +367,7 @@ def _path_motion(
     limits: KinematicLimits,
     cartesian: CartesianLimits,
     hand: FloatArray,
+    token: Deadline | None = None,
 ) -> _PathMotion:
     """Each section split into sub-sections with their own path-speed bounds, joined without stopping
     (the multi-waypoint planner in one dimension), at rest at the section ends."""
@@ -373,6 +375,7 @@ def _path_motion(
     knots: list[float] = []
     owners: list[int] = []
     for index, (start, end) in enumerate(sections):
+        check(token)
         on_section = grid.section == index
         sub = _sub_knots(start, end)
         planners = []
@@ -384,7 +387,7 @@ def _path_motion(
             rows &= on_section
             planners.append(SegmentPlanner(_path_limits(grid, rows, lo, hi, limits, cartesian, hand)))
         zeros = np.zeros((sub.size, 1))
-        plan = plan_states(planners, sub[:, None], zeros, zeros.copy())
+        plan = plan_states(planners, sub[:, None], zeros, zeros.copy(), token=token)
         segments += plan.segments
         knots += sub[:-1].tolist()
         owners += [index] * len(plan.segments)
@@ -407,6 +410,9 @@ def plan_cartesian(
     cartesian_limits: CartesianLimits | None = None,
     sample_rate: float = 100.0,
     progress: Callable[[float], None] | None = None,
+    *,
+    deadline: Deadline | None = None,
+    max_samples: int | None = None,
 ) -> CartesianTrajectory:
     """A jerk-limited motion of the hand along a path through ``poses``, every sample an exact IK solution.
 
@@ -420,6 +426,8 @@ def plan_cartesian(
         cartesian_limits: Optional hand speed [m/s] and acceleration [m/s^2] bounds.
         sample_rate: Output rate [Hz].
         progress: Called with the fraction done, for progress bars.
+        deadline: Checked in the planning loops: past it the planning stops with DeadlineExceeded.
+        max_samples: Cap on the samples (a TooLargeError past it, before they are computed).
 
     Raises:
         PathError: The path cannot be followed (where and why in the message and attributes).
@@ -436,6 +444,7 @@ def plan_cartesian(
     path = pose_path(np.asarray(poses, dtype=float))
     sections = _sections(path, interpolation)
     branch, grid = _solve_grid(model, path, sections, policy, reference)
+    check(deadline)
     report(0.4)
     hand_grid = path.at(grid.s)[:, :3, 3]
     hand_derivatives = []
@@ -447,7 +456,7 @@ def plan_cartesian(
             p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
             p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
         hand_derivatives = [p1, p2]
-    motion = _path_motion(grid, sections, limits, cartesian, np.array(hand_derivatives))
+    motion = _path_motion(grid, sections, limits, cartesian, np.array(hand_derivatives), deadline)
     report(0.5)
     section_ends = np.concatenate(
         [[0.0], [motion.starts[np.flatnonzero(motion.section == i)[-1] + 1] for i in range(len(sections))]]
@@ -457,7 +466,7 @@ def plan_cartesian(
     else:
         waypoint_times = motion.times_at(path.knots)
         waypoint_times[0], waypoint_times[-1] = 0.0, motion.duration
-    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate)
+    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate, max_samples)
     segment_of, values = motion.at(times)
     section_of = motion.section[segment_of]
     s, sd, sdd, sddd = values.T

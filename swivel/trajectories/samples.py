@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swivel.errors import InvalidInputError, SwivelError
+from swivel.errors import InvalidInputError, SwivelError, TooLargeError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import DERIVATIVE_TOLERANCE, POSITION_TOLERANCE, KinematicLimits
 from swivel.trajectories.sampling_kernel import first_violation
@@ -39,11 +39,24 @@ class Samples:
     qddd: FloatArray
 
 
-def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float) -> FloatArray:
-    """A uniform grid at ``sample_rate`` [Hz] from 0, plus the duration and every waypoint instant."""
+def sample_count(duration: float, waypoint_count: int, sample_rate: float) -> int:
+    """At most how many samples :func:`sample_times` gives (known before they are computed: the budget)."""
+    return int(np.floor(duration * sample_rate + 1e-9)) + 1 + waypoint_count
+
+
+def sample_times(
+    duration: float, waypoint_times: FloatArray, sample_rate: float, max_samples: int | None = None
+) -> FloatArray:
+    """A uniform grid at ``sample_rate`` [Hz] from 0, plus the duration and every waypoint instant.
+
+    Raises:
+        TooLargeError: more than ``max_samples`` samples (checked before any is made).
+    """
     if not (np.isfinite(sample_rate) and 0 < sample_rate <= MAX_SAMPLE_RATE):
         raise InvalidInputError(f"sample_rate must be in (0, {MAX_SAMPLE_RATE:g}] Hz, got {sample_rate!r}")
     count = int(np.floor(duration * sample_rate + 1e-9)) + 1
+    if max_samples is not None and count + len(waypoint_times) > max_samples:
+        raise TooLargeError("trajectory samples", sample_count(duration, len(waypoint_times), sample_rate), max_samples)
     if count + len(waypoint_times) > MAX_SAMPLES:
         raise InvalidInputError(
             f"{duration:.3f} s at {sample_rate:g} Hz would give {count} samples, more than the cap of "
@@ -57,9 +70,10 @@ def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float
     return np.unique(np.concatenate([grid[gap > TIME_MERGE], marks, [duration]]))
 
 
-def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float) -> Samples:
-    """Positions and derivatives at ``sample_rate`` [Hz], checked against the trajectory's limits."""
-    times = sample_times(trajectory.duration, trajectory.waypoint_times, sample_rate)
+def sample_joint_trajectory(trajectory: JointTrajectory, sample_rate: float, max_samples: int | None = None) -> Samples:
+    """Positions and derivatives at ``sample_rate`` [Hz], checked against the trajectory's limits; more than
+    ``max_samples`` is a TooLargeError before any is computed."""
+    times = sample_times(trajectory.duration, trajectory.waypoint_times, sample_rate, max_samples)
     # Sample k belongs to the segment whose start is the last waypoint instant <= t (the end to the last one).
     index = np.clip(
         np.searchsorted(trajectory.waypoint_times, times, side="right") - 1, 0, len(trajectory.segments) - 1

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import KinematicLimits, check_waypoints
@@ -152,7 +153,12 @@ def _heuristic_velocity(search: _Search) -> FloatArray:
 
 
 def _descend(
-    search: _Search, steps: tuple[float, ...], passes: int, frozen: set[tuple[int, int]], deadline: float
+    search: _Search,
+    steps: tuple[float, ...],
+    passes: int,
+    frozen: set[tuple[int, int]],
+    deadline: float,
+    token: Deadline | None = None,
 ) -> None:
     interior = range(1, len(search.waypoints) - 1)
     dof = search.waypoints.shape[1]
@@ -162,6 +168,7 @@ def _descend(
                 return
             improved = False
             for i in interior:
+                check(token)
                 for values, bounds in (
                     (search.velocity, search.velocity_bound),
                     (search.acceleration, search.acceleration_bound),
@@ -188,6 +195,7 @@ def plan_states(
     steps: tuple[float, ...] = STEP_FRACTIONS,
     passes: int = MAX_PASSES,
     search_time: float = SEARCH_TIME,
+    token: Deadline | None = None,
 ) -> StatePlan:
     """Segments through ``points`` (M, dof), segment i planned by ``planners[i]``, with the interior states
     searched (the first and last rows of ``velocity``/``acceleration`` are kept).
@@ -198,7 +206,9 @@ def plan_states(
 
     Raises:
         InvalidInputError: No motion within the limits for the given first/last states.
+        DeadlineExceeded: ``token`` (the caller's deadline) expired or was cancelled.
     """
+    check(token)
     deadline = time.perf_counter() + search_time
     search = _Search(planners, points, velocity, acceleration)
     count = points.shape[0]
@@ -214,8 +224,9 @@ def plan_states(
         guess = _Search(planners, points, _heuristic_velocity(search), acceleration)
         if guess.durations.sum() < search.durations.sum():
             search = guess
-        _descend(search, steps, passes, frozen, deadline)
+        _descend(search, steps, passes, frozen, deadline, token)
     while True:
+        check(token)
         segments: list[Segment] = []
         failed: list[tuple[int, list[int]]] = []
         for i in range(count - 1):
@@ -239,7 +250,7 @@ def plan_states(
                         search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
             search.exact.add(i)
         search = _Search(planners, points, search.velocity, search.acceleration, search.exact)
-        _descend(search, steps, passes, frozen, deadline)
+        _descend(search, steps, passes, frozen, deadline, token)
 
 
 def plan_waypoints(
@@ -253,6 +264,8 @@ def plan_waypoints(
     search_steps: tuple[float, ...] = STEP_FRACTIONS,
     search_passes: int = MAX_PASSES,
     search_time: float = SEARCH_TIME,
+    *,
+    deadline: Deadline | None = None,
 ) -> JointTrajectory:
     """The jerk-limited motion through every waypoint, as short as the search finds.
 
@@ -265,6 +278,7 @@ def plan_waypoints(
         search_steps, search_passes: Coordinate-descent step sizes (fractions of each limit) and passes per
             step size; longer searches cost time for (usually small) further gains.
         search_time: Time budget [s] of the search (long waypoint lists stop improving when it is spent).
+        deadline: Checked in the search's loops: past it the planning stops with DeadlineExceeded.
 
     Returns:
         The trajectory; it passes every waypoint exactly and never leaves the limits.
@@ -294,7 +308,15 @@ def plan_waypoints(
         plan = StatePlan((segment,), velocity, acceleration, segment.duration)
     else:
         plan = plan_states(
-            [planner] * (count - 1), points, velocity, acceleration, optimise, search_steps, search_passes, search_time
+            [planner] * (count - 1),
+            points,
+            velocity,
+            acceleration,
+            optimise,
+            search_steps,
+            search_passes,
+            search_time,
+            token=deadline,
         )
     return JointTrajectory(
         segments=plan.segments,

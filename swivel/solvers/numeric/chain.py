@@ -17,7 +17,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from swivel.errors import InvalidInputError, InvalidModelError
-from swivel.kinematics.model import ArmModel
+from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray, rotation_angle
 
@@ -75,6 +75,14 @@ class Chain:
             raise InvalidModelError("chain joint axes must be unit vectors")
         if np.any(np.isnan(self.lower) | np.isnan(self.upper)) or np.any(self.lower > self.upper):
             raise InvalidModelError("chain limits must satisfy lower <= upper")
+        for index, (lower, upper) in enumerate(zip(self.lower, self.upper, strict=True)):
+            # As for DH models: beyond this nothing is meaningful and the start sampler's ranges overflow.
+            for limit in (lower, upper):
+                if np.isfinite(limit) and abs(limit) > MAX_ANGLE:
+                    raise InvalidModelError(
+                        f"joint {index + 1} ({self.joint_names[index]}): limit {limit:.6g} rad exceeds {MAX_ANGLE:g} "
+                        "in size (an unlimited joint is continuous in URDF, or has no limit in DH)"
+                    )
 
     @property
     def dof(self) -> int:

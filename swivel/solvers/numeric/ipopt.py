@@ -44,6 +44,7 @@ preparation of the chain (:func:`prepare`), which the service does at start-up f
 from __future__ import annotations
 
 import itertools
+import math
 import threading
 import time
 from collections.abc import Iterator
@@ -54,6 +55,7 @@ from typing import Any, Literal
 import casadi as ca
 import numpy as np
 
+from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.rotations import FloatArray
@@ -561,7 +563,13 @@ def _rank_key(solution: NumericSolution) -> tuple[bool, float, float]:
     return (not solution.success, violation, solution.position_error + solution.orientation_error)
 
 
-def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIKInput | None = None) -> NumericIKResult:
+def solve_ipopt(
+    chain: Chain,
+    transform_hand_to_world: FloatArray,
+    spec: IpoptIKInput | None = None,
+    *,
+    deadline: Deadline | None = None,
+) -> NumericIKResult:
     """IK for one target pose by IPOPT with seeded multi-start (see the module docstring).
 
     Args:
@@ -569,6 +577,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         transform_hand_to_world: Target pose (4, 4) [m] with an exact rotation (``swivel.pose_from_matrix``).
         spec: Weights, tolerances (full pose, or per-axis boxes), phi, deadline and start options (defaults: full
             pose, 1e-6 m / 1e-6 rad, 1 s).
+        deadline: Checked between starts; the starts' time limits fit in what is left of it as well.
 
     Returns:
         The solutions meeting the tolerance (best first; the first found unless ``all_solutions``), the best
@@ -577,6 +586,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     Raises:
         InvalidInputError: malformed options (wrong q0 size, NaN, negative weights, ...).
         NotSRSError: a phi target on a chain that is not SRS.
+        DeadlineExceeded: ``deadline`` expired or was cancelled.
     """
     spec = (spec or IpoptIKInput()).validated(chain)
     target = np.asarray(transform_hand_to_world, dtype=float)
@@ -584,7 +594,8 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         raise InvalidInputError(f"the target pose must be a finite 4x4 matrix, got shape {target.shape}")
     prepare(chain)
     started = time.monotonic()
-    deadline = started + spec.max_time
+    token = deadline
+    deadline_at = started + min(spec.max_time, math.inf if token is None else token.remaining())
     mode = spec.mode()
     preferences = spec.reference_weight > 0 or spec.margin_weight > 0
     with_preferences = _parameters(chain, target, spec, preferences=True)
@@ -625,7 +636,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             best = solution
         pending.append((kind, x0, solution))
     newton = spec.presolve and mode == "free" and not preferences  # never for per-axis boxes
-    if newton and pending and not done and time.monotonic() < deadline:
+    if newton and pending and not done and time.monotonic() < deadline_at:
         winner, reached, steps = damped_newton_batch(
             chain,
             target,
@@ -651,7 +662,8 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
     later = ((kind, x0, 0) for kind, x0 in starts)
     queue = itertools.chain(((k, x, 0 if p is None else p.iterations) for k, x, p in pending), later)
     for kind, x0, spent in () if done else queue:
-        run = _run(chain, mode, spec, x0, with_preferences, deadline)
+        check(token)
+        run = _run(chain, mode, spec, x0, with_preferences, deadline_at)
         if run is None:
             deadline_hit = True
             break
@@ -659,7 +671,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
         solution = _evaluate(chain, target, spec, q, status, spent + iterations, kind)
         tried += 1
         if not solution.success and preferences:
-            polished = _run(chain, mode, spec, solution.q, without_preferences, deadline)
+            polished = _run(chain, mode, spec, solution.q, without_preferences, deadline_at)
             if polished is not None:
                 q, status, more = polished
                 solution = _evaluate(chain, target, spec, q, status, solution.iterations + more, kind)
@@ -667,7 +679,7 @@ def solve_ipopt(chain: Chain, transform_hand_to_world: FloatArray, spec: IpoptIK
             deadline_hit = True
         if record(solution):
             break
-        if time.monotonic() >= deadline:
+        if time.monotonic() >= deadline_at:
             deadline_hit = not found
             break
     found.sort(key=_rank_key)

@@ -22,7 +22,8 @@ from functools import lru_cache
 import mink
 import numpy as np
 
-from swivel.errors import InvalidInputError
+from swivel.deadline import Deadline, check
+from swivel.errors import InvalidInputError, NotConvergedError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
 from swivel.solvers.numeric.mujoco_model import HAND_SITE, mujoco_joint_name, mujoco_model
@@ -83,7 +84,8 @@ class MinkIKInput:
 def _limits(chain: Chain) -> list[mink.Limit]:
     """Position and velocity limits of ``chain`` (stateless in mink: built once per chain)."""
     model = mujoco_model(chain)
-    velocities = {mujoco_joint_name(i): float(v) for i, v in enumerate(chain.velocity)}
+    fixed = chain.lower == chain.upper  # a fixed joint does not move: velocity 0 (MuJoCo has no empty range)
+    velocities = {mujoco_joint_name(i): 0.0 if fixed[i] else float(v) for i, v in enumerate(chain.velocity)}
     return [mink.ConfigurationLimit(model), mink.VelocityLimit(model, velocities)]
 
 
@@ -99,7 +101,10 @@ def _step(
     tasks: list[mink.Task],
     dt: float,
 ) -> FloatArray:
-    velocity = mink.solve_ik(configuration, tasks, dt, QP_SOLVER, damping=DAMPING, limits=_limits(chain))
+    try:
+        velocity = mink.solve_ik(configuration, tasks, dt, QP_SOLVER, damping=DAMPING, limits=_limits(chain))
+    except mink.NoSolutionFound as error:  # e.g. a badly conditioned QP (costs many decades apart)
+        raise NotConvergedError(f"mink's QP ({QP_SOLVER}) found no step from this configuration") from error
     configuration.integrate_inplace(velocity, dt)
     # Integration can overshoot a limit by round-off; clamp so that "within limits" is exact.
     q = np.clip(configuration.q, chain.lower, chain.upper)
@@ -142,16 +147,29 @@ def differential_step(
     return _step(chain, configuration, tasks, dt)
 
 
-def solve_mink(chain: Chain, transform_hand_to_world: FloatArray, spec: MinkIKInput | None = None) -> NumericIKResult:
+def solve_mink(
+    chain: Chain,
+    transform_hand_to_world: FloatArray,
+    spec: MinkIKInput | None = None,
+    *,
+    deadline: Deadline | None = None,
+) -> NumericIKResult:
     """Iterate differential IK from ``q0`` until the hand pose is within tolerance (or steps/time run out).
+
+    The task costs are scaled so that the largest is 1 (the QP's minimiser is the same; its conditioning is
+    not: costs of 1e6 made daqp fail). A QP that still finds no step ends the iteration (status ``qp_failed``).
 
     Args:
         chain: The chain.
         transform_hand_to_world: Target pose (4, 4) [m] with an exact rotation.
         spec: Options (defaults: start at the limits' centre, 1e-6 m / 1e-6 rad, 1 s).
+        deadline: Checked every step.
 
     Returns:
         A result with one solution if converged; ``best`` is where the iteration ended (its status says why).
+
+    Raises:
+        DeadlineExceeded: ``deadline`` expired or was cancelled.
     """
     spec = (spec or MinkIKInput()).validated(chain)
     target = np.asarray(transform_hand_to_world, dtype=float)
@@ -163,8 +181,9 @@ def solve_mink(chain: Chain, transform_hand_to_world: FloatArray, spec: MinkIKIn
     q = chain.centre() if spec.q0 is None else np.clip(np.asarray(spec.q0, dtype=float), chain.lower, chain.upper)
     model = mujoco_model(chain)
     configuration = mink.Configuration(model, q=q)
-    frame = _frame_task(target, spec.position_cost, spec.orientation_cost)
-    posture = mink.PostureTask(model, cost=spec.posture_cost) if spec.posture_cost > 0 else None
+    scale = max(spec.position_cost, spec.orientation_cost, spec.posture_cost)
+    frame = _frame_task(target, spec.position_cost / scale, spec.orientation_cost / scale)
+    posture = mink.PostureTask(model, cost=spec.posture_cost / scale) if spec.posture_cost > 0 else None
     if posture is not None:
         posture.set_target(q)
     position_only = spec.orientation_cost == 0
@@ -185,11 +204,16 @@ def solve_mink(chain: Chain, transform_hand_to_world: FloatArray, spec: MinkIKIn
         if time.monotonic() - started >= spec.max_time:
             status = "deadline"
             break
+        check(deadline)
         combined = position + (0.0 if position_only else orientation)
         tasks: list[mink.Task] = [frame]
         if posture is not None and combined > POSTURE_OFF_BELOW:
             tasks.append(posture)
-        q = _step(chain, configuration, tasks, spec.dt)
+        try:
+            q = _step(chain, configuration, tasks, spec.dt)
+        except NotConvergedError:
+            status = "qp_failed"
+            break
         iterations += 1
         position, orientation = errors(q)
         combined = position + (0.0 if position_only else orientation)

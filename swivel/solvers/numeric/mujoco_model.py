@@ -40,7 +40,9 @@ def chain_mjcf(chain: Chain) -> str:
     for i in range(chain.dof):
         placement = chain.fixed[i] @ axis_rotation(chain.axes[i], float(chain.offsets[i]))
         lower, upper = chain.lower[i], chain.upper[i]
-        limited = bool(np.isfinite(lower) and np.isfinite(upper))
+        # MuJoCo needs range[0] < range[1]: a fixed joint (lower == upper) is held by a zero velocity limit instead
+        # (swivel.solvers.numeric.mink_ik), and its start is its one value.
+        limited = bool(np.isfinite(lower) and np.isfinite(upper) and lower < upper)
         limits = f'limited="true" range="{_numbers(np.array([lower, upper]))}"' if limited else 'limited="false"'
         lines += [
             f'{indent}<body name="link{i + 1}" {_placement(placement)}>',

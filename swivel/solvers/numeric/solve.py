@@ -6,6 +6,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from swivel.deadline import Deadline
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain
@@ -52,19 +53,22 @@ class NumericIKInput:
 _SPEC_FIELDS = {f.name for f in fields(NumericIKInput)}
 
 
-def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: NumericIKInput) -> NumericIKResult:
-    """Numeric IK of one target pose (4, 4) [m] by ``spec.method``.
+def solve_numeric(
+    chain: Chain, transform_hand_to_world: FloatArray, spec: NumericIKInput, *, deadline: Deadline | None = None
+) -> NumericIKResult:
+    """Numeric IK of one target pose (4, 4) [m] by ``spec.method``, stopping when ``deadline`` expires.
 
     Raises:
         InvalidInputError: malformed options, or options the method does not have (phi or axis_tolerance with
             mink).
         NotSRSError: a phi target on a chain that is not SRS.
+        DeadlineExceeded: ``deadline`` expired or was cancelled.
     """
     q0 = None if spec.q0 is None else np.asarray(spec.q0, dtype=float)
     if spec.method == "ipopt":
         # Every IpoptIKInput option of the same name comes from the shared spec (q0 as an array).
         shared = {f.name: getattr(spec, f.name) for f in fields(IpoptIKInput) if f.name in _SPEC_FIELDS}
-        return solve_ipopt(chain, transform_hand_to_world, IpoptIKInput(**{**shared, "q0": q0}))
+        return solve_ipopt(chain, transform_hand_to_world, IpoptIKInput(**{**shared, "q0": q0}), deadline=deadline)
     if spec.method == "mink":
         if spec.phi is not None or spec.phi_interval is not None:
             raise InvalidInputError("phi and phi_interval apply to method ipopt only (mink has no swivel task)")
@@ -86,5 +90,6 @@ def solve_numeric(chain: Chain, transform_hand_to_world: FloatArray, spec: Numer
                 orientation_tolerance=spec.orientation_tolerance,
                 max_time=spec.max_time,
             ),
+            deadline=deadline,
         )
     raise InvalidInputError(f"unknown method {spec.method!r}; numeric methods are ipopt and mink")
