@@ -15,7 +15,7 @@ def max_batch_poses(request: Request) -> int:
     return int(getattr(settings, "max_batch_poses", DEFAULT_MAX_BATCH_POSES))
 
 
-def check_count(what: str, count: int, cap: int) -> None:
-    """A 413 ``too-large`` problem naming the cap when ``count`` exceeds it."""
+def check_count(what: str, count: int, cap: int, setting: str | None = None) -> None:
+    """A 413 ``too-large`` problem naming the cap (and the ``setting`` that raises it) when ``count`` exceeds it."""
     if count > cap:
-        raise TooLargeError(what, count, cap)
+        raise TooLargeError(what, count, cap, setting=setting)

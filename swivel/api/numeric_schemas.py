@@ -19,6 +19,20 @@ def _examples(*bodies: Any) -> Any:
 
 
 _IIWA_POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
+# A 7-joint URDF chain (alternating z and y axes, 0.2 m links), so that generated requests reach URDF parsing.
+_URDF_EXAMPLE = {
+    "urdf": '<robot name="seven">'
+    + "".join(f'<link name="l{i}"/>' for i in range(8))
+    + "".join(
+        f'<joint name="j{i + 1}" type="revolute"><parent link="l{i}"/><child link="l{i + 1}"/>'
+        f'<origin xyz="0 0 {0.2 if i else 0.1}"/><axis xyz="0 {i % 2} {1 - i % 2}"/>'
+        '<limit lower="-2.9" upper="2.9" effort="1" velocity="2"/></joint>'
+        for i in range(7)
+    )
+    + "</robot>",
+    "base_link": "l0",
+    "tip_link": "l7",
+}
 
 
 class UrdfModel(Strict):
@@ -93,6 +107,15 @@ class NumericIKRequest(Strict):
                 "method": "ipopt",
                 "axis_tolerance": {"position": [1e-6, 1e-6, 1e-6], "orientation": [1e-6, 1e-6, None]},
             },
+            {  # mink with a fixed joint (lower == upper) and costs six decades apart
+                "model": {"id": "kuka-iiwa14", "limits": [[-2.9, 2.9], [0.5, 0.5], *[[-2.0, 2.0]] * 5]},
+                "pose": _IIWA_POSE,
+                "method": "mink",
+                "weights": {"position": 1e6, "orientation": 1.0, "posture": 1e-3},
+                "max_time": 0.3,
+            },
+            {"model": _URDF_EXAMPLE, "pose": {"position": [0.1, 0.2, 0.5], "quaternion": [1, 0, 0, 0]}},
+            {"model": _URDF_EXAMPLE, "pose": _IIWA_POSE, "method": "mink", "max_time": 0.3},
         )
     )
 

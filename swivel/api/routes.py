@@ -172,9 +172,14 @@ def check_feasible(model: ArmModel, resolution: Resolution, row: int = 0) -> Non
         )
 
 
-@router.api_route("/healthz", methods=["GET", "HEAD"], tags=["service"], summary="Liveness")
+@router.get("/healthz", tags=["service"], summary="Liveness")
 async def healthz() -> dict[str, str]:  # async: answers on the event loop even when the thread pool is busy
     return {"status": "ok"}
+
+
+@router.head("/healthz", include_in_schema=False)  # probes that send HEAD (the GET above documents it)
+async def healthz_head() -> Response:
+    return Response(media_type="application/json")
 
 
 @router.get(
@@ -300,7 +305,7 @@ def _batch_precheck(request: Request, data: Any) -> None:
     """The pose cap, on the parsed JSON before the full validation (100,001 poses are a 413, not a 422)."""
     poses = data.get("poses") if isinstance(data, dict) else None
     if isinstance(poses, list):
-        check_count("poses", len(poses), max_batch_poses(request))
+        check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
 
 
 @router.post(
