@@ -23,7 +23,7 @@ def test_a_deadline_expires_after_its_seconds():
     assert 0 < deadline.remaining() <= 0.05 and not deadline.expired()
     time.sleep(0.06)
     assert deadline.expired() and deadline.remaining() == 0.0
-    with pytest.raises(DeadlineExceeded, match="within its deadline of 0.05 s"):
+    with pytest.raises(DeadlineExceeded, match=r"within its deadline of 0\.05 s"):
         deadline.check()
 
 

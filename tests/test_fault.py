@@ -10,6 +10,7 @@ timeout.
 
 from __future__ import annotations
 
+import contextlib
 import resource
 import socket
 import threading
@@ -191,9 +192,7 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(guarded_
     closed = 0
     for sock in half_open:
         sock.settimeout(2)
-        try:
+        with contextlib.suppress(OSError):
             closed += sock.recv(100).startswith(b"HTTP/1.1 408")
-        except OSError:
-            pass
         sock.close()
     assert closed == len(half_open)
