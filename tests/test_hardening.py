@@ -116,9 +116,9 @@ def test_numeric_mink_with_extreme_weights_converges_or_is_not_converged(client,
     response = client.post(
         "/v1/ik/numeric", json={"model": "kuka-iiwa14", "pose": IIWA_POSE, "method": "mink", "weights": weights}
     )
-    assert response.status_code in (200, 422), response.text  # was a 500 (mink.NoSolutionFound)
-    if response.status_code == 422:
-        assert_problem(response, 422, "not-converged")
+    assert response.status_code in (200, 422, 504), response.text  # was a 500 (mink.NoSolutionFound)
+    if response.status_code != 200:  # slow convergence of the cheap task: max_time's 504 with the best residual
+        assert_problem(response, response.status_code, "not-converged" if response.status_code == 422 else "deadline")
 
 
 def test_urdf_limits_of_1e308_are_an_invalid_model(client):

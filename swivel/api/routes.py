@@ -317,8 +317,8 @@ def _batch_precheck(request: Request, data: Any) -> None:
     openapi_extra=body_schema(schemas.BatchRequest),
 )
 def ik_batch(
+    work: Annotated[Work, Depends(guarded("batch"))],  # first: a slot before the body is parsed
     request: Annotated[schemas.BatchRequest, Depends(json_body(schemas.BatchRequest, _batch_precheck))],
-    work: Annotated[Work, Depends(guarded("batch"))],
 ) -> Response:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
 

@@ -30,7 +30,7 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 from starlette.exceptions import HTTPException
-from starlette.requests import Request
+from starlette.requests import ClientDisconnect, Request
 
 from swivel.deadline import Deadline
 from swivel.errors import DeadlineExceeded, TooLargeError
@@ -182,6 +182,13 @@ async def _cancel_on_disconnect(request: Request, deadline: Deadline) -> None:
     deadline.cancel("the client disconnected")
 
 
+async def _read_body(request: Request) -> bytes:
+    try:
+        return await request.body()
+    except ClientDisconnect:  # as FastAPI does: a 400, which the service logs as 499 (nobody reads it)
+        raise HTTPException(400, "the client disconnected during the body") from None
+
+
 def guarded(kind: str, limit: int | None = None) -> Callable[[Request], AsyncIterator[Work]]:
     """A FastAPI dependency for a route of expensive work of ``kind`` (see the module docstring).
 
@@ -192,6 +199,9 @@ def guarded(kind: str, limit: int | None = None) -> Callable[[Request], AsyncIte
 
     async def dependency(request: Request) -> AsyncIterator[Work]:
         deadline = request_deadline(request)
+        # The whole body first (cached on the request; FastAPI has read it already for a declared body): a slot is
+        # not held while a slow client sends it, and the disconnect watcher below must not take body messages.
+        await _read_body(request)
         async with _bulkhead(request, kind, limit).slot(deadline):
             watcher = asyncio.ensure_future(_cancel_on_disconnect(request, deadline))
             try:
@@ -238,8 +248,7 @@ def json_body(
         media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
         if media_type != "application/json" and not media_type.endswith("+json"):
             raise HTTPException(415, f"the body must be application/json, not {media_type or 'none'}")
-        body = await request.body()
-        return await run_in_threadpool(parse, request, body)
+        return await run_in_threadpool(parse, request, await _read_body(request))
 
     BODY_MODELS[model.__name__] = model
     return dependency
