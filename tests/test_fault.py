@@ -35,6 +35,7 @@ def guarded_server():
         SWIVEL_REQUEST_TIMEOUT=str(TIMEOUT),
         SWIVEL_HEADER_TIMEOUT="3",
         SWIVEL_BULKHEAD_TRAJECTORY="1",
+        SWIVEL_BULKHEAD_NUMERIC="1",
         SWIVEL_BULKHEAD_QUEUE="0",
         SWIVEL_ACCESS_LOG="false",
     )
@@ -44,14 +45,9 @@ def guarded_server():
 
 def _long_path() -> dict:
     """A Cartesian path within the sub-section budget that takes longer than TIMEOUT to plan."""
-    a = {"position": [0.5, 0.25, 0.35], "quaternion": [0, 1, 0, 0]}
-    b = {"position": [0.5, -0.25, 0.65], "quaternion": [0, 1, 0, 0]}
-    return {
-        "model": "kuka-iiwa14",
-        "poses": [a, b] * 30,
-        "limits": {"acceleration": [5] * 7, "jerk": [50] * 7},
-        "phi_policy": {"type": "max_margin"},
-    }
+    a = {"position": [0.5, 0.1, 0.45], "quaternion": [0, 1, 0, 0]}
+    b = {"position": [0.5, -0.1, 0.55], "quaternion": [0, 1, 0, 0]}  # ~9 s of planning in-process, 708 sub-sections
+    return {"model": "kuka-iiwa14", "poses": [a, b] * 30, "limits": {"acceleration": [5] * 7, "jerk": [50] * 7}}
 
 
 def _expensive(i: int) -> tuple[str, dict]:
@@ -92,8 +88,11 @@ def test_cheap_requests_stay_fast_while_eight_expensive_ones_are_bounded(guarded
         with httpx.Client(base_url=guarded_server.url, timeout=30) as http:
             while not stop.is_set():
                 start = time.perf_counter()
-                statuses.append(http.post(path, json=body).status_code)
+                response = http.post(path, json=body)
+                statuses.append(response.status_code)
                 durations.append(time.perf_counter() - start)
+                if response.status_code == 503:  # as a client should: wait Retry-After seconds
+                    stop.wait(float(response.headers["retry-after"]))
 
     workers = [threading.Thread(target=expensive, args=(i,)) for i in range(8)]
     for worker in workers:
@@ -122,15 +121,18 @@ def test_cheap_requests_stay_fast_while_eight_expensive_ones_are_bounded(guarded
 def test_after_a_504_the_work_stops_within_a_second(guarded_server):
     """One trajectory at a time, no queue: a second plan is a 503 while the first holds the slot; once the first
     has its 504, the slot (and its worker thread) must be free within 1 s, not after the work would have ended."""
+    small = {
+        "model": "kuka-iiwa14",
+        "waypoints": [[0.0] * 7, [0.1] * 7],
+        "limits": {"acceleration": [5] * 7, "jerk": [50] * 7},
+    }
     with httpx.Client(base_url=guarded_server.url, timeout=30) as http:
+        waited = time.monotonic() + 10  # the slot may still be held by an earlier test's work, for <= 1 s
+        while http.post("/v1/trajectories/joint", json=small).status_code == 503 and time.monotonic() < waited:
+            time.sleep(0.05)
         response = http.post("/v1/trajectories/cartesian", json=_long_path())
         assert response.status_code == 504, response.text[:300]
         answered = time.monotonic()
-        small = {
-            "model": "kuka-iiwa14",
-            "waypoints": [[0.0] * 7, [0.1] * 7],
-            "limits": {"acceleration": [5] * 7, "jerk": [50] * 7},
-        }
         while (status := http.post("/v1/trajectories/joint", json=small).status_code) == 503:
             assert time.monotonic() - answered < 1.0, "the abandoned plan still holds its slot"
             time.sleep(0.02)
@@ -182,7 +184,12 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(guarded_
         memory.append(process.memory_info().rss)
         time.sleep(0.05)
     sender.join()
-    print(f"healthz max {1000 * max(latencies):.1f} ms, server RSS max {max(memory) / MIB:.0f} MiB")
+    p50, p99 = np.percentile(latencies, [50, 99])
+    print(
+        f"healthz: {len(latencies)} requests, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms, max"
+        f" {1000 * max(latencies):.1f} ms (slowest at {int(np.argmax(latencies))}); server RSS max"
+        f" {max(memory) / MIB:.0f} MiB"
+    )
     assert max(latencies) < 0.5
     assert max(memory) < 500 * MIB
     # A 431 (or, when the close beat the client's reads, a reset): refused, not parsed.

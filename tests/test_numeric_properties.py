@@ -98,7 +98,7 @@ def test_numeric_ik_answers_a_solution_or_a_documented_error(
     if reachable:
         target = chain_forward(chain, rng.uniform(low, high))
     else:
-        quaternion = rng.normal(size=4) + [0.01, 0, 0, 0]
+        quaternion = rng.normal(size=4) + np.array([0.01, 0, 0, 0])
         target = pose_from_position_quaternion(rng.uniform(-3, 3, 3), quaternion / np.linalg.norm(quaternion))
     spec = NumericIKInput(
         method=method,

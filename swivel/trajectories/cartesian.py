@@ -222,12 +222,18 @@ def _branch_and_phi(
 
 
 def _solve_grid(
-    model: ArmModel, path: PosePath, sections: list[tuple[float, float]], policy: PhiPolicy, q0: FloatArray | None
+    model: ArmModel,
+    path: PosePath,
+    sections: list[tuple[float, float]],
+    policy: PhiPolicy,
+    q0: FloatArray | None,
+    token: Deadline | None = None,
 ) -> tuple[int, _Grid]:
     s, section = _grid_s(sections)
     poses = path.at(s)
     spacings = PHI_SPACINGS if policy.kind in ("closest_q", "max_margin") else PHI_SPACINGS[-1:]
     for attempt, spacing in enumerate(spacings):
+        check(token)
         try:
             branch, phi = _branch_and_phi(model, path, s, section, poses, policy, q0, spacing)
             return branch, _follow(model, path, s, section, poses, branch, phi, len(sections))
@@ -443,7 +449,7 @@ def plan_cartesian(
             raise InvalidInputError(f"q0 must have {model.dof} finite values, got shape {reference.shape}")
     path = pose_path(np.asarray(poses, dtype=float))
     sections = _sections(path, interpolation)
-    branch, grid = _solve_grid(model, path, sections, policy, reference)
+    branch, grid = _solve_grid(model, path, sections, policy, reference, deadline)
     check(deadline)
     report(0.4)
     hand_grid = path.at(grid.s)[:, :3, 3]
