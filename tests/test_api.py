@@ -195,7 +195,7 @@ def test_unknown_route_and_method(client):
 def test_problem_types_are_documented(client):
     body = client.get("/problems/unreachable").json()
     assert body["status"] == 422 and body["description"]
-    assert_problem(client.get("/problems/no-such-kind"), 404, "unknown-model")
+    assert_problem(client.get("/problems/no-such-kind"), 404, "not-found")
 
 
 def test_openapi_documents_the_routes(client):

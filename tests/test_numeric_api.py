@@ -149,10 +149,13 @@ def test_nan_is_a_validationassert_problem(client):
 
 def test_docs_examples_answer(client):
     schema = client.get("/openapi.json").json()["components"]["schemas"]["NumericIKRequest"]
-    assert len(schema["examples"]) == 4
-    for example in schema["examples"]:
+    assert len(schema["examples"]) == 7
+    for example in schema["examples"][:4]:
         response = client.post(URL, json=example)
         assert response.status_code == 200, (example, response.text)
+    for example in schema["examples"][4:]:  # mink with a fixed joint and extreme costs, URDF chains: for the fuzzer
+        response = client.post(URL, json=example)
+        assert response.status_code in (200, 422, 504), (example, response.text)
 
 
 def test_problem_types_documented(client):

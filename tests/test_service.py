@@ -77,7 +77,10 @@ def test_the_batch_cap_is_a_setting_and_named(guarded):
     ok = httpx.post(f"{guarded.url}/v1/ik/batch", content=_batch_body(5), headers=headers)
     assert ok.status_code == 200 and len(ok.json()["results"]) == 5
     over = httpx.post(f"{guarded.url}/v1/ik/batch", content=_batch_body(6), headers=headers)
-    assert assert_problem(over, 413, "too-large")["detail"] == "poses: 6 exceeds the cap of 5"
+    assert (
+        assert_problem(over, 413, "too-large")["detail"]
+        == "poses: 6 exceeds the cap of 5 (SWIVEL_MAX_BATCH_POSES raises it)"
+    )
 
 
 def test_the_default_batch_cap_is_ten_thousand(client):

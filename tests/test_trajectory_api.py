@@ -97,7 +97,8 @@ def test_joint_plan_includes_phi_and_hand_pose(client):
     out = client.post("/v1/trajectories/joint", json=body).json()
     q = np.array(out["samples"]["q"])
     fk = forward_kinematics(load_model(body["model"]), q)
-    np.testing.assert_allclose(out["samples"]["phi"], fk.phi, atol=1e-12)
+    phi = np.array([np.nan if v is None else v for v in out["samples"]["phi"]])  # null: undefined (straight arm)
+    np.testing.assert_allclose(phi, np.where(fk.phi_defined, fk.phi, np.nan), atol=1e-12)
     np.testing.assert_allclose([p["matrix"] for p in out["samples"]["hand_pose"]], fk.pose, atol=1e-12)
 
 
