@@ -103,7 +103,9 @@ def test_deadline(client):
     start = time.monotonic()
     response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": pose, "max_time": 0.02, "starts": 64})
     assert time.monotonic() - start < 0.5
-    body = assert_problem(response, 504, "deadline")
+    # The client's own max_time ran out: the solve did not converge (a 422), not a server timeout (504).
+    body = assert_problem(response, 422, "not-converged")
+    assert "max_time" in body["detail"]
     assert body["best"]["position_error"] > 0.1  # the best residual reached before the deadline
 
 
@@ -155,7 +157,7 @@ def test_docs_examples_answer(client):
         assert response.status_code == 200, (example, response.text)
     for example in schema["examples"][4:]:  # mink with a fixed joint and extreme costs, URDF chains: for the fuzzer
         response = client.post(URL, json=example)
-        assert response.status_code in (200, 422, 504), (example, response.text)
+        assert response.status_code in (200, 422), (example, response.text)
 
 
 def test_problem_types_documented(client):

@@ -111,7 +111,7 @@ def test_numeric_ik_answers_a_solution_or_a_documented_error(
     try:
         result = solve_numeric(chain, target, spec)
         check_converged(result)
-    except NotConvergedError:  # DeadlineError included: both are 422 / 504 problems with the best residual
+    except NotConvergedError:  # DeadlineError (max_time) included: a 422 not-converged problem with the best residual
         return
     except InvalidInputError as error:  # documented option errors
         pytest.fail(f"valid options refused: {error}")

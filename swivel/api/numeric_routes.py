@@ -88,7 +88,7 @@ def ik_numeric(request: ns.NumericIKRequest, work: Annotated[Work, Depends(guard
     per-axis boxes on the position error [m] and the orientation error's rotation vector [rad], in the target's
     hand frame or the world, as constraints (null: a free axis, e.g. any rotation about the tool z axis); each
     solution then reports its ``axis_errors``. ``mink`` iterates differential IK from ``q0`` with position and
-    velocity limits. No solution within ``max_time`` or at all: a 504 ``deadline`` / 422 ``not-converged`` problem
+    velocity limits. No solution within ``max_time`` or at all: a 422 ``not-converged`` problem
     with ``best``, the smallest residual reached. More than ``SWIVEL_MAX_NUMERIC_ITERATIONS`` (starts x
     iterations per start) is a 413 before any work.
     """  # a sync endpoint: FastAPI runs it in its thread pool, off the event loop

@@ -104,15 +104,14 @@ KINDS = {
             "Numeric IK did not converge",
             422,
             "No start of the numeric solver reached the tolerance inside the joint limits (the pose may be out of "
-            "reach); `best` gives the smallest residual reached.",
+            "reach), or the request's `max_time` ran out first; `best` gives the smallest residual reached.",
         ),
         ProblemKind(
             "deadline",
             "Deadline exceeded",
             504,
-            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT), or a numeric IK solve "
-            "used up its `max_time` before reaching the tolerance (then `best` gives the smallest residual reached "
-            "so far); retry with less work or more time.",
+            "The request took longer than the server's deadline (SWIVEL_REQUEST_TIMEOUT); its work was stopped. "
+            "Retry with less work.",
         ),
         ProblemKind("not-ready", "Not ready", 503, "The service is still loading models and compiling its kernels."),
         ProblemKind(
@@ -177,8 +176,10 @@ def _slug_for(error: SwivelError) -> str:
         return "infeasible"
     if isinstance(error, PathError):
         return "path-blocked"
-    if isinstance(error, DeadlineError | DeadlineExceeded):
+    if isinstance(error, DeadlineExceeded):
         return "deadline"
+    if isinstance(error, DeadlineError):  # the request's own max_time ran out: not converged, not a server timeout
+        return "not-converged"
     if isinstance(error, NotConvergedError):
         return "not-converged"
     if isinstance(error, InvalidModelError):
