@@ -63,6 +63,36 @@ class Joint:
     velocity: float | None = None
 
 
+@dataclass(frozen=True)
+class CoupledLimit:
+    """A limit on a linear combination of joints: ``lower <= sum_j coefficients[j] * q_j <= upper`` [rad].
+
+    The combination is an angle: it is compared modulo 2 pi, wrapped into ``[lower, lower + 2 pi)``. Example:
+    the human arms' humeral axial rotation ``q1 + q3`` (plane of elevation plus ISB axial rotation).
+
+    Attributes:
+        name: What the combination is, e.g. ``humeral_rotation``.
+        coefficients: One per joint (7); the closed-form solvers take +-1 on the two outer joints of one
+            spherical triple (see ``swivel.solvers.coupled``).
+        lower, upper: Bounds [rad], less than a turn apart.
+    """
+
+    name: str
+    coefficients: tuple[float, ...]
+    lower: float
+    upper: float
+
+    def value(self, q: FloatArray) -> FloatArray:
+        """The combination of configurations ``q`` (..., 7) [rad], wrapped into [lower, lower + 2 pi)."""
+        raw = np.asarray(q, dtype=float) @ np.asarray(self.coefficients, dtype=float)
+        return np.asarray(self.lower + np.mod(raw - self.lower, 2.0 * np.pi))
+
+    @property
+    def half(self) -> float:
+        """Half the range [rad] (normalises the margin)."""
+        return max(0.5 * (self.upper - self.lower), 1e-12)
+
+
 @dataclass(frozen=True, eq=False)
 class ArmModel:
     """A serial revolute chain, validated on construction.
@@ -76,6 +106,7 @@ class ArmModel:
         up: Swivel-angle reference direction in the world frame (unit vector).
         id: Built-in id, if the model came from one.
         description: Free text.
+        coupled_limits: Limits on linear combinations of joints (:class:`CoupledLimit`), besides the boxes.
     """
 
     name: str
@@ -86,6 +117,7 @@ class ArmModel:
     up: FloatArray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
     id: str | None = None
     description: str = ""
+    coupled_limits: tuple[CoupledLimit, ...] = ()
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -173,10 +205,19 @@ class ArmModel:
         return problem
 
     def within_limits(self, q: FloatArray, tolerance: float = 0.0) -> np.ndarray:
-        """Boolean mask (...,) of configurations inside every position limit (with ``tolerance`` [rad])."""
+        """Boolean mask (...,) of configurations inside every position and coupled limit (``tolerance`` [rad])."""
         q = np.asarray(q, dtype=float)
-        inside = (q >= self.lower - tolerance) & (q <= self.upper + tolerance)
-        return np.asarray(np.all(inside, axis=-1))
+        inside = np.all((q >= self.lower - tolerance) & (q <= self.upper + tolerance), axis=-1)
+        for limit in self.coupled_limits:
+            inside &= coupled_inside(limit, q, tolerance)
+        return np.asarray(inside)
+
+
+def coupled_inside(limit: CoupledLimit, q: FloatArray, tolerance: float = 0.0) -> np.ndarray:
+    """Whether configurations ``q`` (..., 7) satisfy ``limit`` (within ``tolerance`` [rad] at both ends)."""
+    raw = np.asarray(q, dtype=float) @ np.asarray(limit.coefficients, dtype=float)
+    shifted = np.mod(raw - (limit.lower - tolerance), 2.0 * np.pi)
+    return np.asarray(shifted <= limit.upper - limit.lower + 2.0 * tolerance)
 
 
 def _validate(model: ArmModel) -> None:
@@ -222,6 +263,27 @@ def _validate(model: ArmModel) -> None:
             pose_from_matrix(getattr(model, label), label)  # offsets up to MAX_POSITION: site or map frames
         except InvalidInputError as exc:
             raise InvalidModelError(str(exc)) from exc
+    _validate_coupled(model)
     up = np.asarray(model.up, dtype=float)
     if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) < 1e-12:
         raise InvalidModelError(f"up must be a finite non-zero 3-vector, got {up.tolist()}")
+
+
+def _validate_coupled(model: ArmModel) -> None:
+    names = [c.name for c in model.coupled_limits]
+    if len(set(names)) != len(names) or any(not n for n in names):
+        raise InvalidModelError(f"coupled limit names must be non-empty and distinct, got {names}")
+    for limit in model.coupled_limits:
+        label = f"coupled limit {limit.name!r}"
+        coefficients = np.asarray(limit.coefficients, dtype=float)
+        if coefficients.shape != (len(model.joints),) or not np.all(np.isfinite(coefficients)):
+            raise InvalidModelError(f"{label}: needs {len(model.joints)} finite coefficients, got {list(coefficients)}")
+        if not np.any(coefficients):
+            raise InvalidModelError(f"{label}: the coefficients are all zero")
+        if not (np.isfinite(limit.lower) and np.isfinite(limit.upper) and max(abs(limit.lower), abs(limit.upper)) <= MAX_ANGLE):
+            raise InvalidModelError(f"{label}: bounds must be finite and at most {MAX_ANGLE:g} rad in size")
+        if not 0.0 <= limit.upper - limit.lower < 2.0 * np.pi:
+            raise InvalidModelError(
+                f"{label}: needs lower <= upper less than a turn apart (the combination is an angle), "
+                f"got [{limit.lower:.6g}, {limit.upper:.6g}] rad"
+            )

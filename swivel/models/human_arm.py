@@ -1,10 +1,15 @@
-"""The 7-DOF human arm of seed 004 (Bazaine Zea 1999), left and right, scaled to a person.
+"""The built-in 7-DOF human arms, left and right, scaled to a person, and the seed thesis's chain.
 
-Chain (modified DH, digest section 2.3): every a = 0; alpha_{i-1} = 0, 90, 90, -90, 90, -90, 90 deg;
-d3 = l1 (upper arm), d5 = l2 (forearm), and the hand frame l3 beyond the wrist along z7 (the thesis's
-row 8, kept as the tool). Base frame at the shoulder: X forward, Y left, Z up; q = 0 hangs the arm along -Z.
+Anatomical arms (``human-arm-left``, ``human-arm-right``): joint zeros and directions follow ISB
+(Wu et al. 2005) and MoBL-ARMS (Holzbaur et al. 2005): plane of elevation, elevation, axial rotation
+(shoulder, thorax Y-X-Y), elbow flexion, forearm pronation from the thumb-up neutral, wrist flexion then
+deviation (Z-X). Base frame at the shoulder centre: X forward, Y left, Z up, for both arms. The left arm is
+built below; the right arm is its mirror image (:func:`swivel.kinematics.mirror.mirror_model`), so
+``FK_right(q) = S FK_left(q) S`` (S: y -> -y) with the same joint values and limits.
 
-Segment lengths and joint limits are derived in ``docs/human-arm.md`` from ``shared/references``.
+Seed arm (``human-arm-seed``): the thesis's chain and frames exactly (Bazaine Zea 1999, modified DH, every
+a = 0, alpha = 0, 90, 90, -90, 90, -90, 90 deg, d3 = upper arm, d5 = forearm, the grip point along z7), left
+arm, no joint limits (the thesis has none). Conventions, ranges and sources: ``docs/human-arm.md``.
 """
 
 from __future__ import annotations
@@ -14,10 +19,11 @@ from collections.abc import Mapping
 import numpy as np
 
 from swivel.errors import InvalidModelError
-from swivel.kinematics.model import ArmModel, Joint
+from swivel.kinematics.mirror import mirror_model
+from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
 from swivel.kinematics.rotations import homogeneous
 
-#: Default stature [m]: 50th-percentile adult male (Huston 2009, via shared/references section 3.2).
+#: Default stature [m]: 50th-percentile adult male (Huston 2009).
 DEFAULT_HEIGHT = 1.759
 #: Segment length / stature (Drillis & Contini 1966 in Winter, Fig. 4.1): upper arm, forearm.
 UPPER_ARM_RATIO = 0.186
@@ -32,23 +38,31 @@ JOINT_NAMES = (
     "shoulder_rotation",
     "elbow_flexion",
     "forearm_pronation",
-    "wrist_bend",
-    "hand_roll",
+    "wrist_flexion",
+    "wrist_deviation",
 )
 
-#: Left-arm limits [deg]; derivation and sources in docs/human-arm.md.
-LEFT_LIMITS_DEG = (
-    (-40.0, 130.0),  # plane of elevation: horizontal adduction 130 from abduction .. horizontal abduction 40
-    (0.0, 180.0),  # elevation: hanging .. overhead (AAOS flexion / abduction 180)
-    (-90.0, 160.0),  # humeral rotation envelope: ER 90 / IR 70 about planes 0..90 deg
+#: Joint limits [deg], both arms; sources in docs/human-arm.md.
+LIMITS_DEG = (
+    (-90.0, 130.0),  # plane of elevation: 0 abduction plane, + anterior (MoBL-ARMS elv_angle)
+    (0.0, 180.0),  # elevation: 0 hanging (AAOS flexion / abduction 180; MoBL-ARMS shoulder_elv)
+    (-180.0, 180.0),  # ISB axial rotation: bounded through the coupled humeral rotation below
     (0.0, 150.0),  # elbow flexion (AAOS 0 .. 150)
-    (-80.0, 80.0),  # supination 80 (-) .. pronation 80 (+) (AAOS)
+    (-80.0, 80.0),  # supination 80 (-) .. pronation 80 (+) from thumb-up neutral (AAOS)
     (-70.0, 80.0),  # wrist extension 70 (-) .. flexion 80 (+) (AAOS)
-    (-30.0, 30.0),  # direction of the wrist bend away from the flexion plane (see docs)
+    (-20.0, 30.0),  # radial deviation 20 (-) .. ulnar deviation 30 (+) (AAOS)
 )
+#: Humeral axial rotation q1 + q3 (MoBL-ARMS shoulder_rot: the rotation with the plane of elevation undone)
+#: [deg]: external 90 (-) .. internal 70 (+) (AAOS).
+HUMERAL_ROTATION_DEG = (-90.0, 70.0)
 
-_ALPHAS_DEG = (0.0, 90.0, 90.0, -90.0, 90.0, -90.0, 90.0)
-_MIRRORED = (0, 2, 4, 6)  # joints 1, 3, 5, 7 change sign between left and right
+# The left chain (modified DH): alpha_{i-1} [deg], theta offset [deg], and which segment is d_i.
+_ANATOMICAL_ALPHAS_DEG = (0.0, 90.0, -90.0, 90.0, -90.0, 90.0, 90.0)
+_ANATOMICAL_OFFSETS_DEG = (90.0, 0.0, 90.0, 0.0, 90.0, 90.0, 0.0)
+_SEED_ALPHAS_DEG = (0.0, 90.0, 90.0, -90.0, 90.0, -90.0, 90.0)
+#: The hand frame in joint frame 7 (a quarter turn about y7): fingers along x7, palm normal along -z7.
+_HAND_IN_J7 = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+_SEED_NAMES = tuple(f"theta{i}" for i in range(1, 8))
 
 
 def segment_lengths(
@@ -80,14 +94,24 @@ def segment_lengths(
     return values
 
 
-def side_limits(side: str) -> list[tuple[float, float]]:
-    """Joint limits [rad] of the ``left`` or ``right`` arm (right = left mirrored on joints 1, 3, 5, 7)."""
-    limits = [(np.radians(lo), np.radians(hi)) for lo, hi in LEFT_LIMITS_DEG]
-    if side == "right":
-        limits = [(-hi, -lo) if i in _MIRRORED else (lo, hi) for i, (lo, hi) in enumerate(limits)]
-    elif side != "left":
-        raise InvalidModelError(f"side must be 'left' or 'right', got {side!r}")
-    return limits
+def _limits_rad(limits: list[tuple[float, float]] | None) -> list[tuple[float, float]]:
+    if limits is not None:
+        return limits
+    return [(float(np.radians(lo)), float(np.radians(hi))) for lo, hi in LIMITS_DEG]
+
+
+def humeral_rotation_limit() -> CoupledLimit:
+    """The coupled limit on the humeral axial rotation q1 + q3 [rad] (AAOS external 90, internal 70 deg)."""
+    lo, hi = np.radians(HUMERAL_ROTATION_DEG)
+    return CoupledLimit("humeral_rotation", (1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0), float(lo), float(hi))
+
+
+def _describe(side: str, lengths: tuple[float, float, float]) -> str:
+    upper_arm, forearm, hand = lengths
+    return (
+        f"7-DOF {side} human arm, ISB / MoBL-ARMS joint conventions, base at the {side} shoulder: X forward, "
+        f"Y left, Z up. Segments [m]: upper_arm {upper_arm:.4f}, forearm {forearm:.4f}, hand {hand:.4f}."
+    )
 
 
 def human_arm(
@@ -96,22 +120,68 @@ def human_arm(
     lengths: Mapping[str, float] | None = None,
     limits: list[tuple[float, float]] | None = None,
 ) -> ArmModel:
-    """The seed-004 arm for ``side``, scaled by ``height`` [m] or explicit segment ``lengths`` [m]."""
+    """The anatomical arm for ``side``, scaled by ``height`` [m] or explicit segment ``lengths`` [m].
+
+    Zero posture: arm hanging, elbow straight, forearm in neutral (thumb forward, palm toward the body),
+    wrist straight. Hand frame: z toward the fingertips, x out of the palm, y = z x x (toward the little finger
+    on the left hand, the thumb on the right).
+    """
+    if side not in ("left", "right"):
+        raise InvalidModelError(f"side must be 'left' or 'right', got {side!r}")
+    segments = segment_lengths(height, lengths)
+    upper_arm, forearm, hand = segments
+    d = (0.0, 0.0, upper_arm, 0.0, forearm, 0.0, 0.0)
+    joints = tuple(
+        Joint(
+            name=name,
+            a=0.0,
+            alpha=float(np.radians(alpha)),
+            d=di,
+            theta_offset=float(np.radians(offset)),
+            lower=lo,
+            upper=hi,
+        )
+        for name, alpha, offset, di, (lo, hi) in zip(
+            JOINT_NAMES, _ANATOMICAL_ALPHAS_DEG, _ANATOMICAL_OFFSETS_DEG, d, _limits_rad(limits), strict=True
+        )
+    )
+    left = ArmModel(
+        name="Human arm (left)",
+        dh_convention="modified",
+        joints=joints,
+        base=homogeneous(np.diag([1.0, -1.0, -1.0])),  # joint 1 turns about the downward vertical
+        tool=homogeneous(_HAND_IN_J7, np.array([hand, 0.0, 0.0])),  # z7 is the deviation axis
+        id="human-arm-left",
+        description=_describe("left", segments),
+        coupled_limits=(humeral_rotation_limit(),),
+    )
+    if side == "left":
+        return left
+    return mirror_model(left, "Human arm (right)", "human-arm-right", _describe("right", segments))
+
+
+def seed_arm(
+    height: float | None = None,
+    lengths: Mapping[str, float] | None = None,
+    limits: list[tuple[float, float]] | None = None,
+) -> ArmModel:
+    """The seed thesis's left-arm chain and frames exactly (no joint limits unless ``limits`` [rad] are given)."""
     upper_arm, forearm, hand = segment_lengths(height, lengths)
-    joint_limits = side_limits(side) if limits is None else limits
+    bounds = limits if limits is not None else [(-np.inf, np.inf)] * 7
     d = (0.0, 0.0, upper_arm, 0.0, forearm, 0.0, 0.0)
     joints = tuple(
         Joint(name=name, a=0.0, alpha=float(np.radians(alpha)), d=di, lower=lo, upper=hi)
-        for name, alpha, di, (lo, hi) in zip(JOINT_NAMES, _ALPHAS_DEG, d, joint_limits, strict=True)
+        for name, alpha, di, (lo, hi) in zip(_SEED_NAMES, _SEED_ALPHAS_DEG, d, bounds, strict=True)
     )
     return ArmModel(
-        name=f"Human arm ({side}), seed-004 chain",
+        name="Human arm (left), seed-004 chain",
         dh_convention="modified",
         joints=joints,
         tool=homogeneous(translation=np.array([0.0, 0.0, hand])),
-        id=f"human-arm-{side}",
+        id="human-arm-seed",
         description=(
-            f"7-DOF {side} human arm (Bazaine Zea 1999), base at the {side} shoulder: X forward, Y left, "
-            f"Z up. Segments [m]: upper_arm {upper_arm:.4f}, forearm {forearm:.4f}, hand {hand:.4f}."
+            "The thesis's 7-DOF left arm (Bazaine Zea 1999) with its own frames: base at the left shoulder, "
+            f"X forward, Y left, Z up, q = 0 hanging with the palm forward; no joint limits. Segments [m]: "
+            f"upper_arm {upper_arm:.4f}, forearm {forearm:.4f}, hand {hand:.4f}."
         ),
     )

@@ -6,12 +6,14 @@ A specification is plain data, as it arrives from JSON:
 * ``{"id": "human-arm-left", "height": 1.80}``, ``{"id": ..., "lengths": {"upper_arm": 0.3, ...}}``,
   ``{"id": ..., "limits": [[lower, upper], ...7]}`` [m, rad]
 * ``{"name": ..., "dh_convention": "modified" | "standard", "joints": [{"name", "a", "alpha", "d",
-  "theta_offset", "lower", "upper"}, ...7], "base": {"matrix": 4x4}, "tool": {"matrix": 4x4}, "up": [3]}``
+  "theta_offset", "lower", "upper"}, ...7], "base": {"matrix": 4x4}, "tool": {"matrix": 4x4}, "up": [3],
+  "coupled_limits": [{"name", "coefficients": [7], "lower", "upper"}]}``
 """
 
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
@@ -19,17 +21,21 @@ from typing import Any
 import numpy as np
 
 from swivel.errors import InvalidModelError, UnknownModelError
-from swivel.kinematics.model import ArmModel, Joint
-from swivel.models.human_arm import human_arm
+from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
+from swivel.models.human_arm import human_arm, seed_arm
 from swivel.models.kuka import KUKA_IDS, kuka_iiwa
 
-_HUMAN_IDS = {"human-arm-left": "left", "human-arm-right": "right"}
+_HUMAN_IDS = {"human-arm-left": "left", "human-arm-right": "right", "human-arm-seed": "seed"}
+#: Human models: their hand frame is anatomical (z toward the fingertips, x out of the palm).
+HUMAN_MODEL_IDS: tuple[str, ...] = tuple(_HUMAN_IDS)
 BUILTIN_MODEL_IDS: tuple[str, ...] = (*_HUMAN_IDS, *KUKA_IDS)
 
 
 def _builtin_factory(model_id: str) -> Callable[..., ArmModel]:
     if model_id in _HUMAN_IDS:
         side = _HUMAN_IDS[model_id]
+        if side == "seed":
+            return seed_arm
         return lambda **kw: human_arm(side=side, **kw)
     if model_id in KUKA_IDS:
         return lambda **kw: kuka_iiwa(model_id)
@@ -66,13 +72,8 @@ def builtin_model(
     if limits is None:
         return model
     pairs = _limits(limits, model.dof)
-    joints = tuple(
-        Joint(j.name, j.a, j.alpha, j.d, j.theta_offset, lo, hi, j.velocity)
-        for j, (lo, hi) in zip(model.joints, pairs, strict=True)
-    )
-    return ArmModel(
-        model.name, model.dh_convention, joints, model.base, model.tool, model.up, model.id, model.description
-    )
+    joints = tuple(replace(j, lower=lo, upper=hi) for j, (lo, hi) in zip(model.joints, pairs, strict=True))
+    return replace(model, joints=joints)
 
 
 def _matrix(value: Any, label: str) -> np.ndarray:
@@ -101,6 +102,7 @@ def inline_model(spec: dict[str, Any]) -> ArmModel:
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise InvalidModelError(f"inline model joints are malformed: {exc}") from exc
+    coupled = _coupled_limits(spec.get("coupled_limits") or [])
     base = _matrix(spec["base"], "base") if spec.get("base") is not None else np.eye(4)
     tool = _matrix(spec["tool"], "tool") if spec.get("tool") is not None else np.eye(4)
     up = np.asarray(spec["up"], dtype=float) if spec.get("up") is not None else np.array([0.0, 0.0, 1.0])
@@ -111,7 +113,24 @@ def inline_model(spec: dict[str, Any]) -> ArmModel:
         base=base,
         tool=tool,
         up=up,
+        coupled_limits=coupled,
     )
+
+
+def _coupled_limits(specs: Any) -> tuple[CoupledLimit, ...]:
+    """Coupled limits from ``[{"name", "coefficients": [7], "lower", "upper"}]`` [rad]."""
+    try:
+        return tuple(
+            CoupledLimit(
+                name=str(c.get("name") or f"coupled_{i + 1}"),
+                coefficients=tuple(float(v) for v in c["coefficients"]),
+                lower=float(c["lower"]),
+                upper=float(c["upper"]),
+            )
+            for i, c in enumerate(specs)
+        )
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise InvalidModelError(f"coupled_limits are malformed (need coefficients, lower, upper): {exc}") from exc
 
 
 @lru_cache(maxsize=512)

@@ -23,7 +23,7 @@ from typing import Protocol
 import numpy as np
 
 from swivel.errors import InvalidInputError, NotSRSError, UnreachableError
-from swivel.kinematics.model import ArmModel
+from swivel.kinematics.model import ArmModel, coupled_inside
 from swivel.kinematics.rotations import FloatArray
 from swivel.kinematics.srs import SRSGeometry
 from swivel.kinematics.swivel_angle import MIN_SHOULDER_WRIST, PARALLEL_TOLERANCE, STRAIGHT_ARM_TOLERANCE
@@ -181,6 +181,8 @@ def solve_at_phi(model: ArmModel, poses: FloatArray, phi: FloatArray) -> ClosedF
         result.wrist_singular,
         result.phi_fallback,
     )
+    for limit in model.coupled_limits:  # the kernel checks the per-joint limits
+        result.within_limits[...] &= coupled_inside(limit, result.q, LIMIT_TOLERANCE)
     return result
 
 

@@ -36,7 +36,7 @@ UPPER_ARM_RATIO = 0.186
 
 def default_head(model: ArmModel) -> FloatArray:
     """Virtual head target [m] in the world frame of a built-in human arm (scaled by its upper arm)."""
-    side = {"human-arm-left": 1.0, "human-arm-right": -1.0}.get(model.id or "")
+    side = {"human-arm-left": 1.0, "human-arm-right": -1.0, "human-arm-seed": 1.0}.get(model.id or "")
     if side is None:
         raise InvalidInputError(
             "the natural objective needs a human-arm model, or an explicit head target [m] for other models"

@@ -28,6 +28,7 @@ from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import kernel_constants
+from swivel.solvers.coupled_resolve import CoupledOutcome, Objectives, resolve_coupled
 from swivel.solvers.natural import natural_phi
 from swivel.solvers.redundancy_kernel import MAX_INTERVALS, resolve_batch
 
@@ -106,6 +107,7 @@ class Resolution:
         joint_ever_within: Whether joint j is inside its limits for some phi on some branch (N, 7).
         closest_q, closest_phi, closest_violation: For infeasible poses, the evaluated configuration with the
             smallest limit violation (normalised by half-range, as the margin).
+        coupled_ever_within: Whether coupled limit k holds for some phi on some branch (N, L).
     """
 
     interval_array: FloatArray
@@ -120,6 +122,7 @@ class Resolution:
     closest_q: FloatArray
     closest_phi: FloatArray
     closest_violation: FloatArray
+    coupled_ever_within: np.ndarray | None = None
 
     @property
     def status(self) -> list[str]:
@@ -207,6 +210,16 @@ def resolve(
         closest_phi,
         closest_violation,
     )
+    coupled_ever_within = None
+    if model.coupled_limits:
+        outcome = _with_coupled(model, poses, objective, sequence, (weights, phi0, q_ref, q_weights), intervals, counts, reachable)
+        intervals, counts = _pack(outcome.intervals)
+        best_phi, best_q, best_cost = outcome.best_phi, outcome.best_q, outcome.best_cost
+        coupled_ever_within = outcome.coupled_ever_within
+        redone = ~np.isfinite(best_cost).any(axis=1)
+        closest_q = np.where(redone[:, None], outcome.closest_q, closest_q)
+        closest_phi = np.where(redone, outcome.closest_phi, closest_phi)
+        closest_violation = np.where(redone, outcome.closest_violation, closest_violation)
     finite = np.isfinite(best_cost)
     lowest = np.where(finite, best_cost, np.inf).min(axis=1)
     ties = finite & (best_cost <= (lowest + 1e-12 * np.maximum(1.0, np.abs(lowest)))[:, None])
@@ -224,13 +237,51 @@ def resolve(
         closest_q=closest_q,
         closest_phi=closest_phi,
         closest_violation=closest_violation,
+        coupled_ever_within=coupled_ever_within,
     )
+
+
+def _with_coupled(
+    model: ArmModel,
+    poses: FloatArray,
+    objective: Objective,
+    sequence: bool,
+    kernel_objective: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+    intervals: FloatArray,
+    counts: np.ndarray,
+    reachable: np.ndarray,
+) -> CoupledOutcome:
+    n = poses.shape[0]
+    lists = [[[(lo, hi) for lo, hi in intervals[r, b, : counts[r, b]].tolist()] for b in range(8)] for r in range(n)]
+    feasible = [r for r in range(n) if counts[r].any()]
+    return resolve_coupled(
+        model, poses, Objectives(*kernel_objective), sequence, lists, feasible, np.flatnonzero(reachable).tolist()
+    )
+
+
+def _pack(lists: list[list[list[tuple[float, float]]]]) -> tuple[FloatArray, np.ndarray]:
+    """Interval lists (N, 8, k) as the padded array and counts of :class:`Resolution`."""
+    n = len(lists)
+    capacity = max([MAX_INTERVALS, *(len(b) for row in lists for b in row)])
+    array, counts = np.zeros((n, 8, capacity, 2)), np.zeros((n, 8), dtype=np.int64)
+    for r, row in enumerate(lists):
+        for b, items in enumerate(row):
+            counts[r, b] = len(items)
+            if items:
+                array[r, b, : len(items)] = items
+    return array, counts
 
 
 def blocking_message(model: ArmModel, resolution: Resolution, row: int) -> str:
     """Why pose ``row`` is infeasible: the joints whose limits exclude every phi, and the closest alternative."""
     blocked = [j for j in range(model.dof) if not resolution.joint_ever_within[row, j]]
     names = [f"joint {j + 1} ({model.joints[j].name})" for j in blocked]
+    if resolution.coupled_ever_within is not None:
+        names += [
+            f"coupled limit {limit.name} ({_combination(limit.coefficients)})"
+            for limit, ever in zip(model.coupled_limits, resolution.coupled_ever_within[row].tolist(), strict=True)
+            if not ever
+        ]
     if len(names) == 1:
         reason = f"{names[0]} limits exclude every phi on every branch"
     elif names:
@@ -241,3 +292,14 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int) -> str:
         f"{reason}; the closest configuration violates its limits by {resolution.closest_violation[row]:.3g} "
         f"of a half-range at phi = {resolution.closest_phi[row]:.6g} rad"
     )
+
+
+def _combination(coefficients: tuple[float, ...]) -> str:
+    """``q1 + q3`` for coefficients (1, 0, 1, 0, 0, 0, 0)."""
+    terms = [(c, j + 1) for j, c in enumerate(coefficients) if c != 0]
+    text = ""
+    for k, (c, j) in enumerate(terms):
+        sign = "-" if c < 0 else ("+" if k else "")
+        size = "" if abs(c) == 1 else f"{abs(c):g} "
+        text += f"{' ' if k else ''}{sign}{' ' if k else ''}{size}q{j}"
+    return text.strip()
