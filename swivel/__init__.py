@@ -15,11 +15,12 @@ from swivel.errors import (
     UnknownModelError,
     UnreachableError,
 )
+from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
 from swivel.kinematics.fk import FKResult, forward_kinematics
-from swivel.kinematics.model import ArmModel, Joint
+from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
 from swivel.kinematics.pose import pose_from_matrix, pose_from_position_quaternion
 from swivel.kinematics.swivel_angle import swivel_angle
-from swivel.models import BUILTIN_MODEL_IDS, builtin_model, human_arm, kuka_iiwa, load_model
+from swivel.models import BUILTIN_MODEL_IDS, builtin_model, human_arm, kuka_iiwa, load_model, seed_arm
 from swivel.solvers.closed_form import BRANCHES, ClosedFormIK, solve_at_phi
 from swivel.solvers.redundancy import Objective, Resolution, resolve
 from swivel.trajectories import (
@@ -44,6 +45,7 @@ __all__ = [
     "CartesianLimits",
     "CartesianTrajectory",
     "ClosedFormIK",
+    "CoupledLimit",
     "FKResult",
     "InfeasibleError",
     "InvalidInputError",
@@ -68,10 +70,12 @@ __all__ = [
     "load_model",
     "plan_cartesian",
     "plan_waypoints",
+    "pose_from_hand_vectors",
     "pose_from_matrix",
     "pose_from_position_quaternion",
     "resolve",
     "sample_joint_trajectory",
+    "seed_arm",
     "solve_at_phi",
     "swivel_angle",
 ]

@@ -1,6 +1,7 @@
 """The ``swivel`` command line: serve, models, fk, ik, sweep, plan. Same core as the HTTP API.
 
-Errors print one line on stderr (``swivel: error: ...``) and exit with status 2.
+Errors print one line on stderr (``swivel: error: ...``) and exit with status 2; when nothing solves (no
+branch within the limits at --phi, or an infeasible pose) ``swivel: no solution: ...`` and status 1.
 """
 
 from __future__ import annotations
@@ -15,8 +16,10 @@ from typing import Any
 import numpy as np
 
 from swivel.errors import SwivelError
+from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
 from swivel.kinematics.fk import forward_kinematics
-from swivel.kinematics.model import ArmModel
+from swivel.kinematics.limit_check import degrees_hint, describe, violations
+from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import pose_from_matrix, pose_from_position_quaternion
 from swivel.kinematics.rotations import FloatArray
 from swivel.models import BUILTIN_MODEL_IDS, load_model
@@ -28,6 +31,10 @@ from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 class CLIError(Exception):
     """A user error to report in one line."""
+
+
+class NoSolution(Exception):
+    """Nothing solves (exit status 1): the reason, in the user's units."""
 
 
 def _read_json(text_or_path: str, what: str) -> Any:
@@ -56,14 +63,32 @@ def _angle_out(values: FloatArray, degrees: bool) -> list[float]:
     return [float(v) for v in (np.degrees(values) if degrees else np.asarray(values))]
 
 
+def _scalar_out(value: float | None, degrees: bool) -> float | None:
+    return None if value is None else (float(np.degrees(value)) if degrees else float(value))
+
+
+def _phi_in(value: float, degrees: bool) -> float:
+    """A swivel angle from the command line [rad]: at most 1000 rad in size (else a unit mistake)."""
+    phi = float(_angle_in([value], degrees)[0])
+    if not np.isfinite(phi) or abs(phi) > MAX_ANGLE:
+        limit = f"{np.degrees(MAX_ANGLE):.6g} deg" if degrees else f"{MAX_ANGLE:g} rad"
+        raise CLIError(f"--phi must be finite and at most {limit} in size, got {value:g}")
+    return phi
+
+
 def _pose(args: argparse.Namespace) -> FloatArray:
+    anatomical = args.palm_normal is not None or args.fingers is not None
     given = [
         args.pose_file is not None,
         args.matrix is not None,
-        args.position is not None or args.quaternion is not None,
+        args.quaternion is not None,
+        anatomical,
     ]
     if sum(given) > 1:
-        raise CLIError("give the pose one way only: --position/--quaternion, --matrix, or --pose-file")
+        raise CLIError(
+            "give the pose one way only: --position/--quaternion, --position/--palm-normal/--fingers, --matrix, "
+            "or --pose-file"
+        )
     if args.pose_file:
         data = _read_json(args.pose_file, "pose")
         if isinstance(data, dict) and "pose" in data:
@@ -72,12 +97,21 @@ def _pose(args: argparse.Namespace) -> FloatArray:
             return pose_from_matrix(data["matrix"])
         if isinstance(data, dict) and "position" in data and "quaternion" in data:
             return pose_from_position_quaternion(data["position"], data["quaternion"])
-        raise CLIError('pose file must hold {"matrix": 4x4} or {"position": [3], "quaternion": [4]}')
+        if isinstance(data, dict) and {"position", "palm_normal", "fingers"} <= set(data):
+            return pose_from_hand_vectors(data["position"], data["palm_normal"], data["fingers"])
+        raise CLIError(
+            'pose file must hold {"matrix": 4x4}, {"position": [3], "quaternion": [4]} or '
+            '{"position": [3], "palm_normal": [3], "fingers": [3]}'
+        )
     if args.matrix is not None:
         return pose_from_matrix(np.asarray(args.matrix, dtype=float).reshape(4, 4))
     if args.position is not None and args.quaternion is not None:
         return pose_from_position_quaternion(args.position, args.quaternion)
-    raise CLIError("give the pose as --position and --quaternion, --matrix, or --pose-file")
+    if args.position is not None and args.palm_normal is not None and args.fingers is not None:
+        return pose_from_hand_vectors(args.position, args.palm_normal, args.fingers)
+    raise CLIError(
+        "give the pose as --position and --quaternion, --position --palm-normal --fingers, --matrix, or --pose-file"
+    )
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
@@ -127,10 +161,25 @@ def cmd_fk(args: argparse.Namespace) -> int:
         "points": points,
         "phi": None if phi is None else (float(np.degrees(phi)) if args.degrees else phi),
     }
+    outside = violations(model, q[0] if q.ndim == 2 else q)
+    out["within_limits"] = not outside
+    out["outside"] = [
+        {
+            "name": v.name,
+            "joint": v.joint,
+            **{k: _scalar_out(getattr(v, k), args.degrees) for k in ("value", "lower", "upper")},
+        }
+        for v in outside
+    ]
+    hint = degrees_hint(q)
     if args.json:
         print(json.dumps(out))
         return 0
     unit = "deg" if args.degrees else "rad"
+    if outside:
+        print(f"outside the limits: {describe(outside, args.degrees)}")
+    if hint:
+        print(f"hint: {hint}")
     print(f"model: {model.id or model.name}")
     print("hand pose (transform_hand_to_world) [m]:")
     for row in result.pose[0]:
@@ -205,22 +254,11 @@ def cmd_ik(args: argparse.Namespace) -> int:
     require_srs(model)
     pose = _pose(args)[None]
     if args.phi is not None:
-        phi = float(_angle_in([args.phi], args.degrees)[0])
-        result = solve_at_phi(model, pose, np.array([phi]))
-        check_reachable(model, result)
-        pairs = [(0, b) for b in range(len(BRANCHES)) if result.within_limits[0, b] or args.all]
-        solutions = _solution_rows(model, result, pairs, args.degrees)
-        if args.json:
-            print(json.dumps({"solutions": solutions}))
-        elif solutions:
-            _print_solutions(model, solutions, args.degrees)
-        else:
-            print("no solution within the joint limits at this phi (use --all to see all eight branches)")
-        return 0
+        return _ik_at_phi(args, model, pose)
     resolution = resolve(model, pose, _objective(args))
     check_reachable(model, resolution)
     if resolution.status_of(0) == "infeasible":
-        raise CLIError(blocking_message(model, resolution, 0))
+        raise NoSolution(blocking_message(model, resolution, 0, args.degrees))
     ranked = resolution.ranked_branches(0)
     result = solve_at_phi(model, np.repeat(pose, len(ranked), 0), resolution.best_phi[0, ranked])
     solutions = _solution_rows(model, result, list(enumerate(ranked)), args.degrees)
@@ -243,6 +281,33 @@ def cmd_ik(args: argparse.Namespace) -> int:
             text = ", ".join(f"[{lo:.4f}, {hi:.4f}]" for lo, hi in entry["intervals"])
             print(f"  {'/'.join(f'{v:+d}' for v in entry['branch'].values())}: {text}")
     return 0
+
+
+def _ik_at_phi(args: argparse.Namespace, model: ArmModel, pose: FloatArray) -> int:
+    phi = _phi_in(args.phi, args.degrees)
+    result = solve_at_phi(model, pose, np.array([phi]))
+    check_reachable(model, result)
+    unit = "deg" if args.degrees else "rad"
+    solved = _angle_out(result.phi, args.degrees)[0]
+    if abs(phi) > np.pi and not args.json:
+        print(f"phi {args.phi:g} {unit} wrapped to {solved:.6g} {unit}")
+    pairs = [(0, b) for b in range(len(BRANCHES)) if result.within_limits[0, b] or args.all]
+    solutions = _solution_rows(model, result, pairs, args.degrees)
+    if args.json:
+        print(json.dumps({"solutions": solutions}))
+    elif solutions:
+        _print_solutions(model, solutions, args.degrees)
+    if solutions:
+        return 0
+    outside = [violations(model, result.q[0, b]) for b in range(len(BRANCHES))]
+    closest = min(outside, key=len)
+    feasible = resolve(model, pose).intervals_of(0)
+    spans = [f"[{lo:.4f}, {hi:.4f}]" for b in feasible for lo, hi in (_angle_out(np.array(i), args.degrees) for i in b)]
+    where = f"feasible phi [{unit}] on some branch: {', '.join(spans)}" if spans else "no phi is feasible"
+    raise NoSolution(
+        f"no branch within the joint limits at phi = {solved:.6g} {unit}; the closest breaks "
+        f"{describe(closest, args.degrees)}; {where} (--all shows all eight branches)"
+    )
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -392,6 +457,12 @@ def build_parser() -> argparse.ArgumentParser:
     def pose_flags(p: argparse.ArgumentParser) -> None:
         p.add_argument("--position", type=float, nargs=3, metavar=("X", "Y", "Z"), help="hand position [m]")
         p.add_argument("--quaternion", type=float, nargs=4, metavar=("W", "X", "Y", "Z"))
+        p.add_argument(
+            "--palm-normal", type=float, nargs=3, metavar=("X", "Y", "Z"), help="human models: outward palm normal"
+        )
+        p.add_argument(
+            "--fingers", type=float, nargs=3, metavar=("X", "Y", "Z"), help="human models: wrist-to-fingertips"
+        )
         p.add_argument("--matrix", type=float, nargs=16, metavar="M", help="4x4 pose, row major")
         p.add_argument("--pose-file", help='JSON file with {"matrix"} or {"position", "quaternion"}')
 
@@ -444,6 +515,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.func(args))
+    except NoSolution as exc:
+        print(f"swivel: no solution: {exc}", file=sys.stderr)
+        return 1
     except (SwivelError, CLIError) as exc:
         print(f"swivel: error: {exc}", file=sys.stderr)
         return 2

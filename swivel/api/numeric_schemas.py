@@ -6,7 +6,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 
-from swivel.api.schemas import ModelRef, Pose, Strict
+from swivel.api.schemas import ModelRef, PhiIn, Pose, Strict
 from swivel.solvers.numeric.urdf import MAX_URDF_BYTES
 
 #: Server-side cap on ``max_time`` [s]: a request cannot hold a worker longer than this.
@@ -106,8 +106,8 @@ class NumericIKRequest(Strict):
     )
     weights: Weights | None = None
     tolerance: Tolerance | None = None
-    phi: float | None = Field(None, description="ipopt, SRS models: swivel angle [rad] to hold (constraint)")
-    phi_interval: Annotated[list[float], Field(min_length=2, max_length=2)] | None = Field(
+    phi: PhiIn | None = Field(None, description="ipopt, SRS models: swivel angle [rad] to hold (constraint)")
+    phi_interval: Annotated[list[PhiIn], Field(min_length=2, max_length=2)] | None = Field(
         None, description="ipopt, SRS models: [lo, hi] [rad] the swivel angle must lie in"
     )
     max_time: float = Field(1.0, gt=0, le=MAX_TIME_CAP, description=f"deadline [s], at most {MAX_TIME_CAP}")

@@ -11,8 +11,10 @@ from pydantic import BaseModel
 from swivel.api import schemas
 from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.problems import KINDS
-from swivel.errors import InfeasibleError, UnknownModelError
+from swivel.errors import InfeasibleError, InvalidInputError, UnknownModelError
+from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
 from swivel.kinematics.fk import forward_kinematics
+from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.pose import (
     pose_from_matrix,
@@ -21,19 +23,18 @@ from swivel.kinematics.pose import (
     poses_from_positions_quaternions,
 )
 from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
-from swivel.models import BUILTIN_MODEL_IDS, load_model
+from swivel.models import BUILTIN_MODEL_IDS, HUMAN_MODEL_IDS, load_model
 from swivel.plots import sweep_plot
+from swivel.solvers.angles import wrap_to_pi
 from swivel.solvers.closed_form import (
     BRANCHES,
     ClosedFormIK,
     check_reachable,
-    kernel_constants,
     require_srs,
     solve_at_phi,
 )
-from swivel.solvers.closed_form_kernel import JOINTS
+from swivel.solvers.coupled_resolve import total_margin
 from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
-from swivel.solvers.redundancy_kernel import limit_margin
 from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi
 
 router = APIRouter()
@@ -61,15 +62,36 @@ def resolve_model(ref: str | schemas.BuiltinOverride | schemas.InlineModel) -> A
     return load_model(ref if isinstance(ref, str) else ref.model_dump(exclude_none=True))
 
 
-def parse_pose(pose: schemas.MatrixPose | schemas.PositionQuaternionPose) -> FloatArray:
+AnyPose = schemas.MatrixPose | schemas.PositionQuaternionPose | schemas.AnatomicalPose
+
+
+def _anatomical(pose: schemas.AnatomicalPose, model: ArmModel | None, what: str = "pose") -> FloatArray:
+    if model is not None and model.id not in HUMAN_MODEL_IDS:
+        raise InvalidInputError(
+            f"{what}: palm_normal and fingers describe a human hand; model {model.id or model.name!r} is not a "
+            "human arm (give a matrix or a position and quaternion)"
+        )
+    try:
+        return pose_from_hand_vectors(pose.position, pose.palm_normal, pose.fingers)
+    except InvalidInputError as exc:
+        raise InvalidInputError(f"{what}: {exc}") from exc
+
+
+def parse_pose(pose: AnyPose, model: ArmModel | None = None) -> FloatArray:
+    """A validated 4x4 pose; an anatomical pose needs a human ``model``."""
     if isinstance(pose, schemas.MatrixPose):
         return pose_from_matrix(pose.matrix)
+    if isinstance(pose, schemas.AnatomicalPose):
+        return _anatomical(pose, model)
     return pose_from_position_quaternion(pose.position, pose.quaternion)
 
 
-def parse_poses(poses: list[schemas.MatrixPose | schemas.PositionQuaternionPose]) -> FloatArray:
+def parse_poses(poses: list[AnyPose], model: ArmModel | None = None) -> FloatArray:
     """Validated (N, 4, 4) poses, vectorised per kind; an invalid pose is named by its index."""
     out = np.empty((len(poses), 4, 4))
+    for i, p in enumerate(poses):
+        if isinstance(p, schemas.AnatomicalPose):
+            out[i] = _anatomical(p, model, f"poses[{i}]")
     matrices = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.MatrixPose)]
     others = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.PositionQuaternionPose)]
     if matrices:
@@ -114,7 +136,7 @@ def solution_of(model: ArmModel, result: ClosedFormIK, row: int, index: int) -> 
     q = result.q[row, index]
     return schemas.IKSolution(
         q=q.tolist(),
-        limit_margin=float(limit_margin(q, kernel_constants(model)[JOINTS])),
+        limit_margin=float(total_margin(model, q, skip_elbow=False)),
         phi=float(result.phi[row]),
         branch=BRANCH_LABELS[index],
         within_limits=bool(result.within_limits[row, index]),
@@ -228,6 +250,10 @@ def get_model(model_id: str) -> schemas.ModelDetail:
         base=model.base.tolist(),
         tool=model.tool.tolist(),
         up=model.up.tolist(),
+        coupled_limits=[
+            schemas.CoupledLimitOut(name=c.name, coefficients=list(c.coefficients), lower=c.lower, upper=c.upper)
+            for c in model.coupled_limits
+        ],
     )
 
 
@@ -242,6 +268,7 @@ async def fk(request: schemas.FKRequest) -> Response:  # async: one pose, ~0.1 m
     """Hand pose, shoulder/elbow/wrist/hand points [m] and swivel angle phi [rad] for joint values q [rad]."""
     model = resolve_model(request.model)
     result = forward_kinematics(model, request.q)
+    outside = violations(model, np.asarray(request.q))
     return json_response(
         schemas.FKResponse(
             pose=pose_out(result.pose[0]),
@@ -253,8 +280,15 @@ async def fk(request: schemas.FKRequest) -> Response:  # async: one pose, ~0.1 m
             ),
             phi=float(result.phi[0]) if result.phi_defined[0] else None,
             phi_reference="fallback" if result.phi_fallback[0] else "up",
+            within_limits=not outside,
+            outside=[violation_out(v) for v in outside],
+            hint=degrees_hint(np.asarray(request.q)),
         )
     )
+
+
+def violation_out(v: Violation) -> schemas.LimitViolation:
+    return schemas.LimitViolation(name=v.name, joint=v.joint, value=v.value, lower=v.lower, upper=v.upper)
 
 
 @router.post(
@@ -277,25 +311,55 @@ async def ik(request: schemas.IKRequest) -> Response:
     """
     model = resolve_model(request.model)
     require_srs(model)
-    pose = parse_pose(request.pose)[None]
+    pose = parse_pose(request.pose, model)[None]
     if request.phi is not None:
-        result = solve_at_phi(model, pose, np.array([request.phi]))
-        check_reachable(model, result)
-        indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not request.respect_limits]
-        solutions = [solution_of(model, result, 0, b) for b in indices]
-        return json_response(schemas.IKResponse(solutions=solutions), exclude_none=True)
+        return json_response(ik_at_phi(model, pose, request.phi, request.respect_limits), exclude_none=True)
     resolution = resolve(model, pose, objective_of(request.objective))
     check_reachable(model, resolution)
     check_feasible(model, resolution)
     return json_response(
         schemas.IKResponse(
             solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
-            feasible_phi=[
-                schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
-                for b, intervals in enumerate(resolution.intervals_of(0))
-            ],
+            feasible_phi=feasible_sets(resolution),
         ),
         exclude_none=True,
+    )
+
+
+def feasible_sets(resolution: Resolution) -> list[schemas.FeasiblePhi]:
+    return [
+        schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
+        for b, intervals in enumerate(resolution.intervals_of(0))
+    ]
+
+
+def ik_at_phi(model: ArmModel, pose: FloatArray, phi: float, respect_limits: bool) -> schemas.IKResponse:
+    """The branches at ``phi`` (wrapped to (-pi, pi]); with none inside the limits, why and where phi is feasible."""
+    solved = float(wrap_to_pi(np.array(phi)))
+    requested = None if solved == phi else phi
+    result = solve_at_phi(model, pose, np.array([solved]))
+    check_reachable(model, result)
+    indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not respect_limits]
+    solutions = [solution_of(model, result, 0, b) for b in indices]
+    if solutions or not respect_limits:
+        return schemas.IKResponse(solutions=solutions, phi_requested=requested)
+    outside = [violations(model, result.q[0, b]) for b in range(len(BRANCHES))]
+    resolution = resolve(model, pose)
+    fewest = min(range(len(BRANCHES)), key=lambda b: len(outside[b]))
+    where = "no phi" if resolution.status_of(0) == "infeasible" else "other phi (feasible_phi)"
+    detail = (
+        f"no branch is within the joint limits at phi = {solved:.6g} rad; the closest branch breaks "
+        f"{describe(outside[fewest])}; the limits admit {where}"
+    )
+    return schemas.IKResponse(
+        solutions=[],
+        phi_requested=requested,
+        detail=detail,
+        feasible_phi=feasible_sets(resolution),
+        outside=[
+            schemas.BranchViolations(branch=BRANCH_LABELS[b], outside=[violation_out(v) for v in outside[b]])
+            for b in range(len(BRANCHES))
+        ],
     )
 
 
@@ -318,7 +382,7 @@ def ik_batch(
     check_count("poses", len(request.poses), max_poses)
     model = resolve_model(request.model)
     require_srs(model)
-    poses = parse_poses(request.poses)
+    poses = parse_poses(request.poses, model)
     resolution = resolve(model, poses, objective_of(request.objective), sequence=request.sequence)
     statuses = resolution.status
     rows = [i for i, status in enumerate(statuses) if status == "ok"]
@@ -358,7 +422,7 @@ def ik_sweep(request: schemas.SweepRequest, format: Literal["json", "png", "svg"
     """
     model = resolve_model(request.model)
     require_srs(model)
-    pose = parse_pose(request.pose)[None]
+    pose = parse_pose(request.pose, model)[None]
     sweep = sweep_phi(model, pose[0], request.step)
     check_reachable(model, sweep)
     if format != "json":

@@ -6,13 +6,15 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 
-from swivel.kinematics.model import MAX_LENGTH
+from swivel.kinematics.model import MAX_ANGLE, MAX_LENGTH
 
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Quaternion = Annotated[list[float], Field(min_length=4, max_length=4, description="unit quaternion [w, x, y, z]")]
 Row4 = Annotated[list[float], Field(min_length=4, max_length=4)]
 Matrix4 = Annotated[list[Row4], Field(min_length=4, max_length=4, description="4x4 homogeneous transform [m]")]
 JointVector = Annotated[list[float], Field(min_length=7, max_length=7, description="joint values [rad]")]
+#: A swivel angle from a request [rad]: bounded (a larger one is a unit mistake), wrapped to (-pi, pi].
+PhiIn = Annotated[float, Field(ge=-MAX_ANGLE, le=MAX_ANGLE, description="swivel angle [rad], |phi| <= 1000")]
 
 
 class Strict(BaseModel):
@@ -41,16 +43,33 @@ class PositionQuaternionPose(Strict):
     quaternion: Quaternion
 
 
+class AnatomicalPose(Strict):
+    """A hand pose in anatomical terms (human models): unit vectors in the model's base frame."""
+
+    position: Vector3 = Field(description="hand (grip) point in the model's world frame [m]")
+    palm_normal: Vector3 = Field(description="outward normal of the palm (the hand frame's x), unit")
+    fingers: Vector3 = Field(description="wrist-to-fingertips direction (the hand frame's z), unit, normal to palm")
+
+
 def _pose_kind(value: object) -> str:
     if isinstance(value, dict):
-        return "matrix" if "matrix" in value else "position_quaternion"
+        if "matrix" in value:
+            return "matrix"
+        return "anatomical" if "palm_normal" in value or "fingers" in value else "position_quaternion"
+    if isinstance(value, AnatomicalPose):
+        return "anatomical"
     return "matrix" if isinstance(value, MatrixPose) else "position_quaternion"
 
 
 Pose = Annotated[
-    Annotated[MatrixPose, Tag("matrix")] | Annotated[PositionQuaternionPose, Tag("position_quaternion")],
+    Annotated[MatrixPose, Tag("matrix")]
+    | Annotated[PositionQuaternionPose, Tag("position_quaternion")]
+    | Annotated[AnatomicalPose, Tag("anatomical")],
     Discriminator(_pose_kind),
-    Field(description='{"matrix": 4x4} or {"position": [3], "quaternion": [w, x, y, z]}'),
+    Field(
+        description='{"matrix": 4x4}, {"position": [3], "quaternion": [w, x, y, z]}, or for human models '
+        '{"position": [3], "palm_normal": [3], "fingers": [3]}'
+    ),
 ]
 
 
@@ -81,10 +100,23 @@ class InlineJoint(Strict):
     velocity: float | None = Field(None, gt=0, description="velocity limit [rad/s]")
 
 
+class CoupledLimitIn(Strict):
+    name: str = Field(min_length=1, max_length=64, examples=["humeral_rotation"])
+    coefficients: JointVector = Field(
+        description="c in lower <= c . q <= upper; exact solver: +-1 on joints 1 and 3 or on 5 and 7",
+        examples=[[1, 0, 1, 0, 0, 0, 0]],
+    )
+    lower: float = Field(ge=-MAX_ANGLE, le=MAX_ANGLE, description="[rad]")
+    upper: float = Field(ge=-MAX_ANGLE, le=MAX_ANGLE, description="[rad], less than a turn above lower")
+
+
 class InlineModel(Strict):
     name: str = Field("inline model", max_length=128)
     dh_convention: Literal["modified", "standard"]
     joints: Annotated[list[InlineJoint], Field(min_length=7, max_length=7)]
+    coupled_limits: Annotated[list[CoupledLimitIn], Field(max_length=8)] | None = Field(
+        None, description="limits on linear combinations of joints (the combination compared modulo 2 pi)"
+    )
     base: MatrixPose | None = Field(None, description="transform_chain_base_to_world")
     tool: MatrixPose | None = Field(None, description="transform_hand_to_last_DH_frame")
     up: Vector3 | None = Field(None, description="swivel reference direction in the world frame (default +Z)")
@@ -148,9 +180,22 @@ class Points(BaseModel):
     hand: list[float] = Field(description="hand (tool) point [m]")
 
 
+class LimitViolation(BaseModel):
+    """A joint (or a coupled combination) outside its limits."""
+
+    name: str = Field(description="joint name, or the coupled limit's name")
+    joint: int | None = Field(description="1-based joint index; null for a coupled limit")
+    value: float = Field(description="the value [rad] (a coupled combination wrapped next to its bounds)")
+    lower: float | None = Field(description="[rad]")
+    upper: float | None = Field(description="[rad]")
+
+
 class FKResponse(BaseModel):
     pose: PoseOut
     points: Points
+    within_limits: bool = Field(description="every joint and coupled limit holds")
+    outside: list[LimitViolation] = Field(description="the joints and coupled limits outside their limits")
+    hint: str | None = Field(None, description="e.g. joint values that look like degrees")
     phi: float | None = Field(description="swivel angle [rad] in (-pi, pi]; null when the arm is straight")
     phi_reference: Literal["up", "fallback"] = Field(
         description="'fallback' when the shoulder-wrist line is parallel to up (see docs/conventions.md)"
@@ -163,7 +208,7 @@ class MaxMargin(Strict):
 
 class ClosestPhi(Strict):
     type: Literal["closest_phi"]
-    phi: float = Field(description="preferred swivel angle [rad]")
+    phi: PhiIn = Field(description="preferred swivel angle [rad], |phi| <= 1000")
 
 
 class ClosestQ(Strict):
@@ -182,7 +227,7 @@ class Weighted(Strict):
     margin_weight: float = Field(0.0, ge=0, description="weight of -(limit margin)")
     phi_weight: float = Field(0.0, ge=0, description="weight of (phi - phi_target)^2 [1/rad^2]")
     q_weight: float = Field(0.0, ge=0, description="weight of sum w_j (q_j - q_ref_j)^2 [1/rad^2]")
-    phi: float | None = Field(None, description="phi target [rad] of the phi term")
+    phi: PhiIn | None = Field(None, description="phi target [rad] of the phi term, |phi| <= 1000")
     natural: bool = Field(False, description="use the natural-posture prediction as the phi target")
     head: Vector3 | None = None
     q: JointVector | None = Field(None, description="reference configuration [rad] of the q term")
@@ -215,8 +260,11 @@ class IKRequest(Strict):
 
     model: ModelRef
     pose: Pose
-    phi: float | None = Field(
-        None, description="swivel angle [rad]; omit it to optimise phi against the joint limits", examples=[-2.7958]
+    phi: PhiIn | None = Field(
+        None,
+        description="swivel angle [rad], |phi| <= 1000, wrapped to (-pi, pi]; omit it to optimise phi against the "
+        "joint limits",
+        examples=[-2.7958],
     )
     objective: ObjectiveSpec | None = Field(None, description="used when phi is omitted (default max_margin)")
     respect_limits: bool = Field(True, description="with phi: return only solutions within the joint limits")
@@ -252,12 +300,26 @@ class FeasiblePhi(BaseModel):
     )
 
 
+class BranchViolations(BaseModel):
+    branch: Branch
+    outside: list[LimitViolation]
+
+
 class IKResponse(BaseModel):
     solutions: list[IKSolution] = Field(
         description="with phi: the branches at phi; without: the best first, then "
         "the best of each other feasible branch"
     )
-    feasible_phi: list[FeasiblePhi] | None = Field(None, description="without phi: the exact feasible sets")
+    feasible_phi: list[FeasiblePhi] | None = Field(
+        None, description="without phi, or with a phi where no branch is within the limits: the exact feasible sets"
+    )
+    phi_requested: float | None = Field(
+        None, description="the phi sent [rad] when it lay outside (-pi, pi]: solutions carry it wrapped"
+    )
+    detail: str | None = Field(None, description="with phi and no solution within the limits: why")
+    outside: list[BranchViolations] | None = Field(
+        None, description="with phi and no solution within the limits: each branch's joints outside"
+    )
 
 
 class BatchRequest(Strict):
@@ -331,9 +393,17 @@ class ModelSummary(BaseModel):
     description: str
 
 
+class CoupledLimitOut(BaseModel):
+    name: str
+    coefficients: list[float]
+    lower: float = Field(description="[rad]")
+    upper: float = Field(description="[rad]")
+
+
 class ModelDetail(ModelSummary):
     dh_convention: Literal["modified", "standard"]
     joints: list[JointOut]
+    coupled_limits: list[CoupledLimitOut] = Field(description="limits on linear combinations of joints")
     base: list[list[float]] = Field(description="transform_chain_base_to_world")
     tool: list[list[float]] = Field(description="transform_hand_to_last_DH_frame")
     up: list[float]

@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field
 
-from swivel.api.schemas import JointVector, ModelRef, Pose, PoseOut, Strict, _examples
+from swivel.api.schemas import JointVector, ModelRef, PhiIn, Pose, PoseOut, Strict, _examples
 
 PositiveVector = Annotated[list[Annotated[float, Field(gt=0)]], Field(min_length=7, max_length=7)]
 MAX_WAYPOINTS = 1_000
@@ -63,12 +63,12 @@ class JointTrajectoryRequest(Strict):
 
 class FixedPhi(Strict):
     type: Literal["fixed"]
-    phi: float = Field(description="[rad]")
+    phi: PhiIn = Field(description="[rad], |phi| <= 1000")
 
 
 class InterpolatePhi(Strict):
     type: Literal["interpolate"]
-    phis: list[float] = Field(min_length=2, description="one swivel angle per pose [rad], linear in between")
+    phis: list[PhiIn] = Field(min_length=2, description="one swivel angle per pose [rad], linear in between")
 
 
 class ClosestQPhi(Strict):

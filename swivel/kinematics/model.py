@@ -280,7 +280,11 @@ def _validate_coupled(model: ArmModel) -> None:
             raise InvalidModelError(f"{label}: needs {len(model.joints)} finite coefficients, got {list(coefficients)}")
         if not np.any(coefficients):
             raise InvalidModelError(f"{label}: the coefficients are all zero")
-        if not (np.isfinite(limit.lower) and np.isfinite(limit.upper) and max(abs(limit.lower), abs(limit.upper)) <= MAX_ANGLE):
+        if not (
+            np.isfinite(limit.lower)
+            and np.isfinite(limit.upper)
+            and max(abs(limit.lower), abs(limit.upper)) <= MAX_ANGLE
+        ):
             raise InvalidModelError(f"{label}: bounds must be finite and at most {MAX_ANGLE:g} rad in size")
         if not 0.0 <= limit.upper - limit.lower < 2.0 * np.pi:
             raise InvalidModelError(

@@ -13,8 +13,8 @@ A specification is plain data, as it arrives from JSON:
 from __future__ import annotations
 
 import json
-from dataclasses import replace
 from collections.abc import Callable
+from dataclasses import replace
 from functools import lru_cache
 from typing import Any
 

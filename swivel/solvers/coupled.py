@@ -18,6 +18,7 @@ interval into arcs on which the combination crosses no bound; each arc is classi
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -113,9 +114,7 @@ def triple_matrix(model: ArmModel, triple: int, q: FloatArray) -> FloatArray:
     constants = geometry.shoulder_triple if triple == 0 else geometry.wrist_triple
     first = 4 * triple
     t = np.asarray(q, dtype=float)[..., first : first + 3] + model.theta_offsets[first : first + 3]
-    return np.asarray(
-        _rot_z(t[..., 0]) @ constants.p1 @ _rot_z(t[..., 1]) @ constants.p2 @ _rot_z(t[..., 2])
-    )
+    return np.asarray(_rot_z(t[..., 0]) @ constants.p1 @ _rot_z(t[..., 1]) @ constants.p2 @ _rot_z(t[..., 2]))
 
 
 def coupled_within(model: ArmModel, q: FloatArray, tolerance: float = LIMIT_TOLERANCE) -> np.ndarray:
@@ -183,7 +182,7 @@ def _arcs(intervals: list[tuple[float, float]], cuts: list[float]) -> list[tuple
     for lo, hi in intervals:
         inner = sorted(c for c in cuts if lo < c < hi)
         ends = [lo, *inner, hi]
-        out += list(zip(ends[:-1], ends[1:], strict=True)) if hi > lo else [(lo, hi)]
+        out += list(itertools.pairwise(ends)) if hi > lo else [(lo, hi)]
     return out
 
 

@@ -212,11 +212,13 @@ def resolve(
     )
     coupled_ever_within = None
     if model.coupled_limits:
-        outcome = _with_coupled(model, poses, objective, sequence, (weights, phi0, q_ref, q_weights), intervals, counts, reachable)
+        outcome = _with_coupled(
+            model, poses, objective, sequence, (weights, phi0, q_ref, q_weights), intervals, counts, reachable
+        )
         intervals, counts = _pack(outcome.intervals)
         best_phi, best_q, best_cost = outcome.best_phi, outcome.best_q, outcome.best_cost
         coupled_ever_within = outcome.coupled_ever_within
-        redone = ~np.isfinite(best_cost).any(axis=1)
+        redone = np.asarray(~np.isfinite(best_cost).any(axis=1))
         closest_q = np.where(redone[:, None], outcome.closest_q, closest_q)
         closest_phi = np.where(redone, outcome.closest_phi, closest_phi)
         closest_violation = np.where(redone, outcome.closest_violation, closest_violation)
@@ -272,8 +274,9 @@ def _pack(lists: list[list[list[tuple[float, float]]]]) -> tuple[FloatArray, np.
     return array, counts
 
 
-def blocking_message(model: ArmModel, resolution: Resolution, row: int) -> str:
-    """Why pose ``row`` is infeasible: the joints whose limits exclude every phi, and the closest alternative."""
+def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees: bool = False) -> str:
+    """Why pose ``row`` is infeasible: the joints whose limits exclude every phi, and the closest alternative
+    (its phi in degrees if ``degrees``, else radians)."""
     blocked = [j for j in range(model.dof) if not resolution.joint_ever_within[row, j]]
     names = [f"joint {j + 1} ({model.joints[j].name})" for j in blocked]
     if resolution.coupled_ever_within is not None:
@@ -288,9 +291,10 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int) -> str:
         reason = f"limits of {', '.join(names)} each exclude every phi on every branch"
     else:
         reason = "no joint alone is blocking, but together the joint limits exclude every phi on every branch"
+    phi = float(resolution.closest_phi[row])
     return (
         f"{reason}; the closest configuration violates its limits by {resolution.closest_violation[row]:.3g} "
-        f"of a half-range at phi = {resolution.closest_phi[row]:.6g} rad"
+        f"of a half-range at phi = {np.degrees(phi) if degrees else phi:.6g} {'deg' if degrees else 'rad'}"
     )
 
 
