@@ -24,6 +24,7 @@ from typing import Literal
 import numpy as np
 
 from swivel.errors import InvalidInputError
+from swivel.kinematics.limit_check import describe, violations
 from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray
@@ -292,9 +293,11 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees:
     else:
         reason = "no joint alone is blocking, but together the joint limits exclude every phi on every branch"
     phi = float(resolution.closest_phi[row])
+    outside = violations(model, resolution.closest_q[row], tolerance=1e-9)
     return (
         f"{reason}; the closest configuration violates its limits by {resolution.closest_violation[row]:.3g} "
         f"of a half-range at phi = {np.degrees(phi) if degrees else phi:.6g} {'deg' if degrees else 'rad'}"
+        + (f": {describe(outside, degrees)}" if outside else "")
     )
 
 
