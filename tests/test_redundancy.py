@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from swivel import forward_kinematics, load_model, solve_at_phi
 from swivel.errors import InvalidInputError
+from swivel.solvers.coupled import coupled_margins
 from swivel.solvers.redundancy import Objective, blocking_message, resolve
 from tests.conftest import angle_difference
 
@@ -36,8 +37,12 @@ def _membership(intervals, phis):
 
 
 def _random_pose(model, seed):
+    """FK of a random configuration inside every limit (the human arms' coupled limits too)."""
     rng = np.random.default_rng(seed)
-    return forward_kinematics(model, rng.uniform(model.lower, model.upper))
+    q = rng.uniform(model.lower, model.upper)
+    while not model.within_limits(q):
+        q = rng.uniform(model.lower, model.upper)
+    return forward_kinematics(model, q)
 
 
 @pytest.mark.parametrize("spec", MODELS, ids=["left", "right", "iiwa14", "iiwa14-tight"])
@@ -94,6 +99,8 @@ def _grid_margins(model, pose):
     margins = np.min(
         (np.minimum(grid.q - model.lower, model.upper - grid.q) / half)[..., counted], axis=-1, initial=1.0
     )
+    if model.coupled_limits:  # the human arms' humeral rotation counts in the margin too
+        margins = np.minimum(margins, coupled_margins(model, grid.q).min(axis=-1))
     return np.where(grid.within_limits, margins, -np.inf)
 
 
