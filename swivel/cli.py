@@ -81,10 +81,9 @@ def _pose(args: argparse.Namespace) -> FloatArray:
     given = [
         args.pose_file is not None,
         args.matrix is not None,
-        args.quaternion is not None,
-        anatomical,
+        args.position is not None or args.quaternion is not None or anatomical,
     ]
-    if sum(given) > 1:
+    if sum(given) > 1 or (anatomical and args.quaternion is not None):
         raise CLIError(
             "give the pose one way only: --position/--quaternion, --position/--palm-normal/--fingers, --matrix, "
             "or --pose-file"

@@ -22,7 +22,7 @@ def test_healthz(client):
 
 def test_models_list_and_detail(client):
     models = client.get("/v1/models").json()["models"]
-    assert {m["id"] for m in models} == {"human-arm-left", "human-arm-right", "kuka-iiwa7", "kuka-iiwa14"}
+    assert {m["id"] for m in models} == {"human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14"}
     assert all(m["dof"] == 7 and m["srs"] for m in models)
     detail = client.get("/v1/models/human-arm-left").json()
     assert [j["name"] for j in detail["joints"]][3] == "elbow_flexion"

@@ -150,7 +150,7 @@ def _solve(model, q, phi=None):
 
 @pytest.mark.parametrize("offset", [0.0, 1e-10, 1e-8, 1e-5])
 def test_arm_hanging_shoulder_gimbal(offset):
-    arm = load_model("human-arm-left")
+    arm = load_model("human-arm-seed")  # the thesis's chain: theta1 - theta3 is the coupled rotation
     q = np.array([0.3, offset, 0.5, 1.2, 0.1, 0.4, 0.05])
     _, result = _solve(arm, q)
     if offset == 0.0:
@@ -164,12 +164,23 @@ def test_arm_hanging_shoulder_gimbal(offset):
 
 @pytest.mark.parametrize("offset", [0.0, 1e-10, 1e-7])
 def test_wrist_straight_gimbal(offset):
-    arm = load_model("human-arm-left")
+    arm = load_model("human-arm-seed")  # the thesis's roll-bend-roll wrist: gimbal with the wrist straight
     q = np.array([0.3, 0.8, 0.5, 1.2, 0.4, offset, 0.2])
     _, result = _solve(arm, q)
     assert bool(result.wrist_singular[0, 0]) == (offset == 0.0)
     if offset == 0.0:
         assert angle_difference(result.q[0, 0, 4] + result.q[0, 0, 6], q[4] + q[6]) == pytest.approx(0, abs=1e-9)
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_anatomical_arm_hanging_keeps_the_humeral_rotation(side):
+    # ISB Y-X-Y: with the arm hanging only theta1 + theta3 (the humeral rotation) is fixed by the pose
+    arm = load_model(f"human-arm-{side}")
+    q = np.array([0.3, 0.0, 0.5, 1.2, 0.1, 0.4, 0.05])
+    _, result = _solve(arm, q)
+    assert result.shoulder_singular[0, 0]
+    assert angle_difference(result.q[0, 0, 0] + result.q[0, 0, 2], q[0] + q[2]) == pytest.approx(0, abs=1e-9)
+    assert result.within_limits[0, 0]
 
 
 @pytest.mark.parametrize("phi", [0.0, 1.0, -2.5])
@@ -182,7 +193,7 @@ def test_straight_arm_any_phi(phi):
 @pytest.mark.parametrize("tilt", [0.0, 1e-9, 1e-4])
 def test_shoulder_wrist_line_along_up(tilt):
     # Wrist straight below the shoulder: the reference plane is undefined at tilt 0 (fallback reference).
-    arm = load_model("human-arm-left")
+    arm = load_model("human-arm-seed")
     srs = arm.srs
     d = 0.45
     flex = np.arccos((d**2 - srs.upper_arm**2 - srs.forearm**2) / (2 * srs.upper_arm * srs.forearm))
@@ -198,7 +209,7 @@ def test_shoulder_wrist_line_along_up(tilt):
 
 
 def test_unreachable_reports_distance_and_stays_finite():
-    arm = load_model("human-arm-left")
+    arm = load_model("human-arm-seed")  # its grip point lies along the hand frame's z
     pose = np.eye(4)
     pose[:3, 3] = [1.0, 0.0, 0.0]
     result = solve_at_phi(arm, pose[None], np.array([0.0]))

@@ -57,7 +57,8 @@ def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
     """Load each built-in model and run the kernels once (compiles them, or loads numba's cache)."""
     for model_id in model_ids:
         model = load_model(model_id)
-        pose = forward_kinematics(model, 0.5 * (model.lower + model.upper)).pose
+        middle = 0.5 * (model.lower + model.upper)
+        pose = forward_kinematics(model, np.where(np.isfinite(middle), middle, 0.0)).pose  # unlimited joints: 0
         solve_at_phi(model, pose, np.zeros(1))
         resolve(model, pose)
         rest, unit = np.zeros(model.dof), np.ones(model.dof)
