@@ -15,7 +15,7 @@ import httpx
 import numpy as np
 import pytest
 
-from swivel import human_arm, load_model
+from swivel import load_model, seed_arm
 
 PROBLEM = "application/problem+json"
 
@@ -30,7 +30,7 @@ def assert_problem(response, status, kind):  # type: ignore[no-untyped-def]
     return body
 
 
-BUILTIN_IDS = ("human-arm-left", "human-arm-right", "kuka-iiwa7", "kuka-iiwa14")
+BUILTIN_IDS = ("human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14")
 
 #: Seed 004 test case A (digest 5.3), lengths 100/80/20 scaled by 1/100 (angles are scale-free).
 THESIS_LENGTHS = {"upper_arm": 1.0, "forearm": 0.8, "hand": 0.2}
@@ -39,9 +39,8 @@ CASE_B = np.array([[0, 1, 0, 0.8], [1, 0, 0, 1.0], [0, 0, -1, -0.2], [0, 0, 0, 1
 
 
 def thesis_arm():
-    """The seed chain with the thesis's lengths and no joint limits."""
-    unlimited = [(-np.inf, np.inf)] * 7
-    return human_arm("left", lengths=THESIS_LENGTHS, limits=unlimited)
+    """The seed chain (``human-arm-seed``) with the thesis's lengths and no joint limits."""
+    return seed_arm(lengths=THESIS_LENGTHS)
 
 
 def angle_difference(a, b):

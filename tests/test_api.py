@@ -22,7 +22,13 @@ def test_healthz(client):
 
 def test_models_list_and_detail(client):
     models = client.get("/v1/models").json()["models"]
-    assert {m["id"] for m in models} == {"human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14"}
+    assert {m["id"] for m in models} == {
+        "human-arm-left",
+        "human-arm-right",
+        "human-arm-seed",
+        "kuka-iiwa7",
+        "kuka-iiwa14",
+    }
     assert all(m["dof"] == 7 and m["srs"] for m in models)
     detail = client.get("/v1/models/human-arm-left").json()
     assert [j["name"] for j in detail["joints"]][3] == "elbow_flexion"
@@ -32,7 +38,8 @@ def test_models_list_and_detail(client):
 
 def test_fk_contract(client):
     body = client.post("/v1/fk", json={"model": "human-arm-left", "q": ARM_Q}).json()
-    assert set(body) == {"pose", "points", "phi", "phi_reference"}
+    assert set(body) == {"pose", "points", "phi", "phi_reference", "within_limits", "outside", "hint"}
+    assert body["within_limits"] == (body["outside"] == [])
     assert len(body["pose"]["matrix"]) == 4 and len(body["pose"]["quaternion"]) == 4
     assert set(body["points"]) == {"shoulder", "elbow", "wrist", "hand"}
     np.testing.assert_allclose(body["points"]["hand"], np.array(body["pose"]["matrix"])[:3, 3])
@@ -327,7 +334,7 @@ def test_sweep_json_and_plots(client):
     request = {"model": "human-arm-left", "pose": {"matrix": matrix}, "step": 0.05}
     body = client.post("/v1/ik/sweep", json=request).json()
     assert len(body["phi"]) == len(body["branches"][0]["q"]) == int(np.ceil(2 * np.pi / 0.05))
-    assert body["joint_names"][5] == "wrist_bend" and len(body["limits"]) == 7
+    assert body["joint_names"][5] == "wrist_flexion" and len(body["limits"]) == 7
     png = client.post("/v1/ik/sweep?format=png", json=request)
     assert png.headers["content-type"] == "image/png" and png.content[:8] == b"\x89PNG\r\n\x1a\n"
     svg = client.post("/v1/ik/sweep?format=svg", json=request)

@@ -20,13 +20,14 @@ def swivel(*args, check=True):
 def test_models_table_and_json():
     assert "human-arm-left" in swivel("models").stdout
     ids = [m["id"] for m in json.loads(swivel("models", "--json").stdout)]
-    assert ids == ["human-arm-left", "human-arm-right", "kuka-iiwa7", "kuka-iiwa14"]
+    assert ids == ["human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14"]
 
 
 def test_fk_in_degrees():
-    out = json.loads(swivel("fk", "--q", "90", "90", "90", "90", "90", "90", "90", "--degrees", "--json").stdout)
-    srs = load_model("human-arm-left").srs
-    tool = load_model("human-arm-left").tool[2, 3]
+    args = ("fk", "--model", "human-arm-seed", "--q", "90", "90", "90", "90", "90", "90", "90", "--degrees", "--json")
+    out = json.loads(swivel(*args).stdout)
+    srs = load_model("human-arm-seed").srs
+    tool = load_model("human-arm-seed").tool[2, 3]
     np.testing.assert_allclose(out["pose"]["matrix"][0][3], srs.forearm, atol=1e-12)  # test case B: (l2, l1, -l3)
     np.testing.assert_allclose(out["points"]["hand"], [srs.forearm, srs.upper_arm, -tool], atol=1e-12)
     assert "phi:" in swivel("fk", "--q", "0", "1", "0", "1", "0", "0", "0").stdout
@@ -200,3 +201,49 @@ def test_plan_bad_spec_is_one_line_and_exit_2(tmp_path, changes, message):
     result = swivel("plan", str(path), "-o", str(tmp_path / "out.csv"), check=False)
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1 and message in result.stderr
+
+
+TYPING = [
+    "--position",
+    "0.3529",
+    "-0.1284",
+    "-0.3272",
+    "--palm-normal",
+    "0",
+    "0",
+    "-1",
+    "--fingers",
+    "0.9397",
+    "-0.342",
+    "0",
+]
+
+
+def test_anatomical_pose_input_and_no_solution_exit_1_in_degrees():
+    out = swivel("ik", "--model", "human-arm-left", *TYPING, "--json")
+    solutions = json.loads(out.stdout)["solutions"]
+    assert solutions and solutions[0]["within_limits"]
+    wrapped = swivel("ik", "--model", "human-arm-left", "--degrees", *TYPING, "--phi", "400", check=False)
+    assert wrapped.returncode == 1
+    assert "wrapped to 40 deg" in wrapped.stdout
+    line = wrapped.stderr.strip()
+    assert line.startswith("swivel: no solution:") and "\n" not in line
+    assert "at phi = 40 deg" in line and "deg" in line.split("breaks")[1] and "feasible phi [deg]" in line
+
+
+def test_phi_bound_and_bad_hand_vectors_are_errors():
+    too_big = swivel("ik", "--model", "human-arm-left", *TYPING, "--phi", "1e6", check=False)
+    assert too_big.returncode == 2 and "at most 1000 rad" in too_big.stderr
+    skew = [*TYPING[:8], "--fingers", "0.9397", "-0.342", "0.5"]
+    bad = swivel("ik", "--model", "human-arm-left", *skew, "--phi", "0", check=False)
+    assert bad.returncode == 2 and "fingers must be a unit vector" in bad.stderr
+
+
+def test_fk_says_which_joint_is_outside_in_the_users_units():
+    out = swivel("fk", "--model", "human-arm-left", "--degrees", "--q", "0", "0", "0", "90", "90", "0", "0")
+    assert "forearm_pronation = 90 outside [-80, 80] deg" in out.stdout
+    data = json.loads(swivel("fk", "--q", "10", "80", "0", "0", "0", "0", "0", "--json").stdout)
+    assert not data["within_limits"] and [v["name"] for v in data["outside"]][:2] == [
+        "shoulder_plane",
+        "shoulder_elevation",
+    ]

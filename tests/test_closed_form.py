@@ -178,9 +178,10 @@ def test_anatomical_arm_hanging_keeps_the_humeral_rotation(side):
     arm = load_model(f"human-arm-{side}")
     q = np.array([0.3, 0.0, 0.5, 1.2, 0.1, 0.4, 0.05])
     _, result = _solve(arm, q)
-    assert result.shoulder_singular[0, 0]
-    assert angle_difference(result.q[0, 0, 0] + result.q[0, 0, 2], q[0] + q[2]) == pytest.approx(0, abs=1e-9)
-    assert result.within_limits[0, 0]
+    b = int(np.argmax(result.within_limits[0]))  # the branch inside the limits
+    assert result.within_limits[0, b] and result.shoulder_singular[0, b]
+    assert angle_difference(result.q[0, b, 0] + result.q[0, b, 2], q[0] + q[2]) == pytest.approx(0, abs=1e-9)
+    np.testing.assert_allclose(result.q[0, b, 3:], q[3:], atol=1e-9)
 
 
 @pytest.mark.parametrize("phi", [0.0, 1.0, -2.5])
@@ -255,7 +256,7 @@ def test_triple_rates_match_finite_differences(seed, phi):
     model = load_model(BUILTIN_IDS[seed % len(BUILTIN_IDS)])
     constants = kernel_constants(model)
     rng = np.random.default_rng(seed)
-    pose = forward_kinematics(model, rng.uniform(model.lower, model.upper)).pose[0]
+    pose = forward_kinematics(model, rng.uniform(np.maximum(model.lower, -3), np.minimum(model.upper, 3))).pose[0]
     frame, rotation7, m, m_rate = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
     affine, work = np.empty((2, 3, 3, 3)), np.empty((3, 3, 3))
     x4, _, reachable, _ = kernel.pose_setup(pose, constants, frame, rotation7)

@@ -186,7 +186,9 @@ def test_seed_chain_is_kept_with_its_own_frames():
     assert np.all(np.isinf(SEED.lower)) and not SEED.coupled_limits
     # pose 5: theta1..4 = 90 -> p = (l2 + l3, l1, 0)
     l1, l2, l3 = SEED.srs.upper_arm, SEED.srs.forearm, SEED.tool[2, 3]
-    np.testing.assert_allclose(forward_kinematics(SEED, deg(90, 90, 90, 90, 0, 0, 0)).hand[0], [l2 + l3, l1, 0], atol=1e-12)
+    np.testing.assert_allclose(
+        forward_kinematics(SEED, deg(90, 90, 90, 90, 0, 0, 0)).hand[0], [l2 + l3, l1, 0], atol=1e-12
+    )
 
 
 @pytest.mark.parametrize(
