@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from swivel import CoupledLimit, InvalidModelError, forward_kinematics, load_model, solve_at_phi
-from swivel.solvers.coupled import coupled_forms, coupled_margins
+from swivel.solvers.coupled import coupled_forms
 from swivel.solvers.coupled_resolve import total_margin
 from swivel.solvers.redundancy import blocking_message, resolve
 
@@ -53,7 +53,7 @@ def _agree(model, pose, resolution):
         inside = np.zeros(GRID.size, dtype=bool)
         near = np.zeros(GRID.size, dtype=bool)
         for lo, hi in resolution.intervals_of(0)[branch]:
-            inside |= (GRID >= lo) & (GRID <= hi)
+            inside |= (lo <= GRID) & (hi >= GRID)
             near |= (np.abs(GRID - lo) < 1e-6) | (np.abs(GRID - hi) < 1e-6)
         disagree = (inside != grid.within_limits[:, branch]) & ~near
         assert not disagree.any(), (branch, GRID[disagree][:4], resolution.intervals_of(0)[branch])

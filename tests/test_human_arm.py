@@ -81,7 +81,7 @@ def test_pronation_positive_turns_the_palm_down_with_the_elbow_at_90(model):
 
 @BOTH
 def test_wrist_flexion_positive_bends_the_hand_toward_the_palm(model):
-    _, _, fingers, palm0 = frame(model, (0, 0, 0, 0, 0, 60, 0))
+    _, _, fingers, _ = frame(model, (0, 0, 0, 0, 0, 60, 0))
     assert fingers @ -LATERAL > 0.8  # toward the palm side (medial at q = 0)
 
 
