@@ -7,7 +7,8 @@ from fastapi import APIRouter
 
 from swivel.api import numeric_schemas as ns
 from swivel.api import schemas
-from swivel.api.routes import error_responses, parse_pose, resolve_model
+from swivel.api.poses import parse_pose
+from swivel.api.routes import error_responses, resolve_model
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model
 from swivel.solvers.numeric.ipopt import AxisTolerance, warm_up

@@ -10,20 +10,14 @@ from pydantic import BaseModel
 
 from swivel.api import schemas
 from swivel.api.limits import check_count, max_batch_poses
+from swivel.api.poses import parse_pose, parse_poses
 from swivel.api.problems import KINDS
-from swivel.errors import InfeasibleError, InvalidInputError, UnknownModelError
-from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
+from swivel.errors import InfeasibleError, UnknownModelError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
 from swivel.kinematics.model import ArmModel
-from swivel.kinematics.pose import (
-    pose_from_matrix,
-    pose_from_position_quaternion,
-    poses_from_matrices,
-    poses_from_positions_quaternions,
-)
 from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
-from swivel.models import BUILTIN_MODEL_IDS, HUMAN_MODEL_IDS, load_model
+from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.plots import sweep_plot
 from swivel.solvers.angles import wrap_to_pi
 from swivel.solvers.closed_form import (
@@ -60,47 +54,6 @@ def json_response(body: BaseModel, exclude_none: bool = False) -> Response:
 def resolve_model(ref: str | schemas.BuiltinOverride | schemas.InlineModel) -> ArmModel:
     """The core model for a request's ``model`` field."""
     return load_model(ref if isinstance(ref, str) else ref.model_dump(exclude_none=True))
-
-
-AnyPose = schemas.MatrixPose | schemas.PositionQuaternionPose | schemas.AnatomicalPose
-
-
-def _anatomical(pose: schemas.AnatomicalPose, model: ArmModel | None, what: str = "pose") -> FloatArray:
-    if model is not None and model.id not in HUMAN_MODEL_IDS:
-        raise InvalidInputError(
-            f"{what}: palm_normal and fingers describe a human hand; model {model.id or model.name!r} is not a "
-            "human arm (give a matrix or a position and quaternion)"
-        )
-    try:
-        return pose_from_hand_vectors(pose.position, pose.palm_normal, pose.fingers)
-    except InvalidInputError as exc:
-        raise InvalidInputError(f"{what}: {exc}") from exc
-
-
-def parse_pose(pose: AnyPose, model: ArmModel | None = None) -> FloatArray:
-    """A validated 4x4 pose; an anatomical pose needs a human ``model``."""
-    if isinstance(pose, schemas.MatrixPose):
-        return pose_from_matrix(pose.matrix)
-    if isinstance(pose, schemas.AnatomicalPose):
-        return _anatomical(pose, model)
-    return pose_from_position_quaternion(pose.position, pose.quaternion)
-
-
-def parse_poses(poses: list[AnyPose], model: ArmModel | None = None) -> FloatArray:
-    """Validated (N, 4, 4) poses, vectorised per kind; an invalid pose is named by its index."""
-    out = np.empty((len(poses), 4, 4))
-    for i, p in enumerate(poses):
-        if isinstance(p, schemas.AnatomicalPose):
-            out[i] = _anatomical(p, model, f"poses[{i}]")
-    matrices = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.MatrixPose)]
-    others = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.PositionQuaternionPose)]
-    if matrices:
-        out[[i for i, _ in matrices]] = poses_from_matrices([p.matrix for _, p in matrices])
-    if others:
-        out[[i for i, _ in others]] = poses_from_positions_quaternions(
-            [p.position for _, p in others], [p.quaternion for _, p in others]
-        )
-    return out
 
 
 def _limit(value: float) -> float | None:

@@ -9,7 +9,8 @@ import numpy as np
 from fastapi import APIRouter
 
 from swivel.api import trajectory_schemas as ts
-from swivel.api.routes import ERRORS, parse_poses, pose_out, resolve_model
+from swivel.api.poses import parse_poses
+from swivel.api.routes import ERRORS, pose_out, resolve_model
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.model import ArmModel
 from swivel.solvers.closed_form import require_srs
