@@ -12,7 +12,7 @@ from swivel.trajectories.path import pose_path
 
 ARM = load_model("human-arm-left")
 LIMITS = limits_for(ARM, [2.0] * 7, [10.0] * 7, [100.0] * 7)
-Q_START = np.radians([30, 60, 20, 70, 0, 10, 0])
+Q_START = np.radians([56, 87, -47, 107, -15, -3, 11])  # the test lines stay in reach and inside the limits
 START = forward_kinematics(ARM, Q_START)
 
 
@@ -39,7 +39,7 @@ def _check(trajectory, model=ARM):
         PhiPolicy("closest_q"),
         PhiPolicy("max_margin"),
         PhiPolicy("fixed", phi=float(START.phi[0])),
-        PhiPolicy("interpolate", phis=(float(START.phi[0]), float(START.phi[0]) + 0.3)),
+        PhiPolicy("interpolate", phis=(float(START.phi[0]), float(START.phi[0]) - 0.3)),
     ],
     ids=lambda p: p.kind,
 )
@@ -101,8 +101,14 @@ def test_cartesian_speed_limit_is_respected():
 
 
 def test_unreachable_path_says_where():
+    # the seed chain has no joint limits, so the straight line outward fails by reach alone
+    seed = load_model("human-arm-seed")
+    start = forward_kinematics(seed, Q_START)
+    end = start.pose[0].copy()
+    end[:3, 3] += 0.6 * start.hand[0] / np.linalg.norm(start.hand[0])
+    seed_limits = limits_for(seed, [2.0] * 7, [10.0] * 7, [100.0] * 7)
     with pytest.raises(PathError, match="out of reach") as error:
-        plan_cartesian(ARM, _line([0.6, 0.0, 0.0]), LIMITS, q0=Q_START)
+        plan_cartesian(seed, np.stack([start.pose[0], end]), seed_limits, q0=Q_START)
     assert 0 < error.value.fraction < 1
     assert np.linalg.norm(np.array(error.value.pose)[:3, 3]) > 0.5
 

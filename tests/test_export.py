@@ -22,7 +22,7 @@ def test_csv_header_positions_and_derivatives():
     samples = _samples()
     rows = list(csv.reader(io.StringIO(to_csv(ARM.joint_names, samples, derivatives=True))))
     assert rows[0][:8] == ["time", *ARM.joint_names]
-    assert rows[0][8] == "shoulder_plane_qd" and rows[0][-1] == "hand_roll_qddd"
+    assert rows[0][8] == "shoulder_plane_qd" and rows[0][-1] == "wrist_deviation_qddd"
     values = np.array(rows[1:], dtype=float)
     np.testing.assert_allclose(values[:, 0], samples.t, atol=1e-9)
     np.testing.assert_allclose(values[:, 1:8], samples.q, atol=1e-9)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from swivel import InvalidInputError, forward_kinematics, human_arm
+from swivel import InvalidInputError, forward_kinematics, seed_arm
 from tests.conftest import BUILTIN_IDS
 
 L1, L2, L3 = 1.0, 0.1, 0.01  # distinct orders of magnitude so that no terms cancel
@@ -36,7 +36,7 @@ SEED_POSES = [
 
 
 def _arm():
-    return human_arm("left", lengths={"upper_arm": L1, "forearm": L2, "hand": L3}, limits=[(-9.0, 9.0)] * 7)
+    return seed_arm(lengths={"upper_arm": L1, "forearm": L2, "hand": L3})  # the thesis's chain and frames
 
 
 @pytest.mark.parametrize(("angles", "rotation", "position"), SEED_POSES)
@@ -67,7 +67,7 @@ def test_batch_equals_single(model_id):
 
     model = load_model(model_id)
     rng = np.random.default_rng(2)
-    q = rng.uniform(model.lower, model.upper, (20, 7))
+    q = rng.uniform(np.maximum(model.lower, -4), np.minimum(model.upper, 4), (20, 7))
     batch = forward_kinematics(model, q)
     for i in range(len(q)):
         single = forward_kinematics(model, q[i])
