@@ -22,7 +22,7 @@ def test_anatomical_pose_solves_and_matches_the_hand_frame(client):
 
 
 def test_bad_hand_vectors_are_422_saying_which(client):
-    skew = {**TYPING, "fingers": [0.6, -0.8, 0.0]}
+    skew = {**TYPING, "fingers": [0.6, 0.0, -0.8]}  # 37 deg from the palm normal
     assert (
         "orthogonal"
         in assert_problem(client.post("/v1/ik", json={"model": "human-arm-left", "pose": skew}), 422, "validation")[
