@@ -137,7 +137,9 @@ def point_to_point_rows(problems: int = 2000) -> list[Row]:
 
 
 def cartesian_rows() -> list[Row]:
-    arm = load_model("human-arm-left")
+    # The seed chain with the built-in arm's limits before issue 13 (these postures are in its convention).
+    old_limits_deg = [(-40, 130), (0, 180), (-90, 160), (0, 150), (-80, 80), (-70, 80), (-30, 30)]
+    arm = load_model({"id": "human-arm-seed", "limits": np.radians(old_limits_deg).tolist()})
     limits = limits_for(arm, [3.0] * 7, [20.0] * 7, [200.0] * 7)
     # Two postures whose hand positions are 1.11 m apart; the line is cut to 1 m from the first.
     q_start = np.array([1.11, 0.869, -1.266, 0.875, -0.671, -0.346, -0.031])
@@ -156,7 +158,7 @@ def cartesian_rows() -> list[Row]:
     error = np.abs(forward_kinematics(arm, trajectory.samples.q).pose[:, :3, 3] - trajectory.hand_poses[:, :3, 3])
     return [
         (
-            "Cartesian 1 m line, human-arm-left, 1 kHz",
+            "Cartesian 1 m line, human-arm-seed (pre-issue-13 limits), 1 kHz",
             f"{np.median(timings) * 1e3:.0f} ms",
             f"{trajectory.samples.t.size} samples, {trajectory.duration:.2f} s motion",
             f"max_margin phi; hand off path {error.max():.1e} m",
