@@ -154,3 +154,16 @@ def test_outer_sum_of_a_skew_triple_is_refused():
 def test_malformed_coupled_limits_are_refused(limit, words):
     with pytest.raises(InvalidModelError, match=words):
         load_model(_iiwa_inline([limit]))
+
+
+def test_sequence_under_coupled_limits_is_continuous():
+    model = load_model("human-arm-left")
+    q0 = np.radians([56, 87, -47, 107, -15, -3, 11])
+    start = forward_kinematics(model, q0).pose[0]
+    poses = np.repeat(start[None], 12, 0)
+    poses[:, 1, 3] += np.linspace(0.0, 0.06, 12)
+    resolution = resolve(model, poses, sequence=True)
+    assert resolution.status == ["ok"] * 12
+    chosen = resolution.best_q[np.arange(12), resolution.best_branch]
+    assert model.within_limits(chosen).all()
+    assert np.abs(np.diff(chosen, axis=0)).max() < 0.05  # 5 mm steps: small joint steps, no branch jumps

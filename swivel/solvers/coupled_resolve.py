@@ -166,10 +166,12 @@ def resolve_coupled(
     if sequence and n > 1:
         best_phi, best_q, best_cost = np.zeros((n, 8)), np.zeros((n, 8, 7)), np.full((n, 8), np.inf)
         previous: FloatArray | None = None
+        follow = Objectives(np.array([0.0, 0.0, 1.0]), obj.phi0, obj.q_ref.copy(), obj.q_weights)
         for row in range(n):
             step = obj
-            if previous is not None:
-                step = Objectives(np.array([0.0, 0.0, 1.0]), obj.phi0, np.tile(previous, (n, 1)), obj.q_weights)
+            if previous is not None:  # closest_q to the previous answer (only row ``row`` of q_ref is read)
+                follow.q_ref[row] = previous
+                step = follow
             phi_r, q_r, cost_r = optimise(model, poses, intervals, step, [row])
             best_phi[row], best_q[row], best_cost[row] = phi_r[row], q_r[row], cost_r[row]
             if np.isfinite(cost_r[row]).any():
