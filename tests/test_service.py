@@ -186,7 +186,8 @@ def test_metrics_count_requests_latency_and_solver_outcomes(client):
 
 def test_readyz_reports_the_warm_models(client):
     body = client.get("/readyz").json()
-    assert body == {"status": "ready", "models": ["human-arm-left", "human-arm-right", "kuka-iiwa7", "kuka-iiwa14"]}
+    models = ["human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14"]
+    assert body == {"status": "ready", "models": models}
 
 
 # ------------------------------------------------------------------------------------------ work off the loop

@@ -288,8 +288,9 @@ def feasible_sets(resolution: Resolution) -> list[schemas.FeasiblePhi]:
 
 def ik_at_phi(model: ArmModel, pose: FloatArray, phi: float, respect_limits: bool) -> schemas.IKResponse:
     """The branches at ``phi`` (wrapped to (-pi, pi]); with none inside the limits, why and where phi is feasible."""
-    solved = float(wrap_to_pi(np.array(phi)))
-    requested = None if solved == phi else phi
+    inside = -np.pi < phi <= np.pi
+    solved = phi if inside else float(wrap_to_pi(np.array(phi)))
+    requested = None if inside else phi
     result = solve_at_phi(model, pose, np.array([solved]))
     check_reachable(model, result)
     indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not respect_limits]

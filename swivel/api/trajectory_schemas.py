@@ -87,10 +87,10 @@ class CartesianLimitsSpec(Strict):
     acceleration: float | None = Field(None, gt=0, description="hand acceleration bound [m/s^2]")
 
 
-_HAND_QUATERNION = [0.2104, -0.3696, 0.078, -0.9017]
+_HAND_QUATERNION = [0.7399, 0.1469, 0.3352, -0.5644]
 _LINE_POSES = [  # a 15 cm reach to the side and down, hand orientation held
-    {"position": [0.518, 0.166, 0.058], "quaternion": _HAND_QUATERNION},
-    {"position": [0.518, 0.316, -0.042], "quaternion": _HAND_QUATERNION},
+    {"position": [0.342, -0.05, 0.237], "quaternion": _HAND_QUATERNION},
+    {"position": [0.342, 0.1, 0.137], "quaternion": _HAND_QUATERNION},
 ]
 
 
@@ -102,7 +102,7 @@ class CartesianTrajectoryRequest(Strict):
                 "poses": _LINE_POSES,
                 "interpolation": "linear",
                 "phi_policy": {"type": "closest_q"},
-                "q0": [0.5236, 1.0472, 0.3491, 1.2217, 0.0, 0.1745, 0.0],
+                "q0": [0.9774, 1.5184, -0.8203, 1.8675, -0.2618, -0.0524, 0.192],
                 "limits": {"velocity": [2] * 7, "acceleration": [10] * 7, "jerk": [100] * 7},
                 "cartesian_limits": {"speed": 0.3},
                 "sample_rate": 100,
