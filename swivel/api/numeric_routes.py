@@ -9,7 +9,8 @@ from fastapi import APIRouter, Depends, Response
 
 from swivel.api import numeric_schemas as ns
 from swivel.api import schemas
-from swivel.api.routes import error_responses, json_response, parse_pose, resolve_model
+from swivel.api.poses import parse_pose
+from swivel.api.routes import error_responses, json_response, resolve_model
 from swivel.api.work import Work, guarded
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model

@@ -10,31 +10,26 @@ from pydantic import BaseModel
 
 from swivel.api import schemas
 from swivel.api.limits import check_count, max_batch_poses
+from swivel.api.poses import parse_pose, parse_poses
 from swivel.api.problems import KINDS, problem_response
 from swivel.api.work import Work, body_schema, guarded, json_body
 from swivel.errors import InfeasibleError
 from swivel.kinematics.fk import forward_kinematics
+from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
 from swivel.kinematics.model import ArmModel
-from swivel.kinematics.pose import (
-    pose_from_matrix,
-    pose_from_position_quaternion,
-    poses_from_matrices,
-    poses_from_positions_quaternions,
-)
 from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
 from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.plots import sweep_plot
+from swivel.solvers.angles import wrap_to_pi
 from swivel.solvers.closed_form import (
     BRANCHES,
     ClosedFormIK,
     check_reachable,
-    kernel_constants,
     require_srs,
     solve_at_phi,
 )
-from swivel.solvers.closed_form_kernel import JOINTS
+from swivel.solvers.coupled_resolve import total_margin
 from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
-from swivel.solvers.redundancy_kernel import limit_margin
 from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi, sweep_points
 
 router = APIRouter()
@@ -60,26 +55,6 @@ def json_response(body: BaseModel, exclude_none: bool = False) -> Response:
 def resolve_model(ref: str | schemas.BuiltinOverride | schemas.InlineModel) -> ArmModel:
     """The core model for a request's ``model`` field."""
     return load_model(ref if isinstance(ref, str) else ref.model_dump(exclude_none=True))
-
-
-def parse_pose(pose: schemas.MatrixPose | schemas.PositionQuaternionPose) -> FloatArray:
-    if isinstance(pose, schemas.MatrixPose):
-        return pose_from_matrix(pose.matrix)
-    return pose_from_position_quaternion(pose.position, pose.quaternion)
-
-
-def parse_poses(poses: list[schemas.MatrixPose | schemas.PositionQuaternionPose]) -> FloatArray:
-    """Validated (N, 4, 4) poses, vectorised per kind; an invalid pose is named by its index."""
-    out = np.empty((len(poses), 4, 4))
-    matrices = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.MatrixPose)]
-    others = [(i, p) for i, p in enumerate(poses) if isinstance(p, schemas.PositionQuaternionPose)]
-    if matrices:
-        out[[i for i, _ in matrices]] = poses_from_matrices([p.matrix for _, p in matrices])
-    if others:
-        out[[i for i, _ in others]] = poses_from_positions_quaternions(
-            [p.position for _, p in others], [p.quaternion for _, p in others]
-        )
-    return out
 
 
 def _limit(value: float) -> float | None:
@@ -115,7 +90,7 @@ def solution_of(model: ArmModel, result: ClosedFormIK, row: int, index: int) -> 
     q = result.q[row, index]
     return schemas.IKSolution(
         q=q.tolist(),
-        limit_margin=float(limit_margin(q, kernel_constants(model)[JOINTS])),
+        limit_margin=float(total_margin(model, q, skip_elbow=False)),
         phi=float(result.phi[row]),
         branch=BRANCH_LABELS[index],
         within_limits=bool(result.within_limits[row, index]),
@@ -230,6 +205,10 @@ def get_model(model_id: str) -> schemas.ModelDetail:
         base=model.base.tolist(),
         tool=model.tool.tolist(),
         up=model.up.tolist(),
+        coupled_limits=[
+            schemas.CoupledLimitOut(name=c.name, coefficients=list(c.coefficients), lower=c.lower, upper=c.upper)
+            for c in model.coupled_limits
+        ],
     )
 
 
@@ -244,6 +223,7 @@ async def fk(request: schemas.FKRequest) -> Response:  # async: one pose, ~0.1 m
     """Hand pose, shoulder/elbow/wrist/hand points [m] and swivel angle phi [rad] for joint values q [rad]."""
     model = resolve_model(request.model)
     result = forward_kinematics(model, request.q)
+    outside = violations(model, np.asarray(request.q))
     return json_response(
         schemas.FKResponse(
             pose=pose_out(result.pose[0]),
@@ -255,8 +235,15 @@ async def fk(request: schemas.FKRequest) -> Response:  # async: one pose, ~0.1 m
             ),
             phi=float(result.phi[0]) if result.phi_defined[0] else None,
             phi_reference="fallback" if result.phi_fallback[0] else "up",
+            within_limits=not outside,
+            outside=[violation_out(v) for v in outside],
+            hint=degrees_hint(np.asarray(request.q)),
         )
     )
+
+
+def violation_out(v: Violation) -> schemas.LimitViolation:
+    return schemas.LimitViolation(name=v.name, joint=v.joint, value=v.value, lower=v.lower, upper=v.upper)
 
 
 @router.post(
@@ -279,23 +266,16 @@ async def ik(request: schemas.IKRequest) -> Response:
     """
     model = resolve_model(request.model)
     require_srs(model)
-    pose = parse_pose(request.pose)[None]
+    pose = parse_pose(request.pose, model)[None]
     if request.phi is not None:
-        result = solve_at_phi(model, pose, np.array([request.phi]))
-        check_reachable(model, result)
-        indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not request.respect_limits]
-        solutions = [solution_of(model, result, 0, b) for b in indices]
-        return json_response(schemas.IKResponse(solutions=solutions), exclude_none=True)
+        return json_response(ik_at_phi(model, pose, request.phi, request.respect_limits), exclude_none=True)
     resolution = resolve(model, pose, objective_of(request.objective))
     check_reachable(model, resolution)
     check_feasible(model, resolution)
     return json_response(
         schemas.IKResponse(
             solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
-            feasible_phi=[
-                schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
-                for b, intervals in enumerate(resolution.intervals_of(0))
-            ],
+            feasible_phi=feasible_sets(resolution),
         ),
         exclude_none=True,
     )
@@ -306,6 +286,44 @@ def _batch_precheck(request: Request, data: Any) -> None:
     poses = data.get("poses") if isinstance(data, dict) else None
     if isinstance(poses, list):
         check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
+
+
+def feasible_sets(resolution: Resolution) -> list[schemas.FeasiblePhi]:
+    return [
+        schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
+        for b, intervals in enumerate(resolution.intervals_of(0))
+    ]
+
+
+def ik_at_phi(model: ArmModel, pose: FloatArray, phi: float, respect_limits: bool) -> schemas.IKResponse:
+    """The branches at ``phi`` (wrapped to (-pi, pi]); with none inside the limits, why and where phi is feasible."""
+    inside = -np.pi < phi <= np.pi
+    solved = phi if inside else float(wrap_to_pi(np.array(phi)))
+    requested = None if inside else phi
+    result = solve_at_phi(model, pose, np.array([solved]))
+    check_reachable(model, result)
+    indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not respect_limits]
+    solutions = [solution_of(model, result, 0, b) for b in indices]
+    if solutions or not respect_limits:
+        return schemas.IKResponse(solutions=solutions, phi_requested=requested)
+    outside = [violations(model, result.q[0, b]) for b in range(len(BRANCHES))]
+    resolution = resolve(model, pose)
+    fewest = min(range(len(BRANCHES)), key=lambda b: len(outside[b]))
+    where = "no phi" if resolution.status_of(0) == "infeasible" else "other phi (feasible_phi)"
+    detail = (
+        f"no branch is within the joint limits at phi = {solved:.6g} rad; the closest branch breaks "
+        f"{describe(outside[fewest])}; the limits admit {where}"
+    )
+    return schemas.IKResponse(
+        solutions=[],
+        phi_requested=requested,
+        detail=detail,
+        feasible_phi=feasible_sets(resolution),
+        outside=[
+            schemas.BranchViolations(branch=BRANCH_LABELS[b], outside=[violation_out(v) for v in outside[b]])
+            for b in range(len(BRANCHES))
+        ],
+    )
 
 
 @router.post(
@@ -328,7 +346,7 @@ def ik_batch(
     """
     model = resolve_model(request.model)
     require_srs(model)
-    poses = parse_poses(request.poses)
+    poses = parse_poses(request.poses, model)
     resolution = resolve(
         model, poses, objective_of(request.objective), sequence=request.sequence, deadline=work.deadline
     )
@@ -382,7 +400,7 @@ def ik_sweep(
         work.budget.check(what, points * per_angle, work.budget.answer_values, "SWIVEL_MAX_ANSWER_VALUES")
     model = resolve_model(request.model)
     require_srs(model)
-    pose = parse_pose(request.pose)[None]
+    pose = parse_pose(request.pose, model)[None]
     sweep = sweep_phi(model, pose[0], request.step, deadline=work.deadline)
     check_reachable(model, sweep)
     work.deadline.check()

@@ -10,7 +10,8 @@ import numpy as np
 from fastapi import APIRouter, Depends, Response
 
 from swivel.api import trajectory_schemas as ts
-from swivel.api.routes import ERRORS, json_response, parse_poses, pose_out, resolve_model
+from swivel.api.poses import parse_poses
+from swivel.api.routes import ERRORS, json_response, pose_out, resolve_model
 from swivel.api.work import Budget, Work, fields_per_sample, guarded
 from swivel.deadline import Deadline
 from swivel.errors import TooLargeError
@@ -131,7 +132,7 @@ def plan_cartesian_request(
     cap) first."""
     model = resolve_model(request.model)
     require_srs(model)
-    poses = parse_poses(request.poses)
+    poses = parse_poses(request.poses, model)
     if budget is not None:
         budget.check(
             "Cartesian path sub-sections (2 cm each, at least one per pose pair)",

@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field
 
-from swivel.api.schemas import JointVector, ModelRef, Pose, PoseOut, Strict, _examples
+from swivel.api.schemas import JointVector, ModelRef, PhiIn, Pose, PoseOut, Strict, _examples
 
 PositiveVector = Annotated[list[Annotated[float, Field(gt=0)]], Field(min_length=7, max_length=7)]
 MAX_WAYPOINTS = 1_000
@@ -63,12 +63,12 @@ class JointTrajectoryRequest(Strict):
 
 class FixedPhi(Strict):
     type: Literal["fixed"]
-    phi: float = Field(description="[rad]")
+    phi: PhiIn = Field(description="[rad], |phi| <= 1000")
 
 
 class InterpolatePhi(Strict):
     type: Literal["interpolate"]
-    phis: list[float] = Field(min_length=2, description="one swivel angle per pose [rad], linear in between")
+    phis: list[PhiIn] = Field(min_length=2, description="one swivel angle per pose [rad], linear in between")
 
 
 class ClosestQPhi(Strict):
@@ -87,10 +87,10 @@ class CartesianLimitsSpec(Strict):
     acceleration: float | None = Field(None, gt=0, description="hand acceleration bound [m/s^2]")
 
 
-_HAND_QUATERNION = [0.2104, -0.3696, 0.078, -0.9017]
+_HAND_QUATERNION = [0.7399, 0.1469, 0.3352, -0.5644]
 _LINE_POSES = [  # a 15 cm reach to the side and down, hand orientation held
-    {"position": [0.518, 0.166, 0.058], "quaternion": _HAND_QUATERNION},
-    {"position": [0.518, 0.316, -0.042], "quaternion": _HAND_QUATERNION},
+    {"position": [0.342, -0.05, 0.237], "quaternion": _HAND_QUATERNION},
+    {"position": [0.342, 0.1, 0.137], "quaternion": _HAND_QUATERNION},
 ]
 
 
@@ -102,7 +102,7 @@ class CartesianTrajectoryRequest(Strict):
                 "poses": _LINE_POSES,
                 "interpolation": "linear",
                 "phi_policy": {"type": "closest_q"},
-                "q0": [0.5236, 1.0472, 0.3491, 1.2217, 0.0, 0.1745, 0.0],
+                "q0": [0.9774, 1.5184, -0.8203, 1.8675, -0.2618, -0.0524, 0.192],
                 "limits": {"velocity": [2] * 7, "acceleration": [10] * 7, "jerk": [100] * 7},
                 "cartesian_limits": {"speed": 0.3},
                 "sample_rate": 100,
