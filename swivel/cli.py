@@ -127,6 +127,10 @@ def cmd_fk(args: argparse.Namespace) -> int:
         "points": points,
         "phi": None if phi is None else (float(np.degrees(phi)) if args.degrees else phi),
     }
+    if args.anatomical:
+        from swivel.anatomy_cli import fk_anatomical
+
+        out["anatomical"] = fk_anatomical(model, q, args.side, args.degrees)
     if args.json:
         print(json.dumps(out))
         return 0
@@ -143,6 +147,10 @@ def cmd_fk(args: argparse.Namespace) -> int:
     )
     phi_text = "undefined (straight arm)" if out["phi"] is None else f"{out['phi']:.6f} {unit}"
     print(f"phi: {phi_text}")
+    if args.anatomical:
+        from swivel.anatomy_cli import print_anatomical
+
+        print_anatomical(out["anatomical"], args.degrees)
     return 0
 
 
@@ -312,8 +320,10 @@ def cmd_plan(args: argparse.Namespace) -> int:
 
     kind, request = _plan_request(_read_json(args.spec, "spec"))
     out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
-    if out_format not in FORMATS:
-        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, got {out_format!r}")
+    if out_format not in (*FORMATS, "trc"):
+        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
+    if args.coordinates != "model" and (out_format not in ("csv", "mot") or args.derivatives):
+        raise CLIError("--coordinates mobl-arms applies to --format csv or mot, without --derivatives")
     image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
     if image_format is not None and image_format not in PLOT_MEDIA_TYPES:
         raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
@@ -332,11 +342,16 @@ def cmd_plan(args: argparse.Namespace) -> int:
     progress(1.0)
     if bar is not None:
         bar.close()
+    from swivel.anatomy_cli import plan_columns, plan_trc
+
     response, names = planned.response, planned.model.joint_names
+    columns, values = plan_columns(planned.model, planned.samples, args.coordinates)
     if out_format == "csv":
-        text = to_csv(names, planned.samples, degrees=args.degrees, derivatives=args.derivatives)
+        text = to_csv(columns, values, degrees=args.degrees, derivatives=args.derivatives)
     elif out_format == "mot":
-        text = to_mot(names, planned.samples, title=planned.model.name)
+        text = to_mot(columns, values, title=planned.model.name)
+    elif out_format == "trc":
+        text = plan_trc(planned.model, planned.samples, Path(args.output or "motion.trc").name)
     else:
         text = to_json(response.model_dump(exclude_none=True))
     _write(args.output, text.encode())
@@ -347,6 +362,22 @@ def cmd_plan(args: argparse.Namespace) -> int:
             f"{kind} trajectory: {response.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
             file=sys.stderr,
         )
+    return 0
+
+
+def cmd_export_osim(args: argparse.Namespace) -> int:
+    from swivel.anatomy_cli import export_osim
+
+    model = _model(args.model)
+    motion = None
+    if args.motion is not None:
+        try:
+            motion = Path(args.motion).read_text()
+        except OSError as exc:
+            raise CLIError(f"cannot read motion file {args.motion!r}: {exc.strerror}") from exc
+    _write(args.output, export_osim(model, args.format, motion, Path(args.output or "motion.trc").name, args.clamped))
+    if args.output:
+        print(f"{args.format} of {model.id or model.name} -> {args.output}", file=sys.stderr)
     return 0
 
 
@@ -387,7 +418,17 @@ def build_parser() -> argparse.ArgumentParser:
     fk = sub.add_parser("fk", help="forward kinematics")
     common(fk)
     fk.add_argument("--q", type=float, nargs=7, required=True, metavar="Q", help="7 joint values")
+    fk.add_argument("--anatomical", action="store_true", help="also the ISB angles and MoBL-ARMS coordinates")
+    fk.add_argument("--side", choices=("left", "right"), help="--anatomical: the arm's side (non-human models)")
     fk.set_defaults(func=cmd_fk)
+
+    export = sub.add_parser("export-osim", help="the model as an OpenSim 4 model (.osim), or a motion as markers")
+    export.add_argument("model", help="built-in id, a JSON model file, or inline JSON")
+    export.add_argument("-o", "--output", help="output file (default stdout)")
+    export.add_argument("--format", choices=("osim", "trc"), default="osim", help="osim (default) or trc markers")
+    export.add_argument("--motion", help="--format trc: an OpenSim .mot/.sto with the model's joint columns")
+    export.add_argument("--clamped", action="store_true", help="osim: OpenSim clamps coordinates to their ranges")
+    export.set_defaults(func=cmd_export_osim)
 
     def pose_flags(p: argparse.ArgumentParser) -> None:
         p.add_argument("--position", type=float, nargs=3, metavar=("X", "Y", "Z"), help="hand position [m]")
@@ -429,7 +470,15 @@ def build_parser() -> argparse.ArgumentParser:
         "plan", help='plan a trajectory from a JSON spec (an endpoint\'s body plus "type": joint|cartesian)'
     )
     plan.add_argument("spec", help="spec file (or inline JSON)")
-    plan.add_argument("--format", choices=("csv", "json", "mot"), help="output format (default: from -o, else json)")
+    plan.add_argument(
+        "--format", choices=("csv", "json", "mot", "trc"), help="output format (default: from -o, else json)"
+    )
+    plan.add_argument(
+        "--coordinates",
+        choices=("model", "mobl-arms"),
+        default="model",
+        help="csv/mot columns: the model's joints (default) or the MoBL-ARMS coordinates of each sample",
+    )
     plan.add_argument("-o", "--output", help="output file (default stdout)")
     plan.add_argument("--plot", help="also write q, qd, qdd against time with the limits to this .png or .svg")
     plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")

@@ -5,7 +5,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-CORE = ["kinematics", "models", "solvers", "trajectories"]
+CORE = ["kinematics", "models", "solvers", "trajectories", "anatomy", "osim"]
 HTTP_MODULES = ("fastapi", "starlette", "uvicorn", "pydantic", "swivel.api", "swivel.service")
 
 

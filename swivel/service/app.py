@@ -15,7 +15,7 @@ from fastapi.telemetry import TelemetryConfig
 from starlette.middleware.cors import CORSMiddleware
 
 import swivel
-from swivel.api import numeric_routes
+from swivel.api import anatomy_routes, numeric_routes
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.api.trajectory_routes import router as trajectory_router
@@ -105,6 +105,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(router)
     app.include_router(trajectory_router)
     app.include_router(numeric_routes.router)
+    app.include_router(anatomy_routes.router)
     app.include_router(probes.router)
     install_contract(app)
     access_log.configure(settings.log_level)
