@@ -5,6 +5,7 @@ built on exactly these functions. Units: metres and radians throughout.
 """
 
 import swivel._numba_cache  # noqa: F401  (first: sets numba's cache directory before numba loads)
+from swivel.anatomy import AnatomicalAngles, anatomical_angles, configuration_from_angles
 from swivel.errors import (
     InfeasibleError,
     InvalidInputError,
@@ -20,6 +21,7 @@ from swivel.kinematics.model import ArmModel, Joint
 from swivel.kinematics.pose import pose_from_matrix, pose_from_position_quaternion
 from swivel.kinematics.swivel_angle import swivel_angle
 from swivel.models import BUILTIN_MODEL_IDS, builtin_model, human_arm, kuka_iiwa, load_model
+from swivel.osim import osim_model
 from swivel.solvers.closed_form import BRANCHES, ClosedFormIK, solve_at_phi
 from swivel.solvers.redundancy import Objective, Resolution, resolve
 from swivel.trajectories import (
@@ -40,6 +42,7 @@ __version__ = "0.1.0"
 __all__ = [
     "BRANCHES",
     "BUILTIN_MODEL_IDS",
+    "AnatomicalAngles",
     "ArmModel",
     "CartesianLimits",
     "CartesianTrajectory",
@@ -60,12 +63,15 @@ __all__ = [
     "SwivelError",
     "UnknownModelError",
     "UnreachableError",
+    "anatomical_angles",
     "builtin_model",
+    "configuration_from_angles",
     "forward_kinematics",
     "human_arm",
     "kuka_iiwa",
     "limits_for",
     "load_model",
+    "osim_model",
     "plan_cartesian",
     "plan_waypoints",
     "pose_from_matrix",

@@ -12,16 +12,6 @@ from tests.osim_worker import ask
 Q_DEG = [10, 80, 20, 40, 45, 10, 0]
 
 
-@pytest.mark.parametrize(
-    ("schema", "path"), [("JointAnglesRequest", "/v1/joint-angles"), ("OsimRequest", "/v1/models/osim")]
-)
-def test_every_documented_example_works(client, schema, path):
-    examples = client.get("/openapi.json").json()["components"]["schemas"][schema]["examples"]
-    assert examples
-    for example in examples:
-        assert client.post(path, json=example).status_code == 200, example
-
-
 def test_joint_angles_of_one_and_many_configurations(client):
     arm = load_model("human-arm-left")
     expected = anatomical_angles(arm, np.radians(Q_DEG))

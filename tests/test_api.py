@@ -343,6 +343,8 @@ def test_sweep_json_and_plots(client):
         ("IKRequest", "/v1/ik"),
         ("BatchRequest", "/v1/ik/batch"),
         ("SweepRequest", "/v1/ik/sweep"),
+        ("JointAnglesRequest", "/v1/joint-angles"),
+        ("OsimRequest", "/v1/models/osim"),
     ],
 )
 def test_every_documented_example_works(client, schema, path):
