@@ -41,6 +41,7 @@ All angles are in radians, wrapped to (-pi, pi].
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Literal
 
 import numpy as np
@@ -183,6 +184,7 @@ def angles_from_geometry(
 _ELBOW_FRAME = np.array([3], dtype=np.int64)
 
 
+@lru_cache(maxsize=256)  # per model object (models hash by identity)
 def _elbow_axis_sign(model: ArmModel) -> float:
     """+1 or -1: the sign linking the chain's joint-4 axis to Y_h x Y_f at a flexed elbow."""
     lower = np.where(np.isfinite(model.lower), model.lower, -np.pi)
