@@ -208,3 +208,13 @@ def test_robots_need_a_side():
     assert np.all(np.isfinite(angles.isb))
     back = configuration_from_angles(iiwa, angles.isb, side="right")
     assert back.position_residual.max() < 1e-9 and back.orientation_residual.max() < 1e-9
+
+
+def test_a_chain_without_an_upper_arm_is_a_clear_error():
+    spec = {
+        "name": "no upper arm",
+        "dh_convention": "modified",
+        "joints": [{"name": f"j{i}", "alpha": 1.5708 * (i % 2)} for i in range(7)],
+    }
+    with pytest.raises(InvalidInputError, match="upper arm and a forearm"):
+        anatomical_angles(load_model(spec), np.zeros(7), side="left")

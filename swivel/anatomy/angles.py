@@ -70,6 +70,8 @@ MOBL_NAMES = ("elv_angle", "shoulder_elv", "shoulder_rot", "elbow_flexion", "pro
 THORAX_IN_BASE = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 #: The mirror y -> -y that maps a left arm onto a right arm.
 MIRROR = np.diag([1.0, -1.0, 1.0])
+#: Shortest upper arm or forearm [m] for which the segment frames are defined.
+MIN_SEGMENT = 1e-6
 #: |Y_h x Y_f| below this counts as a straight elbow (the points leave the humerus's rotation undefined).
 STRAIGHT_ELBOW = 1e-9
 _QUARTER = np.pi / 2
@@ -142,8 +144,14 @@ def angles_from_geometry(
     Returns:
         The angles [rad] and the degenerate-case flags.
     """
-    y_h = _unit(_to_thorax(shoulder - elbow, side))
-    y_f = _unit(_to_thorax(elbow - wrist, side))
+    upper_arm, forearm = _to_thorax(shoulder - elbow, side), _to_thorax(elbow - wrist, side)
+    shortest = min(np.linalg.norm(upper_arm, axis=-1).min(), np.linalg.norm(forearm, axis=-1).min(), np.inf)
+    if not shortest > MIN_SEGMENT:
+        raise InvalidInputError(
+            f"anatomical angles need an upper arm and a forearm: a shoulder-elbow or elbow-wrist distance is "
+            f"{shortest:.3g} m (at most {MIN_SEGMENT:g} m)"
+        )
+    y_h, y_f = _unit(upper_arm), _unit(forearm)
     palm = _to_thorax(hand_rotation[..., :, 0], side)
     fingers = _to_thorax(hand_rotation[..., :, 2], side)
     normal = np.cross(y_h, y_f)
