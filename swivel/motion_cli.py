@@ -61,7 +61,7 @@ class _Stages:
 
 
 def _prepare(args: argparse.Namespace, stages: _Stages):  # type: ignore[no-untyped-def]
-    from swivel.api.motion_routes import _names
+    from swivel.api.motion_routes import _names, answer_units
     from swivel.motion import LowPass, Options, prepare, read_markers
 
     stages.step(f"reading {Path(args.trial).name}")
@@ -75,7 +75,7 @@ def _prepare(args: argparse.Namespace, stages: _Stages):  # type: ignore[no-unty
         min_angle=getattr(args, "min_angle", 0.0873),
     )
     stages.step("filtering, cluster poses")
-    units = markers.units if markers.units in ("mm", "m") else "mm"
+    units = answer_units(markers)
     return markers, prepare(proximal, distal, markers.rate, options), options, units
 
 

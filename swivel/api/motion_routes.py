@@ -111,7 +111,7 @@ def _crossings(point: FloatArray, direction: FloatArray, half_width: float | Non
 
 
 def axis_response(
-    analysis: AxisAnalysis, units: str, half_width: float | None, first_frame: int = 1
+    analysis: AxisAnalysis, units: ms.Units, half_width: float | None, first_frame: int = 1
 ) -> ms.AxisResponse:
     """The answer to an axis request (in ``units``), shared with ``swivel axis --json``."""
     scale = unit_scale(units)
@@ -131,7 +131,7 @@ def axis_response(
     )
 
 
-def centre_response(prepared: Prepared, method: str, units: str, first_frame: int = 1) -> ms.CentreResponse:
+def centre_response(prepared: Prepared, method: str, units: ms.Units, first_frame: int = 1) -> ms.CentreResponse:
     """The answer to a centre request (in ``units``), shared with ``swivel centre --json``."""
     scale = unit_scale(units)
     fit = functional_centre(prepared, method)  # type: ignore[arg-type]
@@ -186,8 +186,9 @@ def _upload(
     )
 
 
-def _answer_units(markers: MarkerData) -> str:
-    return markers.units if markers.units in ("mm", "m") else "mm"
+def answer_units(markers: MarkerData) -> ms.Units:
+    """The unit to answer in: the file's own when it is mm or m, else mm."""
+    return "m" if markers.units == "m" else "mm"
 
 
 FileField = Annotated[UploadFile, File(description="a C3D, OpenSim TRC or Vicon Trajectories CSV file")]
@@ -218,7 +219,7 @@ def motion_axis_file(
         lowpass=LowPass(cutoff, order, trim) if filter else None, gaps=gaps, min_speed=min_speed, min_angle=min_angle
     )
     analysis = functional_axis(prepare(p, d, markers.rate, options), method, options)
-    return axis_response(analysis, _answer_units(markers), half_width, markers.first_frame)
+    return axis_response(analysis, answer_units(markers), half_width, markers.first_frame)
 
 
 @router.post("/v1/motion/centre/file", response_model=ms.CentreResponse, responses=ERRORS)
@@ -237,7 +238,7 @@ def motion_centre_file(
     """``/v1/motion/centre`` on an uploaded file (multipart/form-data); see ``/v1/motion/axis/file``."""
     markers, p, d = _upload(request, file, proximal, distal)
     options = Options(lowpass=LowPass(cutoff, order, trim) if filter else None, gaps=gaps)
-    return centre_response(prepare(p, d, markers.rate, options), method, _answer_units(markers), markers.first_frame)
+    return centre_response(prepare(p, d, markers.rate, options), method, answer_units(markers), markers.first_frame)
 
 
 @router.post("/v1/motion/mean-axis", response_model=ms.MeanAxisResponse, responses=ERRORS)

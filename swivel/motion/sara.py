@@ -41,7 +41,7 @@ class JointFit:
         point_lab, direction_lab: (frames, 3) the mean of the two segments' estimates in the lab, per frame.
     """
 
-    kind: str
+    kind: Literal["axis", "centre"]
     point_proximal: FloatArray
     point_distal: FloatArray
     direction_proximal: FloatArray | None
@@ -65,7 +65,7 @@ def _system(proximal: ClusterPoses, distal: ClusterPoses) -> tuple[FloatArray, F
     return matrix, rhs
 
 
-def _fit(proximal: ClusterPoses, distal: ClusterPoses, kind: str, u, s, vt, rhs) -> JointFit:  # type: ignore[no-untyped-def]
+def _fit(proximal: ClusterPoses, distal: ClusterPoses, kind: Literal["axis", "centre"], u, s, vt, rhs) -> JointFit:  # type: ignore[no-untyped-def]
     rank = 5 if kind == "axis" else 6
     solution = vt[:rank].T @ ((u[:, :rank].T @ rhs) / s[:rank])
     c1, c2 = solution[:3], solution[3:]
