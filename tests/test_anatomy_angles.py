@@ -127,8 +127,13 @@ def _mirror(fk):
 
 
 def _random_q(arm, seed, n):
+    """``n`` configurations inside every limit of ``arm``, the coupled ones included (rejection sampling)."""
     rng = np.random.default_rng(seed)
-    return rng.uniform(arm.lower, arm.upper, size=(n, 7))
+    q = np.empty((0, 7))
+    while len(q) < n:
+        draw = rng.uniform(arm.lower, arm.upper, size=(4 * n, 7))
+        q = np.concatenate([q, draw[arm.within_limits(draw)]])
+    return q[:n]
 
 
 @settings(max_examples=25, deadline=None)
@@ -218,3 +223,15 @@ def test_a_chain_without_an_upper_arm_is_a_clear_error():
     }
     with pytest.raises(InvalidInputError, match="upper arm and a forearm"):
         anatomical_angles(load_model(spec), np.zeros(7), side="left")
+
+
+@pytest.mark.parametrize("model_id", ["human-arm-left", "human-arm-right"])
+def test_the_anatomical_arms_joints_are_the_isb_angles(model_id):
+    """Two independent definitions agree: the built-in arms' joint conventions (DH offsets, the mirror) and the
+    ISB angles read from the posture's geometry give the same numbers, joint for joint, on both sides."""
+    arm = load_model(model_id)
+    q = _random_q(arm, 11, 300)
+    angles = anatomical_angles(arm, q)
+    keep = ~(angles.shoulder_gimbal | angles.elbow_straight | angles.wrist_gimbal)
+    assert keep.sum() > 250
+    np.testing.assert_allclose(angle_difference(angles.isb, q)[keep], 0, atol=1e-9)

@@ -27,7 +27,8 @@ def run(capsys, *argv):
 def test_fk_anatomical_table_and_json(capsys):
     code, out, _ = run(capsys, "fk", "--degrees", "--q", *Q_DEG, "--anatomical")
     assert code == 0 and "anatomical angles (left arm" in out
-    assert any(line.split()[:2] == ["plane_of_elevation", "80.000000"] for line in out.splitlines())
+    # The anatomical arms' joints are the ISB angles (plane of elevation = theta1 = 10 deg).
+    assert any(line.split()[:2] == ["plane_of_elevation", "10.000000"] for line in out.splitlines())
     _, out, _ = run(capsys, "fk", "--degrees", "--q", *Q_DEG, "--anatomical", "--json")
     anatomical = json.loads(out)["anatomical"]
     expected = anatomical_angles(load_model("human-arm-left"), np.radians([float(v) for v in Q_DEG]))
