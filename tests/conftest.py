@@ -73,7 +73,7 @@ class Server:
             stdout=self._log,
             stderr=subprocess.STDOUT,
         )
-        deadline = time.monotonic() + 300  # a cold start compiles the kernels (about a minute on a new machine)
+        deadline = time.monotonic() + 600  # a cold start compiles the kernels (1-2 minutes on a new machine, more if busy)
         while True:
             try:
                 if httpx.get(f"{self.url}/readyz", timeout=1).status_code == 200:
