@@ -73,7 +73,7 @@ class Server:
             stdout=self._log,
             stderr=subprocess.STDOUT,
         )
-        deadline = time.monotonic() + 600  # a cold start compiles the kernels (1-2 minutes on a new machine, more if busy)
+        deadline = time.monotonic() + 600  # a cold start compiles every kernel (minutes)
         while True:
             try:
                 if httpx.get(f"{self.url}/readyz", timeout=1).status_code == 200:
