@@ -27,10 +27,11 @@ def test_joint_angles_of_one_and_many_configurations(client):
     ).json()
     first, hanging = many["configurations"]
     np.testing.assert_allclose(list(first["isb"].values()), np.degrees(expected.isb[0]), atol=1e-9)
-    assert first["isb"]["plane_of_elevation"] == pytest.approx(80) and first["mobl_arms"][
+    # The anatomical arms' joints are the ISB angles; MoBL-ARMS shoulder_rot is theta1 + theta3 (10 + 20).
+    assert first["isb"]["plane_of_elevation"] == pytest.approx(10) and first["mobl_arms"][
         "shoulder_rot"
-    ] == pytest.approx(10)
-    assert hanging["isb"]["elevation"] == pytest.approx(0) and hanging["isb"]["pronation"] == pytest.approx(-90)
+    ] == pytest.approx(30)
+    assert hanging["isb"]["elevation"] == pytest.approx(0) and hanging["isb"]["pronation"] == pytest.approx(0)
     assert set(hanging["singular"]) == {"shoulder", "elbow"}
 
 

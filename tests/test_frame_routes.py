@@ -33,7 +33,10 @@ def test_frames_agree_with_fk(client, model_id):
             assert np.abs(frame[:3, :3].T @ frame[:3, :3] - np.eye(3)).max() < 1e-12
         half = (model.upper - model.lower) / 2
         expected_margins = np.minimum(row - model.lower, model.upper - row) / half
-        assert np.allclose(configuration["margins"], expected_margins, atol=1e-12)
+        counted = half < np.pi  # a range of a turn or more (the anatomical arms' axial rotation) has no margin
+        margins = configuration["margins"]
+        assert [m is None for m in margins] == list(~counted)
+        assert np.allclose(np.array(margins, dtype=float)[counted], expected_margins[counted], atol=1e-12)
 
 
 def test_margins_are_null_for_unlimited_joints_and_negative_outside(client):

@@ -90,8 +90,8 @@ def test_numeric_ik_answers_a_solution_or_a_documented_error(
     limits = _limits(kinds, rng)
     try:
         chain = _chain(source, limits, rng)
-    except InvalidModelError as error:  # only limits beyond 1000 rad are refused
-        assert "huge" in kinds, error
+    except InvalidModelError as error:  # limits beyond 1000 rad, or too wide for the human arm's coupled limit
+        assert "huge" in kinds or "coupled limit" in str(error), error
         return
     assert "huge" not in kinds
     low, high = chain.sample_bounds()

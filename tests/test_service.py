@@ -283,7 +283,11 @@ def test_every_operation_documents_its_problem_answers(client):
                 assert {"400", "413", "415", "422"} <= set(responses), (method, path)
             if path.startswith("/v1/"):
                 assert "401" in responses and operation["security"], (method, path)
-            assert "$ref" in json.dumps(responses["200"]) or path in ("/healthz", "/metrics"), (method, path)
+            documents_json = "application/json" in responses["200"].get("content", {})  # not the .osim XML
+            assert "$ref" in json.dumps(responses["200"]) or not documents_json or path in ("/healthz", "/metrics"), (
+                method,
+                path,
+            )
 
 
 def test_field_descriptions_carry_units(client):

@@ -186,10 +186,11 @@ class LimitViolation(BaseModel):
     """A joint (or a coupled combination) outside its limits."""
 
     name: str = Field(description="joint name, or the coupled limit's name")
-    joint: int | None = Field(description="1-based joint index; null for a coupled limit")
+    # Defaults: some routes leave out null fields (response_model_exclude_none), so these may be absent.
+    joint: int | None = Field(None, description="1-based joint index; null or absent for a coupled limit")
     value: float = Field(description="the value [rad] (a coupled combination wrapped next to its bounds)")
-    lower: float | None = Field(description="[rad]")
-    upper: float | None = Field(description="[rad]")
+    lower: float | None = Field(None, description="[rad]; null or absent when unlimited")
+    upper: float | None = Field(None, description="[rad]; null or absent when unlimited")
 
 
 class FKResponse(BaseModel):

@@ -291,3 +291,11 @@ def _validate_coupled(model: ArmModel) -> None:
                 f"{label}: needs lower <= upper less than a turn apart (the combination is an angle), "
                 f"got [{limit.lower:.6g}, {limit.upper:.6g}] rad"
             )
+        for j in np.flatnonzero(coefficients):
+            joint = model.joints[j]
+            if not (np.isfinite(joint.lower) and np.isfinite(joint.upper) and joint.upper - joint.lower <= 2 * np.pi):
+                raise InvalidModelError(
+                    f"{label}: joint {j + 1} ({joint.name}) needs finite limits at most a turn apart (they fix "
+                    "which value of the angle the combination adds); give an inline model without the coupled limit "
+                    "for wider joint limits"
+                )

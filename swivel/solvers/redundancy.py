@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -208,7 +208,12 @@ def resolve(
         parts.append(part)
         last = int(part.best_branch[-1])
         previous = part.best_q[-1, last] if last >= 0 else None
-    return Resolution(*(np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Resolution)))
+    # Each field end to end; a field that is None (no coupled limits) stays None.
+    joined: dict[str, Any] = {}
+    for f in fields(Resolution):
+        arrays = [getattr(p, f.name) for p in parts]
+        joined[f.name] = None if arrays[0] is None else np.concatenate(arrays)
+    return Resolution(**joined)
 
 
 def _resolve(
