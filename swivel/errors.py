@@ -83,3 +83,7 @@ class NotConvergedError(SwivelError):
 
 class DeadlineError(NotConvergedError):
     """A numeric IK solve ran out of its time budget (``max_time``) before meeting the tolerance."""
+
+
+class DeadlineExceeded(SwivelError):
+    """A computation ran past its deadline or was cancelled (see :class:`swivel.deadline.Deadline`)."""
