@@ -51,6 +51,8 @@ class Planned:
     limits: KinematicLimits
     samples: Samples
     response: ts.TrajectoryResponse
+    phi: np.ndarray | None = None  # Cartesian plans: swivel angle [rad] per sample
+    hand_speed: np.ndarray | None = None  # Cartesian plans: hand speed [m/s] per sample
 
 
 def plan_joint_request(request: ts.JointTrajectoryRequest) -> Planned:
@@ -66,6 +68,7 @@ def plan_joint_request(request: ts.JointTrajectoryRequest) -> Planned:
         target_velocity=target.velocity,
         target_acceleration=target.acceleration,
         optimise=request.optimise,
+        duration=request.duration,
     )
     samples = sample_joint_trajectory(trajectory, request.sample_rate)
     phi = hand = None
@@ -79,6 +82,7 @@ def plan_joint_request(request: ts.JointTrajectoryRequest) -> Planned:
         joint_names=model.joint_names,
         samples=_samples_out(samples, phi, hand),
         stop_and_go_duration=trajectory.stop_and_go_duration,
+        minimum_duration=trajectory.minimum_duration,
     )
     return Planned(model, limits, samples, response)
 
@@ -119,7 +123,7 @@ def plan_cartesian_request(
         ),
         branch=trajectory.branch,
     )
-    return Planned(model, limits, trajectory.samples, response)
+    return Planned(model, limits, trajectory.samples, response, trajectory.phi, trajectory.hand_speed)
 
 
 @router.post("/v1/trajectories/joint", response_model=ts.TrajectoryResponse, responses=ERRORS)
