@@ -43,6 +43,8 @@ def sample_times(duration: float, waypoint_times: FloatArray, sample_rate: float
     """A uniform grid at ``sample_rate`` [Hz] from 0, plus the duration and every waypoint instant."""
     if not (np.isfinite(sample_rate) and 0 < sample_rate <= MAX_SAMPLE_RATE):
         raise InvalidInputError(f"sample_rate must be in (0, {MAX_SAMPLE_RATE:g}] Hz, got {sample_rate!r}")
+    if not np.isfinite(duration * sample_rate):
+        raise InvalidInputError(f"the motion lasts {duration!r} s: the limits are too small for a sampled trajectory")
     count = int(np.floor(duration * sample_rate + 1e-9)) + 1
     if count + len(waypoint_times) > MAX_SAMPLES:
         raise InvalidInputError(
