@@ -1,6 +1,6 @@
 """KUKA LBR iiwa 7 R800 and 14 R820 in standard DH, flange as tool.
 
-Dimensions (shared/references section 1.5): iiwa 7: d1 0.340, d3 0.400, d5 0.400, flange 0.126 m;
+Dimensions (KUKA LBR iiwa specification): iiwa 7: d1 0.340, d3 0.400, d5 0.400, flange 0.126 m;
 iiwa 14: d1 0.360, d3 0.420, d5 0.400, flange 0.126 m. Twists -90, 90, 90, -90, -90, 90, 0 deg: the arm is
 straight up at q = 0. Joint limits +-170, 120, 170, 120, 170, 120, 175 deg; velocity limits from the
 manufacturer's data sheets (iiwa 14: 85, 85, 100, 75, 130, 135, 135 deg/s; iiwa 7: 98, 98, 100, 130, 140,

@@ -4,7 +4,7 @@ Kim, Miller, Byl, Abrams & Rosen (2012, IEEE TBME 59(6):1770) found in reaching 
 is selected such that when the elbow joint is flexed, the palm points to the head", and predicted the
 measured swivel angle within 5 deg by taking a stationary virtual target near the head centre; Kim & Rosen
 (2015, J Intell Robot Syst) state the criterion as maximising the wrist's manipulability along the vector from
-the wrist to that target (shared/references section 4).
+the wrist to that target.
 
 With the shoulder an ideal ball joint (any angular velocity at unit cost) the wrist's velocity ellipsoid is
 isotropic normal to the shoulder-wrist line except for the elbow's contribution, which lies in the arm plane;
