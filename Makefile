@@ -31,8 +31,11 @@ lint: $(DEV_STAMP)
 	$(BIN)/ruff format --check swivel tests benchmarks
 	$(BIN)/mypy swivel
 
+# Two steps: everything else on both cores (pytest-xdist, whole files per worker so module fixtures are built once,
+# a live server per worker), then the latency tests (marker `serial`, tests/conftest.py) alone on the machine.
 test: lint chromium
-	$(BIN)/pytest
+	$(BIN)/pytest -n 2 --dist loadfile -m "not serial"
+	$(BIN)/pytest -m serial
 
 bench: $(DEV_STAMP)
 	$(BIN)/python -m benchmarks

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import socket
 import subprocess
@@ -28,6 +30,34 @@ def assert_problem(response, status, kind):  # type: ignore[no-untyped-def]
     assert body["type"] == f"/problems/{kind}" and body["status"] == status
     assert body["title"] and body["detail"]
     return body
+
+
+#: Modules that measure latency (p99, fps): `make test` runs them in a serial step of their own, after the parallel
+#: one, so that no CPU-heavy test shares the two cores with them (pytest -m serial; the rest: -m "not serial").
+SERIAL_MODULES = ("test_fault.py", "test_viewer_browser.py")
+
+
+def pytest_collection_modifyitems(config, items):  # type: ignore[no-untyped-def]
+    for item in items:
+        if item.path.name in SERIAL_MODULES:
+            item.add_marker(pytest.mark.serial)
+
+
+def run_cli(*args: str, process: bool = False) -> subprocess.CompletedProcess[str]:
+    """``swivel ARGS`` as a CompletedProcess: ``swivel.cli.main`` (the console script's entry point) in this process,
+    or with ``process=True`` a real ``python -m swivel.cli`` (each pays 2-3 s of imports: keep those for tests of
+    the process itself, its exit code and streams)."""
+    if process:
+        return subprocess.run([sys.executable, "-m", "swivel.cli", *args], capture_output=True, text=True, timeout=120)
+    from swivel.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(list(args))
+        except SystemExit as exit_:  # argparse's usage errors and --help exit as the console script would
+            code = exit_.code if isinstance(exit_.code, int) else int(exit_.code is not None)
+    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
 
 
 BUILTIN_IDS = ("human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14")

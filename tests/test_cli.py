@@ -1,24 +1,24 @@
-"""The ``swivel`` command line, run as a real subprocess."""
+"""The ``swivel`` command line: in-process through ``swivel.cli.main`` (the console script's entry point), and as a
+real subprocess where the test is about the process (its exit code, stdout and stderr)."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from swivel import forward_kinematics, load_model
+from tests.conftest import run_cli
 
 
-def swivel(*args, check=True):
-    result = subprocess.run([sys.executable, "-m", "swivel.cli", *args], capture_output=True, text=True, timeout=60)
+def swivel(*args, check=True, process=False):
+    result = run_cli(*args, process=process)
     if check:
         assert result.returncode == 0, result.stderr
     return result
 
 
 def test_models_table_and_json():
-    assert "human-arm-left" in swivel("models").stdout
+    assert "human-arm-left" in swivel("models", process=True).stdout
     ids = [m["id"] for m in json.loads(swivel("models", "--json").stdout)]
     assert ids == ["human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14"]
 
@@ -223,7 +223,7 @@ def test_anatomical_pose_input_and_no_solution_exit_1_in_degrees():
     out = swivel("ik", "--model", "human-arm-left", *TYPING, "--json")
     solutions = json.loads(out.stdout)["solutions"]
     assert solutions and solutions[0]["within_limits"]
-    wrapped = swivel("ik", "--model", "human-arm-left", "--degrees", *TYPING, "--phi", "400", check=False)
+    wrapped = swivel("ik", "--model", "human-arm-left", "--degrees", *TYPING, "--phi", "400", check=False, process=True)
     assert wrapped.returncode == 1
     assert "wrapped to 40 deg" in wrapped.stdout
     line = wrapped.stderr.strip()
@@ -232,7 +232,7 @@ def test_anatomical_pose_input_and_no_solution_exit_1_in_degrees():
 
 
 def test_phi_bound_and_bad_hand_vectors_are_errors():
-    too_big = swivel("ik", "--model", "human-arm-left", *TYPING, "--phi", "1e6", check=False)
+    too_big = swivel("ik", "--model", "human-arm-left", *TYPING, "--phi", "1e6", check=False, process=True)
     assert too_big.returncode == 2 and "at most 1000 rad" in too_big.stderr
     skew = [*TYPING[:8], "--fingers", "0.9397", "-0.342", "0.5"]
     bad = swivel("ik", "--model", "human-arm-left", *skew, "--phi", "0", check=False)

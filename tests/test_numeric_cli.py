@@ -1,8 +1,7 @@
-"""``swivel ik --method ipopt|mink`` as a real subprocess."""
+"""``swivel ik --method ipopt|mink``: in-process through ``swivel.cli.main`` (tests/conftest.py's ``run_cli``), and the
+errors also as a real subprocess."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -10,10 +9,7 @@ import pytest
 from swivel import forward_kinematics, load_model
 from swivel.models.franka import FRANKA_PANDA_SPEC
 from swivel.solvers.numeric.chain import pose_errors
-
-
-def swivel(*args):
-    return subprocess.run([sys.executable, "-m", "swivel.cli", *args], capture_output=True, text=True, timeout=120)
+from tests.conftest import run_cli as swivel
 
 
 @pytest.mark.parametrize("method", ["ipopt", "mink"])
@@ -37,7 +33,7 @@ def test_numeric_ik_json_round_trip(method):
 
 def test_numeric_ik_errors_are_one_line():
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "2", "0", "0.4", "--quaternion", "1", "0", "0", "0",
-                    "--method", "ipopt")  # fmt: skip
+                    "--method", "ipopt", process=True)  # fmt: skip
     assert result.returncode == 2
     assert result.stderr.startswith("swivel: error: ipopt found no solution") and result.stderr.count("\n") == 1
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "0.5", "0", "0.4", "--quaternion", "1", "0", "0",
