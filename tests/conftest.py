@@ -32,15 +32,33 @@ def assert_problem(response, status, kind):  # type: ignore[no-untyped-def]
     return body
 
 
-#: Modules that measure latency (p99, fps): `make test` runs them in a serial step of their own, after the parallel
-#: one, so that no CPU-heavy test shares the two cores with them (pytest -m serial; the rest: -m "not serial").
-SERIAL_MODULES = ("test_fault.py", "test_viewer_browser.py")
+#: Modules that measure latency (p99, fps, /healthz stalls, elapsed time): `make test` runs them in a serial step of
+#: their own after the parallel one, so that no CPU-heavy test shares the two cores with them (`pytest -m serial`;
+#: the rest: `-m "not serial"`).
+SERIAL_MODULES = ("test_fault.py", "test_hardening.py", "test_viewer_browser.py")
 
 
 def pytest_collection_modifyitems(config, items):  # type: ignore[no-untyped-def]
     for item in items:
         if item.path.name in SERIAL_MODULES:
             item.add_marker(pytest.mark.serial)
+
+
+def pytest_sessionstart(session):  # type: ignore[no-untyped-def]
+    """Under pytest-xdist, the controller runs the main kernels once before the workers start: on a cold numba cache
+    (a new kernel source) it compiles them once instead of in both workers and both workers' live servers at once;
+    on a warm one it loads them in about a second."""
+    if hasattr(session.config, "workerinput") or not session.config.getoption("numprocesses", None):
+        return
+    from swivel import forward_kinematics, limits_for, plan_waypoints, resolve, sample_joint_trajectory, solve_at_phi
+
+    for model_id in BUILTIN_IDS:
+        model = load_model(model_id)
+        pose = forward_kinematics(model, np.clip(np.zeros(model.dof), model.lower, model.upper)).pose
+        solve_at_phi(model, pose, np.zeros(1))
+        resolve(model, pose)
+        unit = np.ones(model.dof)
+        sample_joint_trajectory(plan_waypoints([unit * 0.0, unit * 0.01], limits_for(model, unit, unit, unit)), 10.0)
 
 
 def run_cli(*args: str, process: bool = False) -> subprocess.CompletedProcess[str]:

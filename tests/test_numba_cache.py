@@ -3,6 +3,7 @@ from the cache without compiling (swivel/_numba_cache.py)."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import shutil
@@ -70,14 +71,13 @@ def test_a_copy_at_a_new_path_with_new_mtimes_loads_the_kernels_without_compilin
 def test_the_cache_directory_changes_with_any_kernel_source(tmp_path):
     """numba invalidates a function only when its own file changes: an edited helper in another kernel module
     must move every kernel to a new directory (no stale callers)."""
-    copy = tmp_path / "edited"
-    shutil.copytree(PACKAGE, copy / "swivel", ignore=shutil.ignore_patterns("__pycache__"))
-    kernel = copy / "swivel" / "kinematics" / "kernels.py"
+    copy = tmp_path / "edited" / "swivel"
+    shutil.copytree(PACKAGE, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    kernel = copy / "kinematics" / "kernels.py"
     kernel.write_text(kernel.read_text() + "\n# an edit\n")
-    probe = "import swivel._numba_cache as c; print(c.CACHE_DIR)"
-    env = {**os.environ, "PYTHONPATH": str(copy)}
-    edited = subprocess.run(
-        [sys.executable, "-c", probe], capture_output=True, text=True, env=env, cwd=copy, check=True
-    )
-    assert edited.stdout.strip() != _numba_cache.CACHE_DIR
-    assert Path(edited.stdout.strip()).parent == Path(_numba_cache.CACHE_DIR).parent
+    spec = importlib.util.spec_from_file_location("edited_numba_cache", copy / "_numba_cache.py")
+    assert spec is not None and spec.loader is not None
+    edited = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(edited)  # numba is loaded here: registering again is a no-op
+    assert edited.CACHE_DIR != _numba_cache.CACHE_DIR
+    assert Path(edited.CACHE_DIR).parent == Path(_numba_cache.CACHE_DIR).parent
