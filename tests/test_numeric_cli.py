@@ -33,11 +33,11 @@ def test_numeric_ik_json_round_trip(method):
 
 def test_numeric_ik_errors_are_one_line():
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "2", "0", "0.4", "--quaternion", "1", "0", "0", "0",
-                    "--method", "ipopt", process=True)  # fmt: skip
+                    "--method", "ipopt")  # fmt: skip
     assert result.returncode == 2
     assert result.stderr.startswith("swivel: error: ipopt found no solution") and result.stderr.count("\n") == 1
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "0.5", "0", "0.4", "--quaternion", "1", "0", "0",
-                    "0", "--method", "mink", "--q0", "0", "0")  # fmt: skip
+                    "0", "--method", "mink", "--q0", "0", "0", process=True)  # fmt: skip
     assert result.returncode == 2 and "q0 must have 7 values" in result.stderr
 
 
