@@ -8,7 +8,7 @@ INSTALL_RUNTIME := pip install --no-cache-dir -c constraints.txt -e .
 RUNTIME_STAMP := $(VENV)/.runtime-installed
 DEV_STAMP := $(VENV)/.dev-installed
 
-.PHONY: install serve test lint bench fuzz wrk load load-long clean chromium viewer
+.PHONY: install serve test lint bench fuzz wrk load load-long clean chromium viewer viewer-check
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -51,6 +51,12 @@ chromium:
 # Rebuild the viewer bundle and the offline manual's assets into swivel/viewer/static (commit the result).
 viewer:
 	cd viewer && npm ci --no-audit --no-fund && node build.mjs
+
+# The committed bundle is what `make viewer` builds: rebuild into a temporary folder and compare byte for byte
+# (node's major version is checked against viewer/.nvmrc by build.mjs; npm ci refuses other engines: .npmrc).
+viewer-check:
+	cd viewer && npm ci --no-audit --no-fund && out=$$(mktemp -d) && node build.mjs --out $$out/static \
+	  && diff -r $$out/static ../swivel/viewer/static && rm -rf $$out && echo "viewer bundle: reproducible"
 
 # Load test of the real server on loopback (not part of `make test`): the table in the README.
 load: $(DEV_STAMP) wrk

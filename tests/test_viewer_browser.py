@@ -176,59 +176,100 @@ def test_arm_renders_and_differs_between_two_phi(browser, server_url, artifacts)
     assert not browser.errors, browser.errors
 
 
+def median_p95(values: np.ndarray) -> list[float]:
+    return [round(float(np.median(values)), 1), round(float(np.percentile(values, 95)), 1)]
+
+
+def _drag_report(measured: dict, source: str) -> dict:
+    """Frame rate and latency of a phi drag, from the page's performance.now() times [ms]."""
+    shown = [e for e in measured["trace"] if e["source"] == source and e["shownAt"] is not None]
+    start, end = shown[0]["inputAt"], shown[-1]["shownAt"]
+    during = np.array([f for f in measured["frames"] if start <= f <= end])
+    intervals = np.diff(during)
+    latency = np.array([e["shownAt"] - e["inputAt"] for e in shown])
+    seconds = (end - start) / 1000
+    renders = measured["renders"]
+    return {
+        "slider": "phi grid (one request)" if source == "grid" else "a solve per input event",
+        "drag_seconds": round(seconds, 2),
+        "mouse_moves_sent": measured["moves"],
+        "frames_per_second": round(float(1000 * len(intervals) / intervals.sum()), 1),
+        "frame_interval_ms_median_p95": median_p95(intervals),
+        "render_ms_mean": round(renders["ms"] / max(1, renders["count"]), 2),
+        "configurations_shown": len(shown),
+        "new_configurations_per_second": round(len({e["shownAt"] for e in shown}) / seconds, 1),
+        "input_to_shown_ms_median_p95": median_p95(latency),
+        "api_requests_during_drag": len(measured["requests"]),
+    }
+
+
+def _drag(page, phi_from: float, phi_to: float, moves: int = 150) -> dict:
+    """A mouse drag of the phi slider, a move every ~8 ms (faster than frames: Chromium hands the page one a
+    frame), then the release; what the page traced and every API request sent before the release."""
+    page.evaluate(
+        "(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];"
+        " v.view.renders = 0; v.view.renderMs = 0; })()"
+    )
+    requests: list[str] = []
+    listen = lambda request: "/v1/" in request.url and requests.append(request.url)  # noqa: E731
+    x0, y = slider_x(page, phi_from)
+    x1, _ = slider_x(page, phi_to)
+    page.mouse.move(x0, y)
+    page.on("request", listen)
+    page.mouse.down()
+    for i in range(1, moves + 1):
+        page.mouse.move(x0 + (x1 - x0) * i / moves, y)
+        page.wait_for_timeout(8)
+    page.remove_listener("request", listen)
+    page.mouse.up()  # the release solves that phi once through POST /v1/ik (the refinement)
+    idle(page)
+    measured = page.evaluate(
+        "(() => { const v = window.swivelViewer; const f = v.view.frameTimes; v.view.frameTimes = null;"
+        "const t = v.state.trace; v.state.trace = null;"
+        "return {frames: f, trace: t, renders: {count: v.view.renders, ms: v.view.renderMs}}; })()"
+    )
+    return {**measured, "requests": requests, "moves": moves}
+
+
+def _exact(trace: list[dict]) -> None:
+    for entry in trace:
+        assert entry["poseError"]["position"] < TOLERANCE and entry["poseError"]["orientation"] < TOLERANCE, entry
+        assert abs(np.angle(np.exp(1j * (entry["fkPhi"] - entry["phi"])))) < 1e-8, entry  # FK's phi is the slider's
+
+
 def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, client):
     page = browser.page
     start = open_viewer(browser, server_url, "human-arm-left")
     phi_a, phi_b = interior_phis(start["feasible"], start["branch"])
     set_phi(page, phi_a)
     target = state(page)["target"]
-    page.evaluate(
-        "(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];"
-        " v.view.renders = 0; v.view.renderMs = 0; })()"
-    )
-    x0, y = slider_x(page, phi_a)
-    x1, _ = slider_x(page, phi_b)
-    page.mouse.move(x0, y)
-    page.mouse.down()
-    steps = 45
-    for i in range(1, steps + 1):  # about 1.5 s of dragging, a move every ~33 ms as a hand would
-        page.mouse.move(x0 + (x1 - x0) * i / steps, y)
-        page.wait_for_timeout(33)
-    page.mouse.up()
-    idle(page)
-    measured = page.evaluate(
-        "(() => { const v = window.swivelViewer; const f = v.view.frameTimes; v.view.frameTimes = null;"
-        "const t = v.state.trace; v.state.trace = null; return {frames: f, trace: t}; })()"
-    )
-    trace, frames = measured["trace"], measured["frames"]
-    assert len(trace) >= 10, f"only {len(trace)} solves shown during the drag"
-    for entry in trace:
-        assert entry["poseError"]["position"] < TOLERANCE and entry["poseError"]["orientation"] < TOLERANCE, entry
-        assert abs(np.angle(np.exp(1j * (entry["fkPhi"] - entry["phi"])))) < 1e-8, entry  # FK's phi is the slider's
+    page.wait_for_function("window.swivelViewer.grid.current() !== null")  # fetched once the target settled
+    measured = _drag(page, phi_a, phi_b)
+    trace = measured["trace"]
+    from_grid = [entry for entry in trace if entry["source"] == "grid"]
+    assert len(from_grid) >= 20, f"only {len(from_grid)} grid configurations shown during the drag"
+    assert not measured["requests"], f"the drag sent requests (the grid answers each position): {measured['requests']}"
+    _exact(trace)
     q = np.array([entry["q"] for entry in trace])
     assert np.abs(q[-1] - q[0]).max() > 0.05, "q did not change along the drag"
+    refined = trace[-1]
+    assert refined["source"] == "solve" and refined["phi"] == from_grid[-1]["phi"]
+    assert refined["q"] == from_grid[-1]["q"], "the solve at release differs from the grid's answer at that phi"
     final = state(page)
     assert final["target"] == target
     fk = client.post("/v1/fk", json={"model": final["model"], "q": final["q"]}).json()  # read back, checked apart
     assert np.abs(np.array(fk["pose"]["matrix"]) - np.array(target)).max() < TOLERANCE
-    intervals = np.diff(frames)
-    span = (trace[-1]["at"] - trace[0]["at"]) / 1000
-    rendering = page.evaluate("(() => { const v = window.swivelViewer.view; return v.renderMs / v.renders; })()")
-    report = {
-        "model": "human-arm-left",
-        "drag_seconds": round((frames[-1] - frames[0]) / 1000, 2),
-        "frames_per_second": round(float(1000 * len(intervals) / intervals.sum()), 1),
-        "frame_interval_ms_median_p95": [
-            round(float(np.median(intervals)), 1),
-            round(float(np.percentile(intervals, 95)), 1),
-        ],
-        "render_ms_mean": round(rendering, 2),
-        "slider_events_solved_and_shown": len(trace),
-        "solves_per_second": round((len(trace) - 1) / span, 1) if span > 0 else None,
-        "input_to_shown_ms_median": round(float(np.median([e["latency"] for e in trace])), 1),
-    }
+    # the same drag back with a solve per input event (the old way), in the same run, for the comparison
+    page.evaluate("window.swivelViewer.grid.enable(false)")
+    try:
+        old = _drag(page, phi_b, phi_a)
+    finally:
+        page.evaluate("window.swivelViewer.grid.enable(true)")
+    _exact(old["trace"])
+    report = {"model": "human-arm-left", "grid": _drag_report(measured, "grid")}
+    report["per_event"] = _drag_report(old, "solve")
     (artifacts / "phi-drag-fps.json").write_text(json.dumps(report, indent=1))
-    print(f"\nphi drag: {report}")
+    print(f"\nphi drag: {json.dumps(report)}")
 
 
 def test_dragging_the_target_solves_again(browser, server_url):

@@ -3,10 +3,14 @@
 import { build } from 'esbuild';
 import { createHash } from 'node:crypto';
 import { copyFileSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { join, relative, resolve } from 'node:path';
 
 const here = new URL('.', import.meta.url).pathname;
-const out = join(here, '..', 'swivel', 'viewer', 'static');
+// `--out DIR` builds elsewhere (the reproducibility check compares that with the committed bundle)
+const flag = process.argv.indexOf('--out');
+const out = flag > 0 ? resolve(process.argv[flag + 1]) : join(here, '..', 'swivel', 'viewer', 'static');
+const wanted = readFileSync(join(here, '.nvmrc'), 'utf8').trim().split('.')[0];
+if (process.versions.node.split('.')[0] !== wanted) throw new Error(`node ${process.versions.node}: the bundle is built with node ${wanted}.x (viewer/.nvmrc)`);
 const sha256 = (path) => createHash('sha256').update(readFileSync(path)).digest('hex');
 const files = (dir) => readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? files(join(dir, e.name)) : [join(dir, e.name)]));
 
@@ -40,7 +44,7 @@ const source = readFileSync(redoc, 'utf8');
 if (!source.includes(logo)) throw new Error(`${logo} not found in redoc.standalone.js: check the patch`);
 writeFileSync(redoc, source.split(logo).join("data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg'/%3E"));
 
-const inputs = ['package.json', 'package-lock.json', 'build.mjs', ...files(join(here, 'src')).map((p) => relative(here, p))].sort();
+const inputs = ['package.json', 'package-lock.json', 'build.mjs', '.nvmrc', '.npmrc', ...files(join(here, 'src')).map((p) => relative(here, p))].sort();
 const outputs = files(out).map((p) => relative(out, p)).filter((p) => p !== 'BUILD.json').sort();
 const lock = JSON.parse(readFileSync(join(here, 'package-lock.json'), 'utf8'));
 const versions = Object.fromEntries(['three', 'swagger-ui-dist', 'redoc', 'esbuild'].map((n) => [n, lock.packages[`node_modules/${n}`].version]));

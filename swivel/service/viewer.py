@@ -18,6 +18,7 @@ from fastapi.responses import FileResponse, HTMLResponse, Response
 
 from swivel.service.auth import CHALLENGE, bearer_token, key_matches
 from swivel.viewer import STATIC
+from swivel.viewer.routes import router as viewer_api
 
 KEY_COOKIE = "swivel_key"
 #: Swagger UI's validator badge would call validator.swagger.io; the manual must work offline.
@@ -80,7 +81,9 @@ def docs_asset(name: str) -> FileResponse:
 
 
 def install_viewer(app: FastAPI) -> None:
-    """Add /viewer, its assets and the offline /docs and /redoc (create the app with docs_url=redoc_url=None)."""
+    """Add /viewer, its assets, its API route and the offline /docs and /redoc (create the app with
+    docs_url=redoc_url=None)."""
+    app.include_router(viewer_api)  # POST /v1/viewer/phi-grid
     openapi_url = app.openapi_url or "/openapi.json"
 
     def swagger(request: Request) -> HTMLResponse:

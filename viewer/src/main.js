@@ -3,15 +3,14 @@
 // Every number shown comes from the API's answers; window.swivelViewer.state exposes them (tests read it).
 
 import { call, ApiProblem } from './api.js';
-import { DEG, listFromMatrix4, poseErrors, distance, rotationFromRpy, rpyFromRotation } from './kinematics.js';
-import { drawBands } from './phibar.js';
-import { ArmView, marginColour } from './scene.js';
+import { DEG, listFromMatrix4, poseErrors, distance } from './kinematics.js';
+import { rowAt } from './phibar.js';
+import { bandTitle, branchKey, branchLabel, drawPanel, targetFromInputs } from './panel.js';
+import { ArmView } from './scene.js';
 import { createPlayback } from './playback.js';
+import { createPhiGrid } from './phigrid.js';
 
 const $ = (id) => document.getElementById(id);
-const branchKey = (b) => `${b.shoulder},${b.elbow},${b.wrist}`;
-const sign = (v) => (v > 0 ? '+1' : '-1');
-const branchLabel = (b) => `shoulder ${sign(b.shoulder)} / elbow ${sign(b.elbow)} / wrist ${sign(b.wrist)}`;
 
 const state = {
   model: null, // what the API gets as "model": a built-in id or a JSON object
@@ -37,6 +36,7 @@ const state = {
 };
 
 const view = new ArmView($('canvas'));
+const grid = createPhiGrid({ state, call });
 const playback = createPlayback({ state, view, call, status, display, fail: (err) => showProblem(err) });
 
 /** Show a configuration that is not a solve of the target (trajectory playback). */
@@ -102,17 +102,32 @@ async function framesOf(qs) {
 
 async function show(q, extra = {}, requestedPhi = null, inputAt = null) {
   const answer = await framesOf([q]);
-  const configuration = answer.configurations[0];
+  state.joints = answer.joints;
+  present(q, answer.configurations[0], extra, requestedPhi, inputAt, 'solve');
+}
+
+/** Show a solution of the target: the arm, the panel, and (when tracing) when it reached the screen. */
+function present(q, configuration, extra, requestedPhi, inputAt, source) {
   state.q = q;
   state.configuration = configuration;
-  state.joints = answer.joints;
   state.poseError = state.target ? poseErrors(configuration.pose, state.target) : null;
   Object.assign(state, extra);
   state.solves += 1;
-  if (state.trace) state.trace.push({ phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, at: performance.now(), latency: inputAt === null ? null : performance.now() - inputAt });
-  view.show(configuration);
+  // inputAt and shownAt (set by the view after the frame that draws it) are performance.now() times [ms]
+  const entry = state.trace && { phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, source, inputAt, at: performance.now(), shownAt: null };
+  if (entry) state.trace.push(entry);
+  view.show(configuration, entry);
   renderPanel();
 }
+
+/** The phi slider moved with the grid loaded: the grid's exact solution at the nearest grid phi, no request. */
+function showGridPoint(point, inputAt) {
+  const extra = { phi: point.phi, withinLimits: point.withinLimits, error: null, errorKind: null };
+  present(point.q, point.configuration, extra, point.phi, inputAt, 'grid');
+  status(outsideNote(point.withinLimits, point.phi));
+}
+
+const outsideNote = (inside, phi) => (inside ? '' : `phi = ${(phi * DEG).toFixed(1)} deg is outside the feasible set of this branch: a joint is past its limit`);
 
 /** The target moved (or the model or branch changed): phi optimised by the API, nearest the current phi. */
 async function solveForTarget({ objective } = {}) {
@@ -132,6 +147,15 @@ async function solveForTarget({ objective } = {}) {
   await show(solution.q, { phi: solution.phi, branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null });
   view.setTarget(target, true);
   status(note);
+  prefetchGrid();
+}
+
+// The grid of a settled target (no change for a moment), so a drag starts from it and the bands and the swivel
+// circle show the margins along phi.
+let prefetch = null;
+function prefetchGrid() {
+  clearTimeout(prefetch);
+  prefetch = setTimeout(() => grid.ensure().then(renderPanel), 250);
 }
 
 /** The phi slider moved: the selected branch at that phi, inside its limits or not (the margins say). */
@@ -139,10 +163,11 @@ async function solveAtPhi() {
   const phi = state.phi;
   const inputAt = state.phiInputAt;
   const answer = await call('v1/ik', { model: state.model, pose: { matrix: state.target }, phi, respect_limits: false });
+  if (phi !== state.phi) return; // the slider moved on (a grid point is shown already)
   const solution = answer.solutions.find((s) => branchKey(s.branch) === branchKey(state.branch)) || answer.solutions[0];
   await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null }, phi, inputAt);
   view.setTarget(state.target, true);
-  status(solution.within_limits ? '' : `phi = ${(phi * DEG).toFixed(1)} deg is outside the feasible set of this branch: a joint is past its limit`);
+  status(outsideNote(solution.within_limits, phi));
 }
 
 // --- the model ---
@@ -200,63 +225,10 @@ function modelFromLocation() {
   return new URLSearchParams(location.search).get('model');
 }
 
-// --- the side panel ---
 function renderPanel() {
-  const phi = state.phi;
-  $('phi-value').textContent = phi === null ? '' : `${(phi * DEG).toFixed(2)} deg (${phi.toFixed(4)} rad)`;
-  $('phi-value').dataset.phi = phi === null ? '' : String(phi);
-  if (phi !== null && document.activeElement !== $('phi-slider')) $('phi-slider').value = (phi * DEG).toFixed(1);
-  drawBands($('phi-bands'), state.feasible, state.branch && branchKey(state.branch), phi);
-  const select = $('branch-select');
-  if (select.options.length !== state.branches.length) {
-    select.innerHTML = '';
-    state.branches.forEach((b) => select.add(new Option(branchLabel(b), branchKey(b))));
-  }
-  for (const option of select.options) {
-    const entry = state.feasible.find((f) => f.key === option.value);
-    option.textContent = `${branchLabel(entry.branch)}${entry.intervals.length ? '' : ' (no feasible phi)'}`;
-  }
-  if (state.branch) select.value = branchKey(state.branch);
-  const body = $('joints').tBodies[0];
-  const configuration = state.configuration;
-  if (body.rows.length !== state.joints.length) {
-    body.innerHTML = state.joints.map(() => '<tr><td></td><td class="num"></td><td class="num small"></td><td><span class="bar"><span></span></span><span class="num small"></span></td></tr>').join('');
-  }
-  state.joints.forEach((joint, j) => {
-    const cells = body.rows[j].cells;
-    cells[0].textContent = joint.name;
-    cells[1].textContent = state.q ? (state.q[j] * DEG).toFixed(2) : '';
-    const limit = (v) => (v === null ? '-' : (v * DEG).toFixed(0));
-    cells[2].textContent = `${limit(joint.lower)} .. ${limit(joint.upper)}`;
-    const margin = configuration ? configuration.margins[j] : null;
-    const fill = cells[3].querySelector('.bar span');
-    fill.style.width = margin === null ? '100%' : `${Math.max(0, Math.min(1, margin)) * 100}%`;
-    fill.style.background = marginColour(margin).getStyle();
-    cells[3].lastChild.textContent = margin === null ? 'free' : margin.toFixed(2);
-    body.rows[j].dataset.margin = margin === null ? '' : String(margin);
-  });
-  const e = state.poseError;
-  $('hand-errors').textContent = e
-    ? `hand vs target (FK of q from the API): ${e.position.toExponential(1)} m, ${e.orientation.toExponential(1)} rad` +
-      (state.withinLimits === false ? ' | outside the joint limits' : '')
-    : '';
-  if (state.target && !['target-x', 'target-y', 'target-z', 'target-roll', 'target-pitch', 'target-yaw'].includes(document.activeElement.id)) {
-    ['x', 'y', 'z'].forEach((axis, i) => ($(`target-${axis}`).value = state.target[i][3].toFixed(4)));
-    const rpy = rpyFromRotation(state.target);
-    ['roll', 'pitch', 'yaw'].forEach((name, i) => ($(`target-${name}`).value = (rpy[i] * DEG).toFixed(2)));
-  }
-  $('model-name').textContent = state.modelName;
-}
-
-function targetFromInputs() {
-  const value = (id) => Number($(id).value);
-  const r = rotationFromRpy(value('target-roll') / DEG, value('target-pitch') / DEG, value('target-yaw') / DEG);
-  return [
-    [...r[0], value('target-x')],
-    [...r[1], value('target-y')],
-    [...r[2], value('target-z')],
-    [0, 0, 0, 1],
-  ];
+  const loaded = state.error ? null : grid.current();
+  drawPanel(state, loaded);
+  if (view.arm) view.showSwivel(loaded);
 }
 
 function setTarget(matrix) {
@@ -267,10 +239,29 @@ function setTarget(matrix) {
 
 // --- wiring ---
 function wire() {
+  // A drag (or a key press) starts: fetch the grid once; until it is here each position is solved on its own.
+  for (const name of ['pointerdown', 'keydown', 'focus']) $('phi-slider').addEventListener(name, () => state.branch && grid.ensure());
   $('phi-slider').addEventListener('input', (event) => {
-    state.phi = Number(event.target.value) / DEG;
-    state.phiInputAt = performance.now();
+    const phi = Number(event.target.value) / DEG;
+    const point = grid.at(phi);
+    if (point) return showGridPoint(point, event.timeStamp);
+    state.phi = phi;
+    state.phiInputAt = event.timeStamp;
     schedule('phi');
+  });
+  // released: one solve at that phi through POST /v1/ik confirms the grid's answer (the same joint values)
+  $('phi-slider').addEventListener('change', (event) => {
+    state.phiInputAt = event.timeStamp;
+    schedule('phi');
+  });
+  $('phi-bands').addEventListener('mousemove', (event) => {
+    event.target.title = bandTitle(state.feasible[rowAt(event.target, state.feasible, event.offsetY)]);
+  });
+  $('phi-bands').addEventListener('click', (event) => {
+    const entry = state.feasible[rowAt(event.target, state.feasible, event.offsetY)];
+    if (!entry || entry.key === branchKey(state.branch)) return;
+    state.branch = entry.branch;
+    schedule('target');
   });
   $('branch-select').addEventListener('change', (event) => {
     const [shoulder, elbow, wrist] = event.target.value.split(',').map(Number);
@@ -371,6 +362,7 @@ window.swivelViewer = {
   idle: async () => {
     while (running || loading) await (loading || running).catch(() => {});
   },
+  grid,
   screenPoint: (p) => view.screenPoint(p),
   handlePoint: (axis, t) => view.handlePoint(axis, t),
 };

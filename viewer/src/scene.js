@@ -77,6 +77,7 @@ export class ArmView {
     this.renders = 0;
     this.renderMs = 0;
     this.frameTimes = null; // set to [] to record requestAnimationFrame timestamps (fps measurement)
+    this.waiting = []; // trace entries of configurations not drawn yet: renderNow stamps their shownAt
     this.arm = null;
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
@@ -107,6 +108,9 @@ export class ArmView {
     this.renderMs += performance.now() - start;
     this.renders += 1;
     this.dirty = false;
+    const now = performance.now();
+    for (const entry of this.waiting) entry.shownAt = now;
+    this.waiting.length = 0;
   }
 
   /** Build the static parts and the arm's meshes for a model of `dof` joints; `size` [m] is its reach. */
@@ -152,12 +156,20 @@ export class ArmView {
     [...segments, ...balls, ...frames, chain, hand, target].forEach((o) => root.add(o));
     this.scene.add(root);
     this.transform.attach(target);
-    this.arm = { root, segments, balls, chain, frames, hand, target, size, base };
+    const circle = new THREE.LineLoop(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ vertexColors: true }));
+    const axis = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineDashedMaterial({ color: 0x5c636a, dashSize: size * 0.03, gapSize: size * 0.02 }));
+    const spoke = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x5c636a }));
+    const swivel = new THREE.Group();
+    swivel.add(circle, axis, spoke);
+    swivel.visible = false;
+    root.add(swivel);
+    this.arm = { root, segments, balls, chain, frames, hand, target, size, base, swivel: { group: swivel, circle, axis, spoke, key: null } };
     this.requestRender();
   }
 
-  /** Show one configuration as answered by POST /v1/fk/frames. */
-  show(configuration) {
+  /** Show one configuration as answered by POST /v1/fk/frames; a trace `entry` gets the time it was drawn. */
+  show(configuration, entry = null) {
+    if (entry) this.waiting.push(entry);
     const { points, frames, pose, margins } = configuration;
     const arm = this.arm;
     const baseOrigin = [arm.base[0][3], arm.base[1][3], arm.base[2][3]];
@@ -176,6 +188,26 @@ export class ArmView {
     line.needsUpdate = true;
     setMatrix4(arm.hand.matrix, pose);
     arm.hand.matrixWorldNeedsUpdate = true;
+    this.requestRender();
+  }
+
+  /** The elbow's circle about the shoulder-wrist line with the hand fixed (the phi grid's elbow points: green
+   * where every joint of the branch is inside its limits, grey outside), that line dashed, and a spoke from its
+   * centre to the elbow at phi = 0. `grid` null hides them (the target moved). */
+  showSwivel(grid) {
+    const swivel = this.arm.swivel;
+    swivel.group.visible = Boolean(grid);
+    if (!grid || swivel.key === grid.key) return this.requestRender();
+    swivel.key = grid.key;
+    const { elbow, shoulder, wrist } = grid.points;
+    const colours = grid.within_limits.flatMap((inside) => (inside ? [0.18, 0.62, 0.27] : [0.62, 0.64, 0.67]));
+    swivel.circle.geometry.setAttribute('position', new THREE.Float32BufferAttribute(elbow.flat(), 3));
+    swivel.circle.geometry.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
+    swivel.axis.geometry.setFromPoints([new THREE.Vector3(...shoulder[0]), new THREE.Vector3(...wrist[0])]);
+    swivel.axis.computeLineDistances();
+    const zero = Math.round(elbow.length / 2); // phi_k = -pi + k 2pi/N: k = N/2 is phi = 0
+    const centre = elbow.reduce((c, p) => c.add(new THREE.Vector3(...p)), new THREE.Vector3()).divideScalar(elbow.length);
+    swivel.spoke.geometry.setFromPoints([centre, new THREE.Vector3(...elbow[zero])]);
     this.requestRender();
   }
 

@@ -1,0 +1,78 @@
+// The side panel: the model, phi and the bands, the branch menu, q with the limits and margins, the hand's error
+// and the target's fields. It only shows `state` (the API's answers); main.js wires the inputs.
+
+import { DEG, rotationFromRpy, rpyFromRotation } from './kinematics.js';
+import { drawBands } from './phibar.js';
+import { marginColour } from './scene.js';
+
+const $ = (id) => document.getElementById(id);
+const sign = (v) => (v > 0 ? '+1' : '-1');
+export const branchKey = (b) => `${b.shoulder},${b.elbow},${b.wrist}`;
+export const branchLabel = (b) => `shoulder ${sign(b.shoulder)} / elbow ${sign(b.elbow)} / wrist ${sign(b.wrist)}`;
+
+/** The side panel from `state` (and the phi grid, when loaded: the bands' margins). */
+export function drawPanel(state, loaded) {
+  const phi = state.phi;
+  $('phi-value').textContent = phi === null ? '' : `${(phi * DEG).toFixed(2)} deg (${phi.toFixed(4)} rad)`;
+  $('phi-value').dataset.phi = phi === null ? '' : String(phi);
+  if (phi !== null && document.activeElement !== $('phi-slider')) $('phi-slider').value = (phi * DEG).toFixed(1);
+  drawBands($('phi-bands'), state.feasible, state.branch && branchKey(state.branch), phi, loaded);
+  const select = $('branch-select');
+  if (select.options.length !== state.branches.length) {
+    select.innerHTML = '';
+    state.branches.forEach((b) => select.add(new Option(branchLabel(b), branchKey(b))));
+  }
+  for (const option of select.options) {
+    const entry = state.feasible.find((f) => f.key === option.value);
+    option.textContent = `${branchLabel(entry.branch)}${entry.intervals.length ? '' : ' (no feasible phi)'}`;
+  }
+  if (state.branch) select.value = branchKey(state.branch);
+  const body = $('joints').tBodies[0];
+  const configuration = state.configuration;
+  if (body.rows.length !== state.joints.length) {
+    body.innerHTML = state.joints.map(() => '<tr><td></td><td class="num"></td><td class="num small"></td><td><span class="bar"><span></span></span><span class="num small"></span></td></tr>').join('');
+  }
+  state.joints.forEach((joint, j) => {
+    const cells = body.rows[j].cells;
+    cells[0].textContent = joint.name;
+    cells[1].textContent = state.q ? (state.q[j] * DEG).toFixed(2) : '';
+    const limit = (v) => (v === null ? '-' : (v * DEG).toFixed(0));
+    cells[2].textContent = `${limit(joint.lower)} .. ${limit(joint.upper)}`;
+    const margin = configuration ? configuration.margins[j] : null;
+    const fill = cells[3].querySelector('.bar span');
+    fill.style.width = margin === null ? '100%' : `${Math.max(0, Math.min(1, margin)) * 100}%`;
+    fill.style.background = marginColour(margin).getStyle();
+    cells[3].lastChild.textContent = margin === null ? 'free' : margin.toFixed(2);
+    body.rows[j].dataset.margin = margin === null ? '' : String(margin);
+  });
+  const e = state.poseError;
+  $('hand-errors').textContent = e
+    ? `hand pose error (FK of the shown q vs the target): ${e.position.toExponential(1)} m, ${e.orientation.toExponential(1)} rad` +
+      (state.withinLimits === false ? ' | outside the joint limits' : '')
+    : '';
+  if (state.target && !['target-x', 'target-y', 'target-z', 'target-roll', 'target-pitch', 'target-yaw'].includes(document.activeElement.id)) {
+    ['x', 'y', 'z'].forEach((axis, i) => ($(`target-${axis}`).value = state.target[i][3].toFixed(4)));
+    const rpy = rpyFromRotation(state.target);
+    ['roll', 'pitch', 'yaw'].forEach((name, i) => ($(`target-${name}`).value = (rpy[i] * DEG).toFixed(2)));
+  }
+  $('model-name').textContent = state.modelName;
+}
+
+export function targetFromInputs() {
+  const value = (id) => Number($(id).value);
+  const r = rotationFromRpy(value('target-roll') / DEG, value('target-pitch') / DEG, value('target-yaw') / DEG);
+  return [
+    [...r[0], value('target-x')],
+    [...r[1], value('target-y')],
+    [...r[2], value('target-z')],
+    [0, 0, 0, 1],
+  ];
+}
+
+
+/** The hover text of a band row: its branch and its feasible phi [deg]. */
+export function bandTitle(entry) {
+  if (!entry) return '';
+  const spans = entry.intervals.map(([a, b]) => `${(a * DEG).toFixed(1)}° to ${(b * DEG).toFixed(1)}°`);
+  return `${branchLabel(entry.branch)}: ${spans.length ? `feasible φ ${spans.join(', ')}` : 'no feasible φ'} (click to choose)`;
+}
