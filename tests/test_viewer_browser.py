@@ -165,6 +165,8 @@ def test_arm_renders_and_differs_between_two_phi(browser, server_url, artifacts)
     first = canvas_png(browser.page, artifacts / "human-arm-left-phi-a.png")
     set_phi(browser.page, phi_b)
     second = canvas_png(browser.page, artifacts / "human-arm-left-phi-b.png")
+    browser.page.wait_for_function("window.swivelViewer.grid.current() !== null")  # the bands' margins, the circle
+    browser.page.wait_for_timeout(100)
     browser.page.screenshot(path=str(artifacts / "viewer-human-arm-left.png"))
     background = first[2, 2]
     drawn = np.abs(first - background).sum(axis=2) > 30
@@ -203,9 +205,9 @@ def _drag_report(measured: dict, source: str) -> dict:
     }
 
 
-def _drag(page, phi_from: float, phi_to: float, moves: int = 150) -> dict:
-    """A mouse drag of the phi slider, a move every ~8 ms (faster than frames: Chromium hands the page one a
-    frame), then the release; what the page traced and every API request sent before the release."""
+def _drag(page, phi_from: float, phi_to: float, moves: int = 60) -> dict:
+    """A mouse drag of the phi slider (a move about every frame; slower where Playwright's round trips are), then
+    the release; what the page traced and every API request sent before the release."""
     page.evaluate(
         "(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];"
         " v.view.renders = 0; v.view.renderMs = 0; })()"
@@ -219,7 +221,7 @@ def _drag(page, phi_from: float, phi_to: float, moves: int = 150) -> dict:
     page.mouse.down()
     for i in range(1, moves + 1):
         page.mouse.move(x0 + (x1 - x0) * i / moves, y)
-        page.wait_for_timeout(8)
+        page.wait_for_timeout(16)  # about a frame: moves are not merged into one
     page.remove_listener("request", listen)
     page.mouse.up()  # the release solves that phi once through POST /v1/ik (the refinement)
     idle(page)
@@ -229,6 +231,36 @@ def _drag(page, phi_from: float, phi_to: float, moves: int = 150) -> dict:
         "return {frames: f, trace: t, renders: {count: v.view.renders, ms: v.view.renderMs}}; })()"
     )
     return {**measured, "requests": requests, "moves": moves}
+
+
+#: A slider sweep at the display's pace: each animation frame moves the slider (as a drag delivers one input
+#: event a frame) and fires its input event; the page's own timers say when each position reached the screen.
+PACED_SWEEP = """async ([from, to, seconds]) => {
+  const v = window.swivelViewer; const slider = document.getElementById('phi-slider');
+  v.state.trace = []; v.view.frameTimes = []; v.view.renders = 0; v.view.renderMs = 0;
+  slider.focus();
+  await new Promise((done) => {
+    let t0 = null;
+    const step = (now) => {
+      t0 = t0 ?? now;
+      const f = Math.min(1, (now - t0) / (1000 * seconds));
+      slider.value = String(from + (to - from) * f);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      if (f < 1) requestAnimationFrame(step); else done();
+    };
+    requestAnimationFrame(step);
+  });
+  slider.dispatchEvent(new Event('change', { bubbles: true }));
+  await v.idle();
+  const out = {frames: v.view.frameTimes, trace: v.state.trace, renders: {count: v.view.renders, ms: v.view.renderMs}};
+  v.view.frameTimes = null; v.state.trace = null;
+  return out;
+}"""
+
+
+def _paced(page, seconds: float = 3.0) -> dict:
+    """The whole slider, -180 to 180 deg in ``seconds``, one position per frame (2 deg a frame at 60 Hz)."""
+    return {**page.evaluate(PACED_SWEEP, [-180, 180, seconds]), "requests": [], "moves": None}
 
 
 def _exact(trace: list[dict]) -> None:
@@ -259,15 +291,18 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     assert final["target"] == target
     fk = client.post("/v1/fk", json={"model": final["model"], "q": final["q"]}).json()  # read back, checked apart
     assert np.abs(np.array(fk["pose"]["matrix"]) - np.array(target)).max() < TOLERANCE
-    # the same drag back with a solve per input event (the old way), in the same run, for the comparison
+    # the rate: the whole slider at one position a frame, from the grid and (the old way) a solve per input event
+    paced = _paced(page)
+    _exact(paced["trace"])
     page.evaluate("window.swivelViewer.grid.enable(false)")
     try:
-        old = _drag(page, phi_b, phi_a)
+        old = _paced(page)
     finally:
         page.evaluate("window.swivelViewer.grid.enable(true)")
     _exact(old["trace"])
-    report = {"model": "human-arm-left", "grid": _drag_report(measured, "grid")}
-    report["per_event"] = _drag_report(old, "solve")
+    report = {"model": "human-arm-left", "mouse_drag": _drag_report(measured, "grid")}
+    report["paced_grid"] = _drag_report(paced, "grid")
+    report["paced_per_event"] = _drag_report(old, "solve")
     (artifacts / "phi-drag-fps.json").write_text(json.dumps(report, indent=1))
     print(f"\nphi drag: {json.dumps(report)}")
 

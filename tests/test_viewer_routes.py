@@ -49,7 +49,9 @@ def test_grid_points_are_the_ik_answers_at_their_phi(client, model):
     grid = grid_of(client, model, target, branch, points=360)
     n = 360
     assert grid["branch"] == branch and len(grid["phi"]) == n and grid["step"] == pytest.approx(2 * np.pi / n)
-    np.testing.assert_allclose(grid["phi"], -np.pi + 2 * np.pi * np.arange(n) / n, rtol=0, atol=1e-15)
+    expected = -np.pi + 2 * np.pi * np.arange(n) / n
+    expected[0] = np.pi  # in (-pi, pi], like POST /v1/ik
+    np.testing.assert_allclose(grid["phi"], expected, rtol=0, atol=1e-15)
     poses = four_by_four(grid["pose"])
     assert np.abs(poses - np.asarray(target)).max() < TOLERANCE  # every grid point keeps the hand on the target
     assert np.abs(angle_difference(grid["fk_phi"], grid["phi"])).max() < 1e-8

@@ -56,7 +56,7 @@ class PhiGridRequest(schemas.Strict):
         DEFAULT_POINTS,
         ge=4,
         le=MAX_POINTS,
-        description=f"grid points per turn: phi_k = -pi + 2 pi k / points [rad], k = 0 .. points - 1 "
+        description=f"grid points per turn: phi_k = -pi + 2 pi k / points [rad], k = 0 .. points - 1, k = 0 as +pi "
         f"(default {DEFAULT_POINTS}: 0.5 deg; at most {MAX_POINTS})",
     )
 
@@ -64,7 +64,7 @@ class PhiGridRequest(schemas.Strict):
 class PhiGridResponse(BaseModel):
     branch: schemas.Branch
     step: float = Field(description="grid step 2 pi / points [rad]")
-    phi: list[float] = Field(description="the grid phi_k [rad], from -pi")
+    phi: list[float] = Field(description="the grid phi_k = -pi + k step [rad] in (-pi, pi]: phi_0 is +pi")
     q: list[list[float]] = Field(description="per grid phi: the branch's joint values [rad] (as POST /v1/ik)")
     within_limits: list[bool] = Field(description="per grid phi: every joint inside its limits")
     margins: list[list[float | None]] = Field(
@@ -113,6 +113,7 @@ def phi_grid(request: PhiGridRequest, work: Annotated[Work, Depends(guarded("vie
     pose = parse_pose(request.pose, model)
     step = 2 * math.pi / request.points
     phi: FloatArray = -math.pi + step * np.arange(request.points, dtype=np.float64)
+    phi[0] = math.pi  # in (-pi, pi], where POST /v1/ik solves: its answer at -pi is the one at +pi
     solved = solve_at_phi(model, np.repeat(pose[None], phi.size, 0), phi)
     check_reachable(model, solved)
     work.deadline.check()

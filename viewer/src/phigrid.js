@@ -41,7 +41,7 @@ export function createPhiGrid({ state, call }) {
     const g = current();
     if (!g) return null;
     const n = g.phi.length;
-    const i = (((Math.round((phi - g.phi[0]) / g.step) % n) + n) % n);
+    const i = (((Math.round((phi + Math.PI) / g.step) % n) + n) % n); // phi_k = -pi + k step; phi_0 is +pi
     return {
       index: i,
       phi: g.phi[i],
