@@ -409,7 +409,10 @@ def test_planned_and_uploaded_trajectories_play_to_the_last_sample(browser, serv
     zeros = np.zeros_like(q)
     mot = tmp_path / "motion.mot"
     mot.write_text(to_mot(model.joint_names, Samples(t=t, q=q, qd=zeros, qdd=zeros, qddd=zeros)))
+    page.evaluate("window.shownPlayback = window.swivelViewer.state.playback")
     page.locator("#trajectory-file").set_input_files(str(mot))
+    # Play only once the file's frames are in (until then the planned trajectory is still the one loaded)
+    page.wait_for_function("window.swivelViewer.state.playback !== window.shownPlayback", timeout=20_000)
     uploaded = _play_to_end(page)
     assert uploaded["n"] == len(t) and uploaded["index"] == len(t) - 1
     assert np.abs(np.array(uploaded["shown"]) - q[-1]).max() < 1e-6  # .mot keeps degrees to 1e-8 or so

@@ -117,11 +117,34 @@ function present(q, configuration, extra, requestedPhi, inputAt, source) {
   const entry = state.trace && { phi: requestedPhi ?? state.phi, fkPhi: configuration.phi, q, poseError: state.poseError, source, inputAt, at: performance.now(), shownAt: null };
   if (entry) state.trace.push(entry);
   view.show(configuration, entry);
-  renderPanel();
+  if (source === 'grid') renderPanelSoon();
+  else renderPanel();
+}
+
+// While the grid drives the slider the 3D view changes every frame; the side panel (DOM: layout, raster and
+// compositing, costly without a GPU) is redrawn at most every PANEL_MS, with the newest numbers.
+const PANEL_MS = 100;
+let panelTimer = null;
+let panelAt = -Infinity;
+function renderPanelSoon() {
+  const wait = panelAt + PANEL_MS - performance.now();
+  if (wait <= 0 && !panelTimer) {
+    panelAt = performance.now();
+    renderPanel();
+  } else if (!panelTimer) {
+    panelTimer = setTimeout(() => {
+      panelTimer = null;
+      panelAt = performance.now();
+      renderPanel();
+    }, wait);
+  }
 }
 
 /** The phi slider moved with the grid loaded: the grid's exact solution at the nearest grid phi, no request. */
+let gridShownAt = -Infinity; // when a grid point was last shown [ms]: older solves of the slider are dropped
+
 function showGridPoint(point, inputAt) {
+  gridShownAt = performance.now();
   const extra = { phi: point.phi, withinLimits: point.withinLimits, error: null, errorKind: null };
   present(point.q, point.configuration, extra, point.phi, inputAt, 'grid');
   status(outsideNote(point.withinLimits, point.phi));
@@ -160,10 +183,11 @@ function prefetchGrid() {
 
 /** The phi slider moved: the selected branch at that phi, inside its limits or not (the margins say). */
 async function solveAtPhi() {
+  const asked = performance.now();
   const phi = state.phi;
   const inputAt = state.phiInputAt;
   const answer = await call('v1/ik', { model: state.model, pose: { matrix: state.target }, phi, respect_limits: false });
-  if (phi !== state.phi) return; // the slider moved on (a grid point is shown already)
+  if (gridShownAt > asked) return; // the grid has shown a newer slider position meanwhile
   const solution = answer.solutions.find((s) => branchKey(s.branch) === branchKey(state.branch)) || answer.solutions[0];
   await show(solution.q, { branch: solution.branch, withinLimits: solution.within_limits, error: null, errorKind: null }, phi, inputAt);
   view.setTarget(state.target, true);

@@ -58,8 +58,8 @@ function drawRows(g, width, height, feasible, selectedKey, grid) {
     const top = row * rowHeight + 1;
     const h = rowHeight - 2;
     if (!entry.intervals.length) {
-      g.fillStyle = 'rgba(173, 181, 189, 0.45)';
-      for (let px = 0; px < width; px += 6) g.fillRect(px, top, 2, h);
+      g.fillStyle = 'rgba(173, 181, 189, 0.3)';
+      for (let px = 0; px < width; px += 8) g.fillRect(px, top, 2, h);
     }
     for (const [a, b] of entry.intervals) {
       if (!grid) {
