@@ -5,7 +5,7 @@
 import { call, ApiProblem } from './api.js';
 import { DEG, listFromMatrix4, poseErrors, distance } from './kinematics.js';
 import { rowAt } from './phibar.js';
-import { bandTitle, branchKey, branchLabel, drawPanel, targetFromInputs } from './panel.js';
+import { bandTitle, branchKey, branchLabel, drawPanel, targetFromInputs, throttled } from './panel.js';
 import { ArmView } from './scene.js';
 import { createPlayback } from './playback.js';
 import { createPhiGrid } from './phigrid.js';
@@ -122,23 +122,8 @@ function present(q, configuration, extra, requestedPhi, inputAt, source) {
 }
 
 // While the grid drives the slider the 3D view changes every frame; the side panel (DOM: layout, raster and
-// compositing, costly without a GPU) is redrawn at most every PANEL_MS, with the newest numbers.
-const PANEL_MS = 100;
-let panelTimer = null;
-let panelAt = -Infinity;
-function renderPanelSoon() {
-  const wait = panelAt + PANEL_MS - performance.now();
-  if (wait <= 0 && !panelTimer) {
-    panelAt = performance.now();
-    renderPanel();
-  } else if (!panelTimer) {
-    panelTimer = setTimeout(() => {
-      panelTimer = null;
-      panelAt = performance.now();
-      renderPanel();
-    }, wait);
-  }
-}
+// compositing, costly without a GPU) is redrawn at most every 100 ms, with the newest numbers.
+const renderPanelSoon = throttled(() => renderPanel(), 100);
 
 /** The phi slider moved with the grid loaded: the grid's exact solution at the nearest grid phi, no request. */
 let gridShownAt = -Infinity; // when a grid point was last shown [ms]: older solves of the slider are dropped
@@ -262,7 +247,9 @@ function setTarget(matrix) {
 }
 
 // --- wiring ---
-function wire() {
+// The phi slider (the grid while it is loaded, a solve per position until then, one solve at release) and the
+// bands behind it (hover names a branch, a click chooses it).
+function wirePhi() {
   // A drag (or a key press) starts: fetch the grid once; until it is here each position is solved on its own.
   for (const name of ['pointerdown', 'keydown', 'focus']) $('phi-slider').addEventListener(name, () => state.branch && grid.ensure());
   $('phi-slider').addEventListener('input', (event) => {
@@ -287,6 +274,10 @@ function wire() {
     state.branch = entry.branch;
     schedule('target');
   });
+}
+
+function wire() {
+  wirePhi();
   $('branch-select').addEventListener('change', (event) => {
     const [shoulder, elbow, wrist] = event.target.value.split(',').map(Number);
     state.branch = { shoulder, elbow, wrist };

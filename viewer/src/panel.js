@@ -76,3 +76,20 @@ export function bandTitle(entry) {
   const spans = entry.intervals.map(([a, b]) => `${(a * DEG).toFixed(1)}° to ${(b * DEG).toFixed(1)}°`);
   return `${branchLabel(entry.branch)}: ${spans.length ? `feasible φ ${spans.join(', ')}` : 'no feasible φ'} (click to choose)`;
 }
+
+/** `fn` now, or (called again within `ms` [ms]) once when `ms` have passed since the last run. */
+export function throttled(fn, ms) {
+  let timer = null;
+  let last = -Infinity;
+  const run = () => {
+    timer = null;
+    last = performance.now();
+    fn();
+  };
+  return () => {
+    if (timer) return;
+    const wait = last + ms - performance.now();
+    if (wait <= 0) run();
+    else timer = setTimeout(run, wait);
+  };
+}
