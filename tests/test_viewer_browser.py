@@ -430,8 +430,11 @@ def test_screenshot_button_downloads_a_png(browser, server_url, artifacts):
     assert path.name.startswith("swivel-human-arm-right")
 
 
-def test_manual_renders_offline(browser, server_url, artifacts):
+def test_manual_renders_offline(browser, server_url, artifacts, client):
     page = browser.page
+    # The server builds its OpenAPI document on the first request (15 s seen on this machine under load): build it
+    # first, so the 20 s below time the manual's rendering, not that
+    assert client.get("/openapi.json").status_code == 200
     page.goto(f"{server_url}/docs")
     page.wait_for_selector(".swagger-ui .info .title", timeout=20_000)
     assert "Swivel" in page.locator(".swagger-ui .info .title").inner_text()
