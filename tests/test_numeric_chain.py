@@ -95,3 +95,69 @@ def test_validation():
         Chain(**{**fields, "axes": chain.axes * 2}, velocity=chain.velocity)
     with pytest.raises(InvalidModelError, match="lower <= upper"):
         Chain(**{**fields, "lower": chain.upper + 1}, velocity=chain.velocity)
+
+
+# ----------------------------------------------------------------------- one FK definition, every form agrees
+def _random_rotation(rng: np.random.Generator) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_rotvec(rng.normal(size=3)).as_matrix()
+
+
+def _random_chain(seed: int, dof: int, z_axes: bool) -> Chain:
+    rng = np.random.default_rng(seed)
+    fixed = np.tile(np.eye(4), (dof + 1, 1, 1))
+    for transform in fixed:
+        transform[:3, :3] = _random_rotation(rng)
+        transform[:3, 3] = rng.uniform(-0.4, 0.4, 3)
+    axes = np.tile([0.0, 0.0, 1.0], (dof, 1)) if z_axes else rng.normal(size=(dof, 3))
+    return Chain(
+        name="random",
+        joint_names=tuple(f"j{i}" for i in range(dof)),
+        fixed=fixed,
+        axes=axes / np.linalg.norm(axes, axis=1)[:, None],
+        offsets=rng.uniform(-np.pi, np.pi, dof),
+        lower=np.full(dof, -np.pi),
+        upper=np.full(dof, np.pi),
+        velocity=np.ones(dof),
+    )
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31), dof=st.integers(6, 10), z_axes=st.booleans())
+def test_every_fk_form_agrees_with_the_definition(seed, dof, z_axes):
+    """numpy (single and batch), CasADi, the Newton kernel and, for z-axis (DH) chains, the DH kernel."""
+    from swivel.kinematics.kernels import forward_kinematics_batch
+    from swivel.solvers.numeric.chain import chain_forward_batch
+    from swivel.solvers.numeric.newton_kernel import _forward_and_jacobian
+
+    chain = _random_chain(seed, dof, z_axes)
+    q = np.random.default_rng(seed + 1).uniform(-4.0, 4.0, (3, dof))
+    expected = chain_forward_batch(chain, q)
+    functions = casadi_chain(chain)
+    for row, pose in zip(q, expected, strict=True):
+        np.testing.assert_allclose(chain_forward(chain, row), pose, atol=1e-12)
+        np.testing.assert_allclose(np.array(functions.fk(row)), pose, atol=1e-12)
+        transform, jacobian = np.empty((4, 4)), np.empty((6, dof))
+        _forward_and_jacobian(chain.fixed, chain.axes, chain.offsets, row, transform, jacobian)
+        np.testing.assert_allclose(transform, pose, atol=1e-12)
+        np.testing.assert_allclose(jacobian, np.array(functions.jacobian(row)), atol=1e-12)
+    if z_axes:  # the DH kernel rotates about z only
+        poses, frames = np.empty((3, 4, 4)), np.empty((3, 0, 4, 4))
+        forward_kinematics_batch(q, chain.fixed, chain.offsets, np.zeros(0, dtype=np.int64), poses, frames)
+        np.testing.assert_allclose(poses, expected, atol=1e-12)
+    assert not np.allclose(expected[0], expected[1])  # the configurations differ: the check can fail
+
+
+def test_definition_is_the_product_of_axis_rotations():
+    """The definition itself, against scipy's rotations (not our Rodrigues)."""
+    from scipy.spatial.transform import Rotation
+
+    chain = _random_chain(3, 7, z_axes=False)
+    q = np.linspace(-1.0, 1.0, 7)
+    expected = chain.fixed[0]
+    for i in range(7):
+        rotation = np.eye(4)
+        rotation[:3, :3] = Rotation.from_rotvec(chain.axes[i] * (q[i] + chain.offsets[i])).as_matrix()
+        expected = expected @ rotation @ chain.fixed[i + 1]
+    np.testing.assert_allclose(chain_forward(chain, q), expected, atol=1e-13)

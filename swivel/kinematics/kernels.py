@@ -11,6 +11,11 @@ import math
 import numpy as np
 from numba import njit
 
+from swivel.kinematics.rotations import axis_rotation_entries
+
+#: Rodrigues' formula compiled (the definition is ``swivel.kinematics.rotations.axis_rotation_entries``).
+axis_rotation_kernel = njit(cache=True, inline="always")(axis_rotation_entries)
+
 # ----------------------------------------------------------------------------------------- 3-vectors
 
 

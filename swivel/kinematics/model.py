@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from swivel.errors import InvalidInputError, InvalidModelError
+from swivel.kinematics.angles import half_ranges
 from swivel.kinematics.pose import pose_from_matrix
 from swivel.kinematics.rotations import FloatArray, homogeneous, rot_x
 
@@ -90,7 +91,7 @@ class CoupledLimit:
     @property
     def half(self) -> float:
         """Half the range [rad] (normalises the margin)."""
-        return max(0.5 * (self.upper - self.lower), 1e-12)
+        return float(half_ranges(np.array(self.lower), np.array(self.upper)))
 
 
 @dataclass(frozen=True, eq=False)

@@ -24,6 +24,25 @@ def rot_x(angle: float) -> FloatArray:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
+def axis_rotation_entries(x, y, z, c, s):  # type: ignore[no-untyped-def]
+    """The nine entries, row by row, of the rotation about the unit axis (x, y, z) with cosine ``c`` and sine
+    ``s`` of its angle (Rodrigues' formula). Plain arithmetic, the one definition of an axis rotation: numpy
+    arrays give batches, CasADi symbols give the NLP's expressions, and ``swivel.kinematics.kernels`` compiles
+    it for the numba kernels."""
+    v = 1.0 - c
+    return (
+        c + x * x * v,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        y * x * v + z * s,
+        c + y * y * v,
+        y * z * v - x * s,
+        z * x * v - y * s,
+        z * y * v + x * s,
+        c + z * z * v,
+    )
+
+
 def homogeneous(rotation: FloatArray | None = None, translation: FloatArray | None = None) -> FloatArray:
     """4x4 homogeneous transform from a 3x3 rotation and a 3-vector translation [m]."""
     transform = np.eye(4)

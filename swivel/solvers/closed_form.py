@@ -23,11 +23,11 @@ from typing import Protocol
 import numpy as np
 
 from swivel.errors import InvalidInputError, NotSRSError, UnreachableError
+from swivel.kinematics.angles import LIMIT_TOLERANCE, half_ranges, limit_centres, wrap_to_pi
 from swivel.kinematics.model import ArmModel, coupled_inside
 from swivel.kinematics.rotations import FloatArray
 from swivel.kinematics.srs import SRSGeometry
 from swivel.kinematics.swivel_angle import MIN_SHOULDER_WRIST, PARALLEL_TOLERANCE, STRAIGHT_ARM_TOLERANCE
-from swivel.solvers.angles import LIMIT_TOLERANCE, wrap_to_pi
 from swivel.solvers.closed_form_kernel import solve_batch
 
 #: Branch labels (shoulder, elbow, wrist), in the order solutions are returned; the thesis branch first.
@@ -84,11 +84,7 @@ def require_srs(model: ArmModel) -> SRSGeometry:
 
 def _limit_centres(model: ArmModel) -> tuple[FloatArray, FloatArray]:
     """Centre and half-width [rad] of each joint's limits; unlimited joints count as a full circle."""
-    finite = np.isfinite(model.lower) & np.isfinite(model.upper)
-    lower, upper = np.where(finite, model.lower, 0.0), np.where(finite, model.upper, 0.0)
-    centre = np.where(finite, 0.5 * (lower + upper), 0.0)
-    half = np.where(finite, np.maximum(0.5 * (upper - lower), 1e-12), np.pi)
-    return centre, half
+    return limit_centres(model.lower, model.upper), half_ranges(model.lower, model.upper)
 
 
 KernelModel = tuple[FloatArray, ...]

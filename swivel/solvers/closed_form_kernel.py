@@ -16,6 +16,8 @@ import math
 import numpy as np
 from numba import njit
 
+from swivel.kinematics.angles import TWO_PI, representative
+from swivel.kinematics.angles import wrap_angle as wrap_to_pi
 from swivel.kinematics.kernels import (
     chain_pose,
     cross3,
@@ -42,40 +44,6 @@ OFFSET, LOWER, UPPER, CENTRE, HALF = range(5)
 REACH_TOL, GIMBAL_TOL, STRAIGHT_TOL, PARALLEL_TOL, MIN_DISTANCE, LIMIT_TOL = range(6)
 # Rows of the per-pose ``frame``: the swivel frame and the wrist-frame rotation.
 M_HAT, K_HAT, MK_HAT = range(3)
-
-TWO_PI = 2.0 * math.pi
-
-
-@njit(cache=True, inline="always")
-def wrap_to_pi(angle):
-    """Wrap to (-pi, pi]; a loop, not fmod: the angles here are within a few turns."""
-    if not math.isfinite(angle):
-        return angle
-    if abs(angle) > 64.0:  # far out (user input): one fmod instead of a long loop
-        angle = (angle + math.pi) % TWO_PI - math.pi
-    while angle > math.pi:
-        angle -= TWO_PI
-    while angle <= -math.pi:
-        angle += TWO_PI
-    return angle
-
-
-@njit(cache=True, inline="always")
-def representative(angle, lower, upper, tolerance):
-    """The 2*pi shift of ``angle`` in [lower, upper] nearest to its wrapped value (clamped onto the limits when
-    within ``tolerance`` outside them), else the angle wrapped to (-pi, pi]."""
-    if lower <= angle <= upper and upper - lower < TWO_PI:
-        return angle  # the only shift inside a range narrower than a turn: no wrapping needed
-    wrapped = wrap_to_pi(angle)
-    if lower - tolerance <= wrapped <= upper + tolerance:
-        return min(max(wrapped, lower), upper)
-    if wrapped < lower:  # the smallest upward shift that reaches the lower limit
-        candidate = wrapped + TWO_PI * math.ceil((lower - tolerance - wrapped) / TWO_PI)
-    else:
-        candidate = wrapped - TWO_PI * math.ceil((wrapped - upper - tolerance) / TWO_PI)
-    if lower - tolerance <= candidate <= upper + tolerance:
-        return min(max(candidate, lower), upper)
-    return wrapped
 
 
 # ------------------------------------------------------------------------------------------ triples

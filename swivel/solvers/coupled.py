@@ -25,9 +25,9 @@ from functools import lru_cache
 import numpy as np
 
 from swivel.errors import InvalidModelError
+from swivel.kinematics.angles import LIMIT_TOLERANCE, wrap_to_pi
 from swivel.kinematics.model import ArmModel, CoupledLimit, coupled_inside
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.angles import LIMIT_TOLERANCE
 from swivel.solvers.closed_form import BRANCHES, require_srs, solve_at_phi
 
 #: A phase of W this far [rad] from constant (over t2) means the combination is not a function of M.
@@ -157,7 +157,7 @@ def _roots(a: float, b: float, c: float) -> list[float]:
     if r < 1e-15 or abs(c) > r * (1 + 1e-12):
         return []
     psi, d = np.arctan2(a, b), np.arccos(np.clip(-c / r, -1.0, 1.0))
-    return [float(np.angle(np.exp(1j * (psi + d)))), float(np.angle(np.exp(1j * (psi - d))))]
+    return [float(wrap_to_pi(psi + d)), float(wrap_to_pi(psi - d))]
 
 
 def _cut_points(model: ArmModel, forms: tuple[CoupledForm, ...], affine: FloatArray, branch: int) -> list[float]:
@@ -166,7 +166,7 @@ def _cut_points(model: ArmModel, forms: tuple[CoupledForm, ...], affine: FloatAr
     for triple in {f.triple for f in forms}:
         zz = affine[triple, branch, :, 2, 2]
         psi = float(np.arctan2(zz[0], zz[1]))
-        cuts += [psi, float(np.angle(np.exp(1j * (psi + np.pi))))]
+        cuts += [psi, float(wrap_to_pi(psi + np.pi))]
     for form in forms:
         z = _block_part(affine[form.triple, branch], form.sign)  # (3,): the sin, cos and constant terms
         for bound in (form.limit.lower, form.limit.upper):

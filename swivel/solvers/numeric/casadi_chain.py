@@ -13,6 +13,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
+from swivel.kinematics.rotations import axis_rotation_entries
 from swivel.solvers.numeric.chain import Chain
 
 
@@ -38,12 +39,10 @@ class CasadiChain:
 def _rotation(axis: np.ndarray, angle: ca.SX) -> ca.SX:
     """4x4 SX rotation about a constant unit ``axis`` by a symbolic ``angle`` (Rodrigues)."""
     x, y, z = (float(v) for v in axis)
-    c, s = ca.cos(angle), ca.sin(angle)
-    v = 1 - c
+    entries = axis_rotation_entries(x, y, z, ca.cos(angle), ca.sin(angle))
     out = ca.SX.eye(4)
-    out[0, 0], out[0, 1], out[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-    out[1, 0], out[1, 1], out[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
-    out[2, 0], out[2, 1], out[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    for index, entry in enumerate(entries):
+        out[index // 3, index % 3] = entry
     return out
 
 

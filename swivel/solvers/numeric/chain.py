@@ -19,7 +19,7 @@ from scipy.spatial.transform import Rotation
 from swivel.errors import InvalidInputError, InvalidModelError
 from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
-from swivel.kinematics.rotations import FloatArray, rotation_angle
+from swivel.kinematics.rotations import FloatArray, axis_rotation_entries, rotation_angle
 
 #: Accepted numbers of joints.
 MIN_JOINTS, MAX_JOINTS = 6, 10
@@ -107,32 +107,26 @@ class Chain:
 
 def axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
     """4x4 rotation by ``angle`` [rad] about the unit ``axis`` through the origin (Rodrigues)."""
-    x, y, z = axis
-    c, s, v = np.cos(angle), np.sin(angle), 1.0 - np.cos(angle)
     out = np.eye(4)
-    out[:3, :3] = [
-        [c + x * x * v, x * y * v - z * s, x * z * v + y * s],
-        [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
-        [z * x * v - y * s, z * y * v + x * s, c + z * z * v],
-    ]
+    out[:3, :3] = np.reshape(axis_rotation_entries(*axis, np.cos(angle), np.sin(angle)), (3, 3))
     return out
 
 
 def axis_rotations(axis: FloatArray, angles: FloatArray) -> FloatArray:
     """4x4 rotations (N, 4, 4) about one unit ``axis`` by each of ``angles`` (N,) [rad] (vectorised Rodrigues)."""
-    x, y, z = axis
-    c, s = np.cos(angles), np.sin(angles)
-    v = 1.0 - c
+    entries = axis_rotation_entries(*axis, np.cos(angles), np.sin(angles))
     out = np.zeros((angles.shape[0], 4, 4))
-    out[:, 0, 0], out[:, 0, 1], out[:, 0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-    out[:, 1, 0], out[:, 1, 1], out[:, 1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
-    out[:, 2, 0], out[:, 2, 1], out[:, 2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    out[:, :3, :3] = np.stack(entries, axis=-1).reshape(-1, 3, 3)
     out[:, 3, 3] = 1.0
     return out
 
 
 def chain_forward_batch(chain: Chain, q: FloatArray) -> FloatArray:
-    """``transform_hand_to_world`` (N, 4, 4) [m] for configurations ``q`` (N, n) [rad]."""
+    """``transform_hand_to_world`` (N, 4, 4) [m] for configurations ``q`` (N, n) [rad].
+
+    The one definition of forward kinematics, ``F_0 R(a_1, q_1 + o_1) F_1 ... R(a_n, q_n + o_n) F_n``; the
+    compiled kernels (``swivel.kinematics.kernels.chain_pose`` for DH chains, the Newton kernel) and the CasADi
+    graph (``swivel.solvers.numeric.casadi_chain``) are tested against it (``tests/test_fk_forms.py``)."""
     transform = np.broadcast_to(chain.fixed[0], (q.shape[0], 4, 4))
     for i in range(chain.dof):
         transform = transform @ axis_rotations(chain.axes[i], q[:, i] + chain.offsets[i]) @ chain.fixed[i + 1]
@@ -150,11 +144,8 @@ def validated_q(chain: Chain, q: object, what: str = "q") -> FloatArray:
 
 
 def chain_forward(chain: Chain, q: FloatArray) -> FloatArray:
-    """``transform_hand_to_world`` (4, 4) [m] of the chain at ``q`` [rad] (plain numpy; the reference FK)."""
-    transform = chain.fixed[0].copy()
-    for i in range(chain.dof):
-        transform = transform @ axis_rotation(chain.axes[i], float(q[i] + chain.offsets[i])) @ chain.fixed[i + 1]
-    return np.asarray(transform)
+    """``transform_hand_to_world`` (4, 4) [m] of the chain at ``q`` [rad] (:func:`chain_forward_batch` of one)."""
+    return chain_forward_batch(chain, np.asarray(q, dtype=float).reshape(1, chain.dof))[0]
 
 
 def pose_errors(transform_hand_to_world: FloatArray, target: FloatArray) -> tuple[float, float]:

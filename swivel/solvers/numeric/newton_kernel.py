@@ -10,6 +10,8 @@ import math
 import numpy as np
 from numba import njit
 
+from swivel.kinematics.kernels import axis_rotation_kernel
+
 
 @njit(cache=True)
 def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
@@ -23,11 +25,10 @@ def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
     for i in range(n):
         x, y, z = axes[i, 0], axes[i, 1], axes[i, 2]
         angle = q[i] + offsets[i]
-        c, s = math.cos(angle), math.sin(angle)
-        v = 1.0 - c
-        rotation[0, 0], rotation[0, 1], rotation[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-        rotation[1, 0], rotation[1, 1], rotation[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
-        rotation[2, 0], rotation[2, 1], rotation[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = axis_rotation_kernel(x, y, z, math.cos(angle), math.sin(angle))
+        rotation[0, 0], rotation[0, 1], rotation[0, 2] = r00, r01, r02
+        rotation[1, 0], rotation[1, 1], rotation[1, 2] = r10, r11, r12
+        rotation[2, 0], rotation[2, 1], rotation[2, 2] = r20, r21, r22
         for r in range(3):
             for k in range(3):
                 rotated[r, k] = (

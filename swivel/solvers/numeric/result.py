@@ -8,6 +8,7 @@ from typing import Literal
 import numpy as np
 
 from swivel.errors import DeadlineError, NotConvergedError
+from swivel.kinematics.angles import shift_all_into_limits
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain
 
@@ -92,12 +93,7 @@ class NumericIKResult:
 
 def wrap_into_limits(chain: Chain, q: FloatArray) -> FloatArray:
     """``q`` [rad] with each joint shifted by a multiple of 2 pi into its limits where one such shift exists."""
-    q = np.asarray(q, dtype=float).copy()
-    for k in (0.0, 2 * np.pi, -2 * np.pi, 4 * np.pi, -4 * np.pi):
-        shifted = q + k
-        move = ~((q >= chain.lower) & (q <= chain.upper)) & (shifted >= chain.lower) & (shifted <= chain.upper)
-        q = np.where(move, shifted, q)
-    return q
+    return shift_all_into_limits(q, chain.lower, chain.upper)
 
 
 def best_of(result: NumericIKResult) -> dict[str, object] | None:
