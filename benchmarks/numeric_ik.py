@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 from swivel import forward_kinematics, load_model  # noqa: E402
 from swivel.kinematics.rotations import matrix_to_quaternion  # noqa: E402
 from swivel.models.franka import FRANKA_PANDA_SPEC  # noqa: E402
-from swivel.solvers.numeric import ipopt as ipopt_module  # noqa: E402
+from swivel.solvers.numeric import ipopt_problem  # noqa: E402
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_from_model, pose_errors  # noqa: E402
 from swivel.solvers.numeric.ipopt import IpoptIKInput, solve_ipopt  # noqa: E402
 from swivel.solvers.numeric.mink_ik import solve_mink  # noqa: E402
@@ -129,14 +129,14 @@ def _closed_form(model_spec: str) -> Callable[[np.ndarray], np.ndarray | None]:
 
 def _jit_rows(chain: Chain, poses: np.ndarray) -> list[Row]:
     """One IPOPT solve from the limits' centre, with and without CasADi's JIT (C code compiled by gcc)."""
-    nlp = ipopt_module._problem(chain, "free").nlp
+    nlp = ipopt_problem.problem(chain, "free").nlp
     spec = IpoptIKInput().validated(chain)
     rows: list[Row] = []
     for label, extra in (
         ("IPOPT, 1 start, SX virtual machine", {}),
         ("IPOPT, 1 start, CasADi JIT (gcc -O2)", {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O2"]}}),
     ):
-        options = {**ipopt_module._ipopt_options(10.0), **extra}
+        options = {**ipopt_problem.ipopt_options(10.0), **extra}
         start = time.perf_counter()
         try:
             solver = ca.nlpsol("bench", "ipopt", nlp, options)
@@ -146,7 +146,7 @@ def _jit_rows(chain: Chain, poses: np.ndarray) -> list[Row]:
         build = time.perf_counter() - start
         times, evaluation = [], []
         for pose in poses:
-            parameters = ipopt_module._parameters(chain, pose, spec, True)
+            parameters = ipopt_problem.parameters(chain, pose, spec, True)
             begin = time.perf_counter()
             solver(x0=chain.centre(), p=parameters, lbx=chain.lower, ubx=chain.upper)
             times.append(time.perf_counter() - begin)

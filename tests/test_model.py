@@ -58,3 +58,18 @@ def test_kuka_limits_and_geometry(model_id):
     assert model.srs.upper_arm == pytest.approx(0.42 if model_id == "kuka-iiwa14" else 0.40)
     assert model.srs.forearm == pytest.approx(0.40)
     np.testing.assert_allclose(model.srs.shoulder, [0, 0, 0.36 if model_id == "kuka-iiwa14" else 0.34], atol=1e-15)
+
+
+def test_a_model_is_a_chain():
+    """One chain representation: the model's chain has its joints, limits and FK (swivel.kinematics.chain)."""
+    from swivel import forward_kinematics, load_model
+    from swivel.kinematics.chain import Chain, chain_forward
+
+    model = load_model("kuka-iiwa14")
+    chain = model.chain
+    assert isinstance(chain, Chain) and chain is model.chain and chain.arm is model
+    assert chain.joint_names == tuple(model.joint_names) and chain.srs
+    np.testing.assert_array_equal(chain.lower, model.lower)
+    np.testing.assert_array_equal(chain.axes, np.tile([0.0, 0.0, 1.0], (7, 1)))
+    q = np.array([0.3, -0.6, 0.4, -1.2, 0.5, 0.9, -0.2])
+    np.testing.assert_allclose(chain_forward(chain, q), forward_kinematics(model, q).pose[0], atol=1e-12)

@@ -13,7 +13,8 @@ from swivel import InvalidInputError, NotSRSError, forward_kinematics, load_mode
 from swivel.errors import DeadlineError, NotConvergedError
 from swivel.models.franka import franka_panda
 from swivel.solvers.numeric.chain import chain_forward, chain_from_model, pose_errors
-from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, _solver, solve_ipopt
+from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, solve_ipopt
+from swivel.solvers.numeric.ipopt_problem import solver as _solver
 from swivel.solvers.numeric.result import check_converged
 from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 from tests.conftest import angle_difference

@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from swivel import forward_kinematics, solve_at_phi
 from swivel.kinematics.swivel_angle import fallback_reference, swivel_angle
@@ -54,3 +56,27 @@ def test_thesis_elbow_positions():
         fk = forward_kinematics(arm, result.q[0, 0])
         np.testing.assert_allclose(fk.elbow[0] * 100, elbow, atol=1e-4)
         assert np.degrees(fk.phi[0]) % 360 == pytest.approx(phi_deg, abs=1e-9)
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    direction=st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3),
+    near_up=st.booleans(),
+)
+def test_compiled_reference_direction_is_the_numpy_one(direction, near_up):
+    """The kernels' reference direction (swivel.kinematics.kernels) equals reference_direction, fallback too."""
+    from swivel.kinematics.kernels import reference_direction_into
+    from swivel.kinematics.swivel_angle import PARALLEL_TOLERANCE, fallback_reference, reference_direction
+
+    up = np.array([0.0, 0.0, 1.0])
+    m = np.array(direction) * (1e-8 if near_up else 1.0) + (up if near_up else 0.0)
+    if np.linalg.norm(m) < 1e-3:
+        return
+    m_hat = m / np.linalg.norm(m)
+    fallback = fallback_reference(up)
+    expected, used = reference_direction(m_hat, up, fallback)
+    k_hat = np.empty(3)
+    compiled_used = reference_direction_into(m_hat, up, fallback, PARALLEL_TOLERANCE, k_hat)
+    assert compiled_used == bool(used)
+    np.testing.assert_allclose(k_hat, expected, atol=1e-12)
+    assert abs(k_hat @ m_hat) < 1e-12

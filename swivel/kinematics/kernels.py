@@ -49,6 +49,26 @@ def remove_component(v, unit):
     v[2] -= c * unit[2]
 
 
+@njit(cache=True, inline="always")
+def reference_direction_into(m_hat, up, fallback, parallel_tolerance, k_hat):
+    """k_hat <- the swivel angle's reference direction: ``up`` projected normal to the unit ``m_hat`` (S -> W),
+    or ``fallback`` projected likewise when that is shorter than ``parallel_tolerance``; unit length.
+
+    The compiled form of ``swivel.kinematics.swivel_angle.reference_direction`` (the convention is written
+    there). Returns whether the fallback was used.
+    """
+    k_hat[:] = up
+    remove_component(k_hat, m_hat)
+    used_fallback = math.sqrt(dot3(k_hat, k_hat)) < parallel_tolerance
+    if used_fallback:
+        k_hat[:] = fallback
+        remove_component(k_hat, m_hat)
+    normalize3(k_hat)
+    remove_component(k_hat, m_hat)  # second pass: normal to m_hat to round-off
+    normalize3(k_hat)
+    return used_fallback
+
+
 # ----------------------------------------------------------------------------------------- 3x3 and 4x4
 
 

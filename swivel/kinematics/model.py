@@ -26,6 +26,7 @@ from swivel.kinematics.pose import pose_from_matrix
 from swivel.kinematics.rotations import FloatArray, homogeneous, rot_x
 
 if TYPE_CHECKING:
+    from swivel.kinematics.chain import Chain
     from swivel.kinematics.srs import ChainPoints, SRSGeometry
 
 DHConvention = Literal["modified", "standard"]
@@ -181,6 +182,13 @@ class ArmModel:
         q = np.ascontiguousarray(np.asarray(q, dtype=float).reshape(1, self.dof))
         forward_kinematics_batch(q, self.fused_transforms, self.theta_offsets, rows, pose, frames)
         return np.asarray(frames[0])
+
+    @cached_property
+    def chain(self) -> Chain:
+        """This model as a general chain (``swivel.kinematics.chain``), built once per model object."""
+        from swivel.kinematics.chain import chain_of
+
+        return chain_of(self)
 
     @cached_property
     def points(self) -> ChainPoints:

@@ -5,6 +5,8 @@ Quaternions are scalar-first ``[w, x, y, z]``. All functions accept batches with
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -24,7 +26,7 @@ def rot_x(angle: float) -> FloatArray:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
-def axis_rotation_entries(x, y, z, c, s):  # type: ignore[no-untyped-def]
+def axis_rotation_entries(x: Any, y: Any, z: Any, c: Any, s: Any) -> tuple[Any, ...]:
     """The nine entries, row by row, of the rotation about the unit axis (x, y, z) with cosine ``c`` and sine
     ``s`` of its angle (Rodrigues' formula). Plain arithmetic, the one definition of an axis rotation: numpy
     arrays give batches, CasADi symbols give the NLP's expressions, and ``swivel.kinematics.kernels`` compiles

@@ -16,8 +16,9 @@ import math
 import numpy as np
 from numba import njit
 
-from swivel.kinematics.angles import TWO_PI, representative
-from swivel.kinematics.angles import wrap_angle as wrap_to_pi
+from swivel.kinematics.angles import TWO_PI as TWO_PI
+from swivel.kinematics.angles import representative as representative
+from swivel.kinematics.angles import wrap_angle
 from swivel.kinematics.kernels import (
     chain_pose,
     cross3,
@@ -25,6 +26,7 @@ from swivel.kinematics.kernels import (
     matmul3,
     matmul3_tn,
     normalize3,
+    reference_direction_into,
     remove_component,
     rotate_z_columns,
     rotation_angle,
@@ -44,6 +46,9 @@ OFFSET, LOWER, UPPER, CENTRE, HALF = range(5)
 REACH_TOL, GIMBAL_TOL, STRAIGHT_TOL, PARALLEL_TOL, MIN_DISTANCE, LIMIT_TOL = range(6)
 # Rows of the per-pose ``frame``: the swivel frame and the wrist-frame rotation.
 M_HAT, K_HAT, MK_HAT = range(3)
+
+#: The kernels' name for ``swivel.kinematics.angles.wrap_angle`` (the one wrapping, to (-pi, pi]).
+wrap_to_pi = wrap_angle
 
 
 # ------------------------------------------------------------------------------------------ triples
@@ -224,15 +229,7 @@ def pose_setup(pose, model, frame, rotation7):
     x4 = math.acos(min(max((distance * distance - scalars[REACH_A]) / rho4, -1.0), 1.0))
     for i in range(3):
         m_hat[i] = m_hat[i] / distance if distance > tolerances[MIN_DISTANCE] else points[UP, i]
-    k_hat[:] = points[UP]
-    remove_component(k_hat, m_hat)
-    used_fallback = math.sqrt(dot3(k_hat, k_hat)) < tolerances[PARALLEL_TOL]
-    if used_fallback:
-        k_hat[:] = points[FALLBACK]
-        remove_component(k_hat, m_hat)
-    normalize3(k_hat)
-    remove_component(k_hat, m_hat)  # second pass: normal to m_hat to round-off
-    normalize3(k_hat)
+    used_fallback = reference_direction_into(m_hat, points[UP], points[FALLBACK], tolerances[PARALLEL_TOL], k_hat)
     cross3(m_hat, k_hat, mk_hat)
     return x4, (0.0 if excess <= tolerances[REACH_TOL] else excess), reachable, used_fallback
 

@@ -1,151 +1,42 @@
-"""A general serial chain of revolute joints, the one representation the numeric solvers work on.
-
-``transform_hand_to_world = F_0 R(a_1, q_1 + o_1) F_1 R(a_2, q_2 + o_2) ... R(a_n, q_n + o_n) F_n`` with
-constant transforms ``F_i`` [m], unit joint axes ``a_i`` (in the frame just before the joint's rotation), offsets
-``o_i`` [rad] and 6 to 10 joints. A DH :class:`~swivel.kinematics.model.ArmModel` is the special case
-``a_i = +z`` with its fused transforms; a URDF chain (``swivel.solvers.numeric.urdf``) has arbitrary axes and
-origins, which ArmModel (DH rows, exactly 7 joints) cannot hold.
-"""
+"""Pose errors of the numeric solvers, and the chain they work on (re-exported from ``swivel.kinematics.chain``,
+the one chain representation and its forward kinematics)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import lru_cache
 from typing import Literal
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from swivel.errors import InvalidInputError, InvalidModelError
-from swivel.kinematics.model import MAX_ANGLE, ArmModel
-from swivel.kinematics.pose import MAX_POSITION
-from swivel.kinematics.rotations import FloatArray, axis_rotation_entries, rotation_angle
+from swivel.kinematics.chain import (
+    DEFAULT_VELOCITY,
+    MAX_JOINTS,
+    MIN_JOINTS,
+    Chain,
+    axis_rotation,
+    axis_rotations,
+    chain_forward,
+    chain_forward_batch,
+    validated_q,
+)
+from swivel.kinematics.model import ArmModel
+from swivel.kinematics.rotations import FloatArray, rotation_angle
 
-#: Accepted numbers of joints.
-MIN_JOINTS, MAX_JOINTS = 6, 10
-#: Velocity limit [rad/s] assumed for joints that declare none (differential IK needs one).
-DEFAULT_VELOCITY = np.pi
-
-
-@dataclass(frozen=True, eq=False)
-class Chain:
-    """A serial revolute chain (compared and hashed by identity, so caches key on the object).
-
-    Attributes:
-        name: Human-readable name.
-        joint_names: One name per joint.
-        fixed: ``F_0..F_n``, shape (n+1, 4, 4) [m]: ``F_0`` is in the world frame, ``F_n`` ends at the hand.
-        axes: Unit joint axes, shape (n, 3), each in the frame just before its rotation.
-        offsets: Constant added to each joint value [rad], shape (n,).
-        lower, upper: Position limits [rad], shape (n,) (+-inf allowed).
-        velocity: Velocity limits [rad/s], shape (n,) (:data:`DEFAULT_VELOCITY` where none was given).
-        arm: The DH model the chain came from, if any (SRS models use it for phi and the closed form).
-    """
-
-    name: str
-    joint_names: tuple[str, ...]
-    fixed: FloatArray
-    axes: FloatArray
-    offsets: FloatArray
-    lower: FloatArray
-    upper: FloatArray
-    velocity: FloatArray
-    arm: ArmModel | None = None
-
-    def __post_init__(self) -> None:
-        n = len(self.joint_names)
-        if not MIN_JOINTS <= n <= MAX_JOINTS:
-            raise InvalidModelError(f"a chain needs {MIN_JOINTS} to {MAX_JOINTS} revolute joints, got {n}")
-        shapes = {
-            "fixed": (self.fixed, (n + 1, 4, 4)),
-            "axes": (self.axes, (n, 3)),
-            "offsets": (self.offsets, (n,)),
-            "lower": (self.lower, (n,)),
-            "upper": (self.upper, (n,)),
-            "velocity": (self.velocity, (n,)),
-        }
-        for label, (value, shape) in shapes.items():
-            if np.shape(value) != shape:
-                raise InvalidModelError(f"chain {label} must have shape {shape}, got {np.shape(value)}")
-        if not (np.all(np.isfinite(self.fixed)) and np.all(np.isfinite(self.axes))):
-            raise InvalidModelError("chain transforms and axes must be finite")
-        if np.any(np.abs(self.fixed[:, :3, 3]) > 2 * MAX_POSITION):  # a frame offset plus links: FK stays finite
-            raise InvalidModelError(f"chain link offsets must not exceed {2 * MAX_POSITION:g} m")
-        if not np.allclose(np.linalg.norm(self.axes, axis=1), 1.0, atol=1e-9):
-            raise InvalidModelError("chain joint axes must be unit vectors")
-        if np.any(np.isnan(self.lower) | np.isnan(self.upper)) or np.any(self.lower > self.upper):
-            raise InvalidModelError("chain limits must satisfy lower <= upper")
-        for index, (lower, upper) in enumerate(zip(self.lower, self.upper, strict=True)):
-            # As for DH models: beyond this nothing is meaningful and the start sampler's ranges overflow.
-            for limit in (lower, upper):
-                if np.isfinite(limit) and abs(limit) > MAX_ANGLE:
-                    raise InvalidModelError(
-                        f"joint {index + 1} ({self.joint_names[index]}): limit {limit:.6g} rad exceeds {MAX_ANGLE:g} "
-                        "in size (an unlimited joint is continuous in URDF, or has no limit in DH)"
-                    )
-
-    @property
-    def dof(self) -> int:
-        """Number of joints."""
-        return len(self.joint_names)
-
-    @property
-    def srs(self) -> bool:
-        """Whether the chain is an SRS DH model (phi and the closed form apply)."""
-        return self.arm is not None and self.arm.srs is not None
-
-    def centre(self) -> FloatArray:
-        """Middle of each joint's limits [rad] (0 for unlimited joints), shape (n,)."""
-        finite = np.isfinite(self.lower) & np.isfinite(self.upper)
-        return np.where(finite, 0.5 * (np.where(finite, self.lower, 0) + np.where(finite, self.upper, 0)), 0.0)
-
-    def sample_bounds(self) -> tuple[FloatArray, FloatArray]:
-        """Limits with unlimited sides replaced by +-pi [rad] (for random starts)."""
-        low = np.where(np.isfinite(self.lower), self.lower, -np.pi)
-        return low, np.where(np.isfinite(self.upper), self.upper, np.pi)
-
-
-def axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
-    """4x4 rotation by ``angle`` [rad] about the unit ``axis`` through the origin (Rodrigues)."""
-    out = np.eye(4)
-    out[:3, :3] = np.reshape(axis_rotation_entries(*axis, np.cos(angle), np.sin(angle)), (3, 3))
-    return out
-
-
-def axis_rotations(axis: FloatArray, angles: FloatArray) -> FloatArray:
-    """4x4 rotations (N, 4, 4) about one unit ``axis`` by each of ``angles`` (N,) [rad] (vectorised Rodrigues)."""
-    entries = axis_rotation_entries(*axis, np.cos(angles), np.sin(angles))
-    out = np.zeros((angles.shape[0], 4, 4))
-    out[:, :3, :3] = np.stack(entries, axis=-1).reshape(-1, 3, 3)
-    out[:, 3, 3] = 1.0
-    return out
-
-
-def chain_forward_batch(chain: Chain, q: FloatArray) -> FloatArray:
-    """``transform_hand_to_world`` (N, 4, 4) [m] for configurations ``q`` (N, n) [rad].
-
-    The one definition of forward kinematics, ``F_0 R(a_1, q_1 + o_1) F_1 ... R(a_n, q_n + o_n) F_n``; the
-    compiled kernels (``swivel.kinematics.kernels.chain_pose`` for DH chains, the Newton kernel) and the CasADi
-    graph (``swivel.solvers.numeric.casadi_chain``) are tested against it (``tests/test_fk_forms.py``)."""
-    transform = np.broadcast_to(chain.fixed[0], (q.shape[0], 4, 4))
-    for i in range(chain.dof):
-        transform = transform @ axis_rotations(chain.axes[i], q[:, i] + chain.offsets[i]) @ chain.fixed[i + 1]
-    return np.asarray(transform)
-
-
-def validated_q(chain: Chain, q: object, what: str = "q") -> FloatArray:
-    """Joint values [rad] of shape (n,), finite, or InvalidInputError naming the expected size."""
-    array = np.asarray(q, dtype=float)
-    if array.shape != (chain.dof,):
-        raise InvalidInputError(f"{what} must have {chain.dof} values (one per joint), got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise InvalidInputError(f"{what} contains a non-finite number (NaN or Infinity)")
-    return array
-
-
-def chain_forward(chain: Chain, q: FloatArray) -> FloatArray:
-    """``transform_hand_to_world`` (4, 4) [m] of the chain at ``q`` [rad] (:func:`chain_forward_batch` of one)."""
-    return chain_forward_batch(chain, np.asarray(q, dtype=float).reshape(1, chain.dof))[0]
+__all__ = [
+    "DEFAULT_VELOCITY",
+    "MAX_JOINTS",
+    "MIN_JOINTS",
+    "Chain",
+    "axis_errors",
+    "axis_rotation",
+    "axis_rotations",
+    "chain_forward",
+    "chain_forward_batch",
+    "chain_from_model",
+    "pose_errors",
+    "rotation_vector",
+    "validated_q",
+]
 
 
 def pose_errors(transform_hand_to_world: FloatArray, target: FloatArray) -> tuple[float, float]:
@@ -181,18 +72,6 @@ def axis_errors(
     return position, rotation_vector(rotation @ target_rotation.T)
 
 
-@lru_cache(maxsize=256)
 def chain_from_model(model: ArmModel) -> Chain:
-    """The chain of a DH model (cached per model object: ``load_model`` returns one object per spec)."""
-    velocity = np.array([DEFAULT_VELOCITY if j.velocity is None else j.velocity for j in model.joints])
-    return Chain(
-        name=model.name,
-        joint_names=tuple(model.joint_names),
-        fixed=np.array(model.fused_transforms),
-        axes=np.tile([0.0, 0.0, 1.0], (model.dof, 1)),
-        offsets=np.array(model.theta_offsets),
-        lower=np.array(model.lower),
-        upper=np.array(model.upper),
-        velocity=velocity,
-        arm=model,
-    )
+    """The chain of a DH model: ``model.chain`` (one object per model: solver caches key on it)."""
+    return model.chain

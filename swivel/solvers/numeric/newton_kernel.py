@@ -117,6 +117,30 @@ def _solve_spd(matrix, rhs, size):
         rhs[i] = total / lower[i, i]
 
 
+@njit(cache=True, inline="always")
+def _damped_step(jacobian, scale, error, rows, damping, gram, y, dq):
+    """dq <- A^T (A A^T + damping I)^-1 e with A = diag(scale) J (first ``rows`` rows); returns max |dq_j|."""
+    n = dq.shape[0]
+    for r in range(rows):
+        for k in range(r + 1):
+            total = 0.0
+            for j in range(n):
+                total += scale[r] * jacobian[r, j] * scale[k] * jacobian[k, j]
+            gram[r, k] = total
+            gram[k, r] = total
+        gram[r, r] += damping
+        y[r] = error[r]
+    _solve_spd(gram, y, rows)
+    largest = 0.0
+    for j in range(n):
+        total = 0.0
+        for r in range(rows):
+            total += scale[r] * jacobian[r, j] * y[r]
+        dq[j] = total
+        largest = max(largest, abs(total))
+    return largest
+
+
 @njit(cache=True)
 def newton_batch(
     fixed,
@@ -156,6 +180,7 @@ def newton_batch(
     gram = np.empty((6, 6))
     y = np.empty(6)
     q = np.empty(n)
+    dq = np.empty(n)
     for seed in range(seeds.shape[0]):
         for j in range(n):
             q[j] = min(max(seeds[seed, j], lower[j]), upper[j])
@@ -190,26 +215,7 @@ def newton_batch(
                     return seed, step
             elif step == max_steps:
                 break
-            # dq = A^T (A A^T + lambda I)^-1 e with A = diag(scale) J
-            damping = damping_factor * size * size
-            for r in range(rows):
-                for k in range(r + 1):
-                    total = 0.0
-                    for j in range(n):
-                        total += scale[r] * jacobian[r, j] * scale[k] * jacobian[k, j]
-                    gram[r, k] = total
-                    gram[k, r] = total
-                gram[r, r] += damping
-                y[r] = error[r]
-            _solve_spd(gram, y, rows)
-            largest = 0.0
-            dq = np.empty(n)
-            for j in range(n):
-                total = 0.0
-                for r in range(rows):
-                    total += scale[r] * jacobian[r, j] * y[r]
-                dq[j] = total
-                largest = max(largest, abs(total))
+            largest = _damped_step(jacobian, scale, error, rows, damping_factor * size * size, gram, y, dq)
             factor = 1.0 if largest <= max_step else max_step / largest
             for j in range(n):
                 q[j] = min(max(q[j] + factor * dq[j], lower[j]), upper[j])
