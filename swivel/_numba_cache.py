@@ -12,6 +12,8 @@ import os
 from pathlib import Path
 
 _KERNELS = (
+    "kinematics/angles.py",  # compiled angle helpers, inlined into the kernels
+    "kinematics/rotations.py",  # Rodrigues' formula, compiled in kinematics/kernels.py
     "kinematics/kernels.py",
     "kinematics/rotation_kernel.py",
     "solvers/closed_form_kernel.py",

@@ -1,7 +1,9 @@
 """Numeric IK for any revolute chain (6 to 10 joints; DH models or URDF): IPOPT via CasADi, and mink's
-differential IK on a MuJoCo model of the chain. Modules: ``chain`` (the representation), ``casadi_chain``
-(FK and Jacobian as CasADi functions), ``seeds`` (start library), ``newton`` and ``newton_kernel`` (the
-presolve), ``ipopt``, ``mujoco_model``, ``mink_ik``, ``urdf``, ``result``, ``solve`` (method dispatch)."""
+differential IK on a MuJoCo model of the chain. Modules: ``chain`` (pose errors; the chain itself is
+``swivel.kinematics.chain``), ``casadi_chain`` (FK and Jacobian as CasADi functions), ``seeds`` (start
+library), ``newton`` and ``newton_kernel`` (the presolve), ``ipopt`` (the search) with ``ipopt_input`` (the
+request), ``ipopt_problem`` (the NLP and its parameter layout) and ``ipopt_starts``, ``mujoco_model``,
+``mink_ik``, ``urdf``, ``result``, ``solve`` (method dispatch)."""
 
 from swivel.solvers.numeric.chain import Chain, chain_forward, chain_from_model, pose_errors
 from swivel.solvers.numeric.ipopt import AxisTolerance, IpoptIKInput, solve_ipopt
