@@ -29,6 +29,8 @@ from typing import Any
 
 _PACKAGE = Path(__file__).resolve().parent
 _KERNELS = (
+    "kinematics/angles.py",  # compiled angle helpers, inlined into the kernels
+    "kinematics/rotations.py",  # Rodrigues' formula, compiled in kinematics/kernels.py
     "kinematics/kernels.py",
     "kinematics/rotation_kernel.py",
     "solvers/closed_form_kernel.py",

@@ -21,10 +21,12 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from swivel.errors import InvalidInputError, InvalidModelError
+from swivel.kinematics.angles import half_ranges
 from swivel.kinematics.pose import pose_from_matrix
 from swivel.kinematics.rotations import FloatArray, homogeneous, rot_x
 
 if TYPE_CHECKING:
+    from swivel.kinematics.chain import Chain
     from swivel.kinematics.srs import ChainPoints, SRSGeometry
 
 DHConvention = Literal["modified", "standard"]
@@ -90,7 +92,7 @@ class CoupledLimit:
     @property
     def half(self) -> float:
         """Half the range [rad] (normalises the margin)."""
-        return max(0.5 * (self.upper - self.lower), 1e-12)
+        return float(half_ranges(np.array(self.lower), np.array(self.upper)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -180,6 +182,13 @@ class ArmModel:
         q = np.ascontiguousarray(np.asarray(q, dtype=float).reshape(1, self.dof))
         forward_kinematics_batch(q, self.fused_transforms, self.theta_offsets, rows, pose, frames)
         return np.asarray(frames[0])
+
+    @cached_property
+    def chain(self) -> Chain:
+        """This model as a general chain (``swivel.kinematics.chain``), built once per model object."""
+        from swivel.kinematics.chain import chain_of
+
+        return chain_of(self)
 
     @cached_property
     def points(self) -> ChainPoints:

@@ -5,6 +5,8 @@ Quaternions are scalar-first ``[w, x, y, z]``. All functions accept batches with
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -22,6 +24,25 @@ def rot_x(angle: float) -> FloatArray:
     """Rotation matrix about +X by ``angle`` [rad]."""
     c, s = np.cos(angle), np.sin(angle)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def axis_rotation_entries(x: Any, y: Any, z: Any, c: Any, s: Any) -> tuple[Any, ...]:
+    """The nine entries, row by row, of the rotation about the unit axis (x, y, z) with cosine ``c`` and sine
+    ``s`` of its angle (Rodrigues' formula). Plain arithmetic, the one definition of an axis rotation: numpy
+    arrays give batches, CasADi symbols give the NLP's expressions, and ``swivel.kinematics.kernels`` compiles
+    it for the numba kernels."""
+    v = 1.0 - c
+    return (
+        c + x * x * v,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        y * x * v + z * s,
+        c + y * y * v,
+        y * z * v - x * s,
+        z * x * v - y * s,
+        z * y * v + x * s,
+        c + z * z * v,
+    )
 
 
 def homogeneous(rotation: FloatArray | None = None, translation: FloatArray | None = None) -> FloatArray:

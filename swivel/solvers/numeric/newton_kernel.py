@@ -10,6 +10,8 @@ import math
 import numpy as np
 from numba import njit
 
+from swivel.kinematics.kernels import axis_rotation_kernel
+
 
 @njit(cache=True)
 def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
@@ -23,11 +25,10 @@ def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
     for i in range(n):
         x, y, z = axes[i, 0], axes[i, 1], axes[i, 2]
         angle = q[i] + offsets[i]
-        c, s = math.cos(angle), math.sin(angle)
-        v = 1.0 - c
-        rotation[0, 0], rotation[0, 1], rotation[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-        rotation[1, 0], rotation[1, 1], rotation[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
-        rotation[2, 0], rotation[2, 1], rotation[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = axis_rotation_kernel(x, y, z, math.cos(angle), math.sin(angle))
+        rotation[0, 0], rotation[0, 1], rotation[0, 2] = r00, r01, r02
+        rotation[1, 0], rotation[1, 1], rotation[1, 2] = r10, r11, r12
+        rotation[2, 0], rotation[2, 1], rotation[2, 2] = r20, r21, r22
         for r in range(3):
             for k in range(3):
                 rotated[r, k] = (
@@ -116,6 +117,30 @@ def _solve_spd(matrix, rhs, size):
         rhs[i] = total / lower[i, i]
 
 
+@njit(cache=True, inline="always")
+def _damped_step(jacobian, scale, error, rows, damping, gram, y, dq):
+    """dq <- A^T (A A^T + damping I)^-1 e with A = diag(scale) J (first ``rows`` rows); returns max |dq_j|."""
+    n = dq.shape[0]
+    for r in range(rows):
+        for k in range(r + 1):
+            total = 0.0
+            for j in range(n):
+                total += scale[r] * jacobian[r, j] * scale[k] * jacobian[k, j]
+            gram[r, k] = total
+            gram[k, r] = total
+        gram[r, r] += damping
+        y[r] = error[r]
+    _solve_spd(gram, y, rows)
+    largest = 0.0
+    for j in range(n):
+        total = 0.0
+        for r in range(rows):
+            total += scale[r] * jacobian[r, j] * y[r]
+        dq[j] = total
+        largest = max(largest, abs(total))
+    return largest
+
+
 @njit(cache=True)
 def newton_batch(
     fixed,
@@ -155,6 +180,7 @@ def newton_batch(
     gram = np.empty((6, 6))
     y = np.empty(6)
     q = np.empty(n)
+    dq = np.empty(n)
     for seed in range(seeds.shape[0]):
         for j in range(n):
             q[j] = min(max(seeds[seed, j], lower[j]), upper[j])
@@ -189,26 +215,7 @@ def newton_batch(
                     return seed, step
             elif step == max_steps:
                 break
-            # dq = A^T (A A^T + lambda I)^-1 e with A = diag(scale) J
-            damping = damping_factor * size * size
-            for r in range(rows):
-                for k in range(r + 1):
-                    total = 0.0
-                    for j in range(n):
-                        total += scale[r] * jacobian[r, j] * scale[k] * jacobian[k, j]
-                    gram[r, k] = total
-                    gram[k, r] = total
-                gram[r, r] += damping
-                y[r] = error[r]
-            _solve_spd(gram, y, rows)
-            largest = 0.0
-            dq = np.empty(n)
-            for j in range(n):
-                total = 0.0
-                for r in range(rows):
-                    total += scale[r] * jacobian[r, j] * y[r]
-                dq[j] = total
-                largest = max(largest, abs(total))
+            largest = _damped_step(jacobian, scale, error, rows, damping_factor * size * size, gram, y, dq)
             factor = 1.0 if largest <= max_step else max_step / largest
             for j in range(n):
                 q[j] = min(max(q[j] + factor * dq[j], lower[j]), upper[j])
