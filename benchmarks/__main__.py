@@ -15,7 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from benchmarks import motion, trajectories  # noqa: E402
+from benchmarks import coupled, motion, trajectories  # noqa: E402
 from benchmarks.maps import map_rows  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
@@ -202,6 +202,7 @@ def closed_form_rows() -> list[tuple[str, str, str, str]]:
 def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
+    _print(coupled.coupled_rows(), coupled.HEADER)  # coupled limits in the kernel vs the old Python path
     trajectory_rows = trajectories.waypoint_rows() + trajectories.point_to_point_rows() + trajectories.cartesian_rows()
     _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
     _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)

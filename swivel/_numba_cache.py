@@ -16,6 +16,12 @@ _KERNELS = (
     "kinematics/rotation_kernel.py",
     "solvers/closed_form_kernel.py",
     "solvers/redundancy_kernel.py",
+    "solvers/coupled_kernel.py",
+    "solvers/branch_kernel.py",
+    "solvers/interval_kernel.py",
+    "solvers/brent_kernel.py",
+    "solvers/margin_kernel.py",
+    "solvers/optimise_kernel.py",
     "trajectories/sampling_kernel.py",
     "solvers/numeric/newton_kernel.py",
 )

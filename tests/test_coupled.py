@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from swivel import CoupledLimit, InvalidModelError, forward_kinematics, load_model, solve_at_phi
-from swivel.solvers.coupled import coupled_forms
-from swivel.solvers.coupled_resolve import total_margin
+from swivel.solvers.coupled import coupled_forms, total_margin
 from swivel.solvers.redundancy import blocking_message, resolve
 
 GRID = np.arange(-np.pi, np.pi, 2e-4)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from swivel import Objective, forward_kinematics, load_model, pose_from_hand_vectors, resolve
-from swivel.solvers.coupled_resolve import total_margin
+from swivel.solvers.coupled import total_margin
 from swivel.solvers.redundancy import blocking_message
 
 ARMS = {"left": 1.0, "right": -1.0}

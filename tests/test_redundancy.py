@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 from swivel import forward_kinematics, load_model, solve_at_phi
 from swivel.errors import InvalidInputError
 from swivel.solvers.coupled import coupled_margins
-from swivel.solvers.redundancy import Objective, blocking_message, resolve
+from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
+from swivel.solvers.redundancy_kernel import best_of
 from tests.conftest import angle_difference
 
 TIGHT_IIWA = {
@@ -214,6 +215,51 @@ def test_sequence_gives_a_continuous_motion():
     assert np.abs(angle_difference(chosen[1:], chosen[:-1])).max() < 0.05
 
 
+def _resolution_with_costs(costs):
+    """A one-pose Resolution whose branch costs are ``costs`` (8,) and whose best branch is the kernel's."""
+    costs = np.array(costs, dtype=float)[None]
+    return Resolution(
+        interval_array=np.zeros((1, 8, 1, 2)),
+        interval_count=np.isfinite(costs).astype(np.int64),
+        best_phi=np.zeros((1, 8)),
+        best_q=np.zeros((1, 8, 7)),
+        best_cost=costs,
+        best_branch=np.array([best_of(costs[0])]),
+        reachable=np.array([True]),
+        reach_excess=np.zeros(1),
+        joint_ever_within=np.ones((1, 7), dtype=bool),
+        closest_q=np.zeros((1, 7)),
+        closest_phi=np.zeros(1),
+        closest_violation=np.zeros(1),
+    )
+
+
+def test_one_tie_rule_for_the_best_and_the_ranked_branches():
+    # issue 14: with these costs best_branch was 0 but ranked_branches()[0] was 3 (two rules: a relative
+    # tolerance and rounding to 12 decimals); weighted objectives reach such costs.
+    inf = np.inf
+    resolution = _resolution_with_costs([1000.0000000004, inf, inf, 1000.0, inf, inf, inf, inf])
+    assert resolution.best_branch[0] == 0
+    assert resolution.ranked_branches(0) == [0, 3]
+    # outside the tolerance the lower cost wins; a chain of near-ties ranks against the lowest left each time
+    assert _resolution_with_costs([1000.01, inf, inf, 1000.0, inf, inf, inf, inf]).ranked_branches(0) == [3, 0]
+    chain = _resolution_with_costs([1.0, 1.0 - 6e-13, 1.0 - 1.2e-12, inf, inf, inf, inf, -2.0])
+    assert chain.ranked_branches(0) == [7, 1, 2, 0]
+    assert best_of(np.full(8, inf)) == -1
+
+
+@pytest.mark.parametrize("objective", [Objective(), Objective("closest_phi", phi=0.3)])
+def test_best_branch_heads_the_ranking(objective):
+    # the kernel's pick (also the reference of a sequence) and the ranking agree on real resolutions
+    model = load_model("kuka-iiwa14")
+    rng = np.random.default_rng(5)
+    poses = forward_kinematics(model, rng.uniform(model.lower, model.upper, (40, 7))).pose
+    resolution = resolve(model, poses, objective)
+    for row in range(40):
+        ranked = resolution.ranked_branches(row)
+        assert ranked[:1] == ([int(resolution.best_branch[row])] if resolution.best_branch[row] >= 0 else [])
+
+
 def test_infeasible_pose_names_the_blocking_joint():
     model = load_model("human-arm-left")
     fk = forward_kinematics(model, np.radians([20, 60, 30, 90, 0, 0, 0]))
@@ -299,3 +345,40 @@ def test_limit_touching_a_stationary_point():
     grid = solve_at_phi(model, np.repeat(fk.pose, phis.size, 0), phis)
     inside, near_end = _membership(resolution.intervals_of(0)[0], phis)
     assert not ((inside != grid.within_limits[:, 0]) & ~near_end).any()
+
+
+KERNEL_MODULES = (
+    "swivel.kinematics.kernels",
+    "swivel.kinematics.rotation_kernel",
+    "swivel.solvers.closed_form_kernel",
+    "swivel.solvers.coupled_kernel",
+    "swivel.solvers.branch_kernel",
+    "swivel.solvers.interval_kernel",
+    "swivel.solvers.brent_kernel",
+    "swivel.solvers.margin_kernel",
+    "swivel.solvers.optimise_kernel",
+    "swivel.solvers.redundancy_kernel",
+    "swivel.trajectories.sampling_kernel",
+    "swivel.solvers.numeric.newton_kernel",
+)
+
+
+def test_every_compiled_kernel_releases_the_gil():
+    # the service runs solvers in worker threads: a kernel holding the GIL would stall every other request.
+    # Inlined helpers are compiled into their callers (which release it); every other kernel must say nogil.
+    import importlib
+
+    from numba.core.registry import CPUDispatcher
+
+    from swivel._numba_cache import _KERNELS
+
+    assert sorted(m.removeprefix("swivel.").replace(".", "/") + ".py" for m in KERNEL_MODULES) == sorted(_KERNELS)
+    holding = []
+    for name in KERNEL_MODULES:
+        module = importlib.import_module(name)
+        for attribute, value in vars(module).items():
+            if isinstance(value, CPUDispatcher) and value.__module__ == name:
+                options = value.targetoptions
+                if options.get("inline", "never") != "always" and not options.get("nogil"):
+                    holding.append(f"{name}.{attribute}")
+    assert holding == []

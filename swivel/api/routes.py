@@ -28,7 +28,7 @@ from swivel.solvers.closed_form import (
     require_srs,
     solve_at_phi,
 )
-from swivel.solvers.coupled_resolve import total_margin
+from swivel.solvers.coupled import total_margin
 from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
 from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi, sweep_points
 

@@ -78,6 +78,22 @@ def representative(angle, lower, upper, tolerance):
     return wrapped
 
 
+@njit(cache=True, inline="always")
+def add_roots(a, b, c, out, count):
+    """Append the roots in (-pi, pi] of a sin(phi) + b cos(phi) + c = 0 to ``out``; returns the new count."""
+    r = math.hypot(a, b)
+    if r < 1e-15:
+        return count
+    ratio = -c / r
+    if abs(ratio) > 1.0 + 1e-12 or count + 2 > out.shape[0]:
+        return count
+    psi = math.atan2(a, b)
+    d = math.acos(min(max(ratio, -1.0), 1.0))
+    out[count] = wrap_to_pi(psi + d)
+    out[count + 1] = wrap_to_pi(psi - d)
+    return count + 2
+
+
 # ------------------------------------------------------------------------------------------ triples
 # nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
 # GIL and the server's event loop keeps answering.
@@ -205,8 +221,9 @@ def triple_rates(m, m_rate, triple_p, triple, cos_t1, sin_t1):
 def arc_table(lower, upper, offsets, table):
     """Per joint, the arc of joint variables t = theta + offset inside [lower, upper], for
     :func:`direction_within`: ``table[j] = (cos a, sin a, cos w, sin w, w)`` from a = lower + offset over a width w
-    (w = inf: the joint is inside for every angle)."""
-    for j in range(lower.shape[0]):
+    (w = inf: the joint is inside for every angle). One row per joint of ``table``: ``lower`` and ``upper`` may
+    go on with the coupled combinations' bounds (``coupled_kernel``), which have no arc here."""
+    for j in range(table.shape[0]):
         width = upper[j] - lower[j]
         if not (math.isfinite(lower[j]) and math.isfinite(upper[j])) or width >= TWO_PI:
             table[j, 4] = math.inf

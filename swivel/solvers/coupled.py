@@ -9,16 +9,17 @@ Why it is exact. The upper-left 2x2 block of M is ``R(t1) W R(t3)`` (W: that blo
 Split a 2x2 block into its rotation part ``((B00 + B11) + i (B10 - B01)) / 2`` and its reflection part
 ``((B00 - B11) + i (B10 + B01)) / 2``: the first turns by ``t1 + t3``, the second by ``t1 - t3``. When the
 chosen part of W has a phase kappa independent of t2 (checked for the model), ``t1 +- t3 = arg(z(M)) - kappa``.
-Along the self-motion M is affine in (sin phi, cos phi) (``closed_form_kernel``), so it is fixed exactly by its
-values at three angles, and the combination meets a bound K exactly where ``Im(z(M) e^{-iK}) = 0``:
-``a sin(phi) + b cos(phi) + c = 0``, solved in closed form. These roots, the stationary points of M_zz
-(where the middle joint turns and a gimbal may occur) and the ends of the per-joint intervals cut each
-interval into arcs on which the combination crosses no bound; each arc is classified at its midpoint.
+Along the self-motion M is affine in (sin phi, cos phi) (``closed_form_kernel``), and the combination meets a
+bound K exactly where ``Im(z(M) e^{-iK}) = 0``: ``a sin(phi) + b cos(phi) + c = 0``, solved in closed form.
+The compiled interval kernels (``redundancy_kernel``, ``coupled_kernel``) add these roots to the cut points of
+the triple (with the stationary points of M_zz and the joints' own crossings), so that each arc between
+cuts, classified at its midpoint, crosses no bound of a joint or of a combination. This module checks a
+model's combinations and packs them for the kernels (:func:`coupled_table`); the margins below are the
+kernels' in numpy, for answers and tests.
 """
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -28,8 +29,20 @@ from swivel.errors import InvalidModelError
 from swivel.kinematics.model import ArmModel, CoupledLimit, coupled_inside
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.angles import LIMIT_TOLERANCE
-from swivel.solvers.closed_form import BRANCHES, require_srs, solve_at_phi
+from swivel.solvers.closed_form import require_srs
+from swivel.solvers.coupled_kernel import (
+    C_FIRST_SIGN,
+    C_HALF,
+    C_LOWER,
+    C_PAIR_SIGN,
+    C_PHASE,
+    C_TRIPLE,
+    C_UPPER,
+    COUPLED_COLUMNS,
+)
 
+#: The elbow joint (0-based), left out of the margin that max_margin maximises (its angle is fixed by the pose).
+ELBOW = 3
 #: A phase of W this far [rad] from constant (over t2) means the combination is not a function of M.
 PHASE_TOLERANCE = 1e-9
 
@@ -108,13 +121,20 @@ def coupled_forms(model: ArmModel) -> tuple[CoupledForm, ...]:
     return tuple(_form(model, limit) for limit in model.coupled_limits)
 
 
-def triple_matrix(model: ArmModel, triple: int, q: FloatArray) -> FloatArray:
-    """``M = Rz(t1) P1 Rz(t2) P2 Rz(t3)`` of triple ``triple`` for configurations q (..., 7)."""
-    geometry = require_srs(model)
-    constants = geometry.shoulder_triple if triple == 0 else geometry.wrist_triple
-    first = 4 * triple
-    t = np.asarray(q, dtype=float)[..., first : first + 3] + model.theta_offsets[first : first + 3]
-    return np.asarray(_rot_z(t[..., 0]) @ constants.p1 @ _rot_z(t[..., 1]) @ constants.p2 @ _rot_z(t[..., 2]))
+@lru_cache(maxsize=512)
+def coupled_table(model: ArmModel) -> FloatArray:
+    """The kernels' table of ``model``'s coupled limits, shape (L, COUPLED_COLUMNS) (layout in ``coupled_kernel``).
+
+    Raises:
+        InvalidModelError: a combination without an exact form (see :func:`coupled_forms`).
+    """
+    table = np.zeros((len(model.coupled_limits), COUPLED_COLUMNS))
+    for k, form in enumerate(coupled_forms(model)):
+        table[k, C_TRIPLE], table[k, C_FIRST_SIGN], table[k, C_PAIR_SIGN] = form.triple, form.c1, form.sign
+        table[k, C_PHASE] = form.phase_at(0.0, model.theta_offsets)
+        table[k, C_LOWER], table[k, C_UPPER], table[k, C_HALF] = form.limit.lower, form.limit.upper, form.limit.half
+    table.flags.writeable = False
+    return table
 
 
 def coupled_within(model: ArmModel, q: FloatArray, tolerance: float = LIMIT_TOLERANCE) -> np.ndarray:
@@ -138,87 +158,23 @@ def coupled_margins(model: ArmModel, q: FloatArray) -> FloatArray:
     return out
 
 
-# ------------------------------------------------------------------------------------- exact intervals
-def _affine_forms(model: ArmModel, pose: FloatArray) -> FloatArray:
-    """A, B, C of ``M_b(phi) = A sin + B cos + C`` per branch b and triple: shape (2, 8, 3, 3, 3)."""
-    phis = np.array([0.0, 0.5 * np.pi, np.pi])
-    q = solve_at_phi(model, np.repeat(pose[None], 3, 0), phis).q  # (3, 8, 7)
-    out = np.empty((2, len(BRANCHES), 3, 3, 3))
-    for triple in range(2):
-        m = triple_matrix(model, triple, q)  # (3, 8, 3, 3)
-        c = 0.5 * (m[0] + m[2])
-        out[triple, :, 0], out[triple, :, 1], out[triple, :, 2] = m[1] - c, 0.5 * (m[0] - m[2]), c
-    return out
+def box_margin(model: ArmModel, q: FloatArray, skip_elbow: bool) -> FloatArray:
+    """The kernels' per-joint margin (``limit_margin``) of configurations q (..., 7), vectorised."""
+    lower, upper = model.lower, model.upper
+    half = 0.5 * (upper - lower)
+    counted = np.isfinite(lower) & np.isfinite(upper) & (half < np.pi)
+    if skip_elbow:
+        counted[ELBOW] = False
+    if not counted.any():
+        return np.ones(np.shape(q)[:-1])
+    q = np.asarray(q, dtype=float)[..., counted]
+    per_joint = np.minimum(q - lower[counted], upper[counted] - q) / half[counted]
+    return np.asarray(np.minimum(per_joint.min(axis=-1), 1.0))
 
 
-def _roots(a: float, b: float, c: float) -> list[float]:
-    """phi in (-pi, pi] with a sin(phi) + b cos(phi) + c = 0."""
-    r = float(np.hypot(a, b))
-    if r < 1e-15 or abs(c) > r * (1 + 1e-12):
-        return []
-    psi, d = np.arctan2(a, b), np.arccos(np.clip(-c / r, -1.0, 1.0))
-    return [float(np.angle(np.exp(1j * (psi + d)))), float(np.angle(np.exp(1j * (psi - d))))]
-
-
-def _cut_points(model: ArmModel, forms: tuple[CoupledForm, ...], affine: FloatArray, branch: int) -> list[float]:
-    """Every phi where a coupled combination of ``branch`` meets a bound, and the stationary points of M_zz."""
-    cuts: list[float] = []
-    for triple in {f.triple for f in forms}:
-        zz = affine[triple, branch, :, 2, 2]
-        psi = float(np.arctan2(zz[0], zz[1]))
-        cuts += [psi, float(np.angle(np.exp(1j * (psi + np.pi))))]
-    for form in forms:
-        z = _block_part(affine[form.triple, branch], form.sign)  # (3,): the sin, cos and constant terms
-        for bound in (form.limit.lower, form.limit.upper):
-            k = form.phase_at(bound, model.theta_offsets)
-            coefficients = z.imag * np.cos(k) - z.real * np.sin(k)
-            cuts += _roots(*coefficients.tolist())
-    return cuts
-
-
-def _arcs(intervals: list[tuple[float, float]], cuts: list[float]) -> list[tuple[float, float]]:
-    """``intervals`` cut at ``cuts`` (each point interval stays whole)."""
-    out = []
-    for lo, hi in intervals:
-        inner = sorted(c for c in cuts if lo < c < hi)
-        ends = [lo, *inner, hi]
-        out += list(itertools.pairwise(ends)) if hi > lo else [(lo, hi)]
-    return out
-
-
-def _merge(arcs: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    merged: list[tuple[float, float]] = []
-    for lo, hi in arcs:
-        if merged and lo <= merged[-1][1]:
-            merged[-1] = (merged[-1][0], max(hi, merged[-1][1]))
-        else:
-            merged.append((lo, hi))
-    return merged
-
-
-def refine_intervals(
-    model: ArmModel,
-    pose: FloatArray,
-    intervals: list[list[tuple[float, float]]],
-    limits: tuple[int, ...] | None = None,
-) -> list[list[tuple[float, float]]]:
-    """Per branch, the parts of ``intervals`` where the coupled limits (indices ``limits``, default all) hold."""
-    forms = coupled_forms(model)
-    chosen = forms if limits is None else tuple(forms[k] for k in limits)
-    affine = _affine_forms(model, pose)
-    arcs = [_arcs(intervals[b], _cut_points(model, chosen, affine, b)) for b in range(len(BRANCHES))]
-    mids = [(b, 0.5 * (lo + hi)) for b in range(len(BRANCHES)) for lo, hi in arcs[b]]
-    if not mids:
-        return [[] for _ in BRANCHES]
-    phis = np.array([m for _, m in mids])
-    q = solve_at_phi(model, np.repeat(pose[None], phis.size, 0), phis).q
-    keep = np.ones(phis.size, dtype=bool)
-    for form in chosen:
-        keep &= coupled_inside(form.limit, q[np.arange(phis.size), [b for b, _ in mids]], LIMIT_TOLERANCE)
-    out: list[list[tuple[float, float]]] = [[] for _ in BRANCHES]
-    k = 0
-    for b in range(len(BRANCHES)):
-        kept = [arc for arc, ok in zip(arcs[b], keep[k : k + len(arcs[b])], strict=True) if ok]
-        out[b] = _merge(kept)
-        k += len(arcs[b])
-    return out
+def total_margin(model: ArmModel, q: FloatArray, skip_elbow: bool) -> FloatArray:
+    """Smallest normalised margin of the per-joint and the coupled limits of configurations q (..., 7)."""
+    margin = box_margin(model, q, skip_elbow)
+    if model.coupled_limits:
+        margin = np.minimum(margin, coupled_margins(model, q).min(axis=-1))
+    return margin

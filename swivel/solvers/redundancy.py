@@ -12,12 +12,13 @@ Data in, data out: an :class:`Objective`, poses (N, 4, 4), and a :class:`Resolut
   (:mod:`swivel.solvers.natural`).
 * ``weighted``: ``w_margin * (-margin) + w_phi * dphi^2 + w_q * sum_j w_j dq_j^2``.
 
-Ties between branches go to the earlier branch of ``BRANCHES``; flat optima to the smaller phi.
+Ties between branches (costs within ``TIE_TOLERANCE``, relative, of the lowest) go to the earlier branch of
+``BRANCHES``, by one rule (``redundancy_kernel.best_of``) for ``best_branch`` and :meth:`Resolution.ranked_branches`;
+flat optima go to the smaller phi.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields
 from typing import Any, Literal
 
@@ -29,10 +30,17 @@ from swivel.kinematics.limit_check import describe, violations
 from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.branch_kernel import (
+    OBJECTIVE_CLOSEST_PHI,
+    OBJECTIVE_CLOSEST_Q,
+    OBJECTIVE_MAX_MARGIN,
+    OBJECTIVE_WEIGHTED,
+)
 from swivel.solvers.closed_form import kernel_constants
-from swivel.solvers.coupled_resolve import CoupledOutcome, Objectives, resolve_coupled
+from swivel.solvers.coupled import coupled_table
+from swivel.solvers.interval_kernel import MAX_INTERVALS
 from swivel.solvers.natural import natural_phi
-from swivel.solvers.redundancy_kernel import MAX_INTERVALS, resolve_batch
+from swivel.solvers.redundancy_kernel import best_of, resolve_batch
 
 ObjectiveKind = Literal["max_margin", "closest_phi", "closest_q", "natural", "weighted"]
 
@@ -141,18 +149,30 @@ class Resolution:
         return [[(lo, hi) for lo, hi in self.interval_array[row, b, :n].tolist()] for b, n in enumerate(counts)]
 
     def ranked_branches(self, row: int) -> list[int]:
-        """Feasible branches of pose ``row``, best first (ties in branch order)."""
-        costs = self.best_cost[row].tolist()
-        return sorted((b for b, c in enumerate(costs) if math.isfinite(c)), key=lambda b: (round(costs[b], 12), b))
+        """Feasible branches of pose ``row``, best first, by the tie rule of :attr:`best_branch` applied again to
+        the branches not yet ranked (so ``ranked_branches(row)[0] == best_branch[row]``)."""
+        costs = np.array(self.best_cost[row], dtype=float)
+        ranked: list[int] = []
+        while (branch := int(best_of(costs))) >= 0:
+            ranked.append(branch)
+            costs[branch] = np.inf
+        return ranked
 
 
 def _status(reachable: bool, best_branch: int) -> str:
     return "unreachable" if not reachable else ("ok" if best_branch >= 0 else "infeasible")
 
 
+#: The kernels' objective code of each term alone (``branch_kernel``), in the order of the weights.
+_TERM_CODES = (OBJECTIVE_MAX_MARGIN, OBJECTIVE_CLOSEST_PHI, OBJECTIVE_CLOSEST_Q)
+
+
 def _kernel_objective(
     model: ArmModel, poses: FloatArray, objective: Objective
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+) -> tuple[int, FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The kernels' objective code, term weights (3,), phi0 (N,), q_ref (N, 7) and q_weights (7,).
+
+    A weighted objective with one positive weight is that term alone (same optimum, its exact method)."""
     n = poses.shape[0]
     weights = {
         "max_margin": (1.0, 0.0, 0.0),
@@ -161,6 +181,8 @@ def _kernel_objective(
         "closest_q": (0.0, 0.0, 1.0),
         "weighted": (objective.margin_weight, objective.phi_weight, objective.q_weight),
     }[objective.kind]
+    terms = [k for k, w in enumerate(weights) if w > 0]
+    code = _TERM_CODES[terms[0]] if len(terms) == 1 else OBJECTIVE_WEIGHTED
     phi0 = np.zeros(n)
     if objective.kind == "natural" or (objective.kind == "weighted" and objective.natural):
         phi0 = natural_phi(model, poses, objective.head)
@@ -168,7 +190,7 @@ def _kernel_objective(
         phi0 = np.full(n, float(objective.phi))
     q_ref = np.zeros((n, 7)) if objective.q is None else np.tile(np.asarray(objective.q, dtype=float), (n, 1))
     q_weights = np.ones(7) if objective.joint_weights is None else np.asarray(objective.joint_weights, dtype=float)
-    return np.array(weights, dtype=float), phi0, q_ref, q_weights
+    return code, np.array(weights, dtype=float), phi0, q_ref, q_weights
 
 
 #: Poses per kernel call when a deadline is given: it is checked between chunks (a chunk takes ~25 ms).
@@ -220,18 +242,21 @@ def _resolve(
     model: ArmModel, poses: FloatArray, objective: Objective, sequence: bool, previous: FloatArray | None
 ) -> Resolution:
     """One kernel call; ``previous``: the answer before these poses in a sequence (None: none)."""
-    constants = kernel_constants(model)
-    weights, phi0, q_ref, q_weights = _kernel_objective(model, poses, objective)
+    constants = (*kernel_constants(model), coupled_table(model))
+    code, weights, phi0, q_ref, q_weights = _kernel_objective(model, poses, objective)
     n = poses.shape[0]
     intervals = np.zeros((n, 8, MAX_INTERVALS, 2))
     counts = np.zeros((n, 8), dtype=np.int64)
     best_phi, best_q, best_cost = np.zeros((n, 8)), np.zeros((n, 8, 7)), np.zeros((n, 8))
+    best_branch = np.full(n, -1, dtype=np.int64)
     reachable, excess = np.zeros(n, dtype=bool), np.zeros(n)
     ever_within = np.zeros((n, 7), dtype=bool)
+    coupled_ever_within = np.zeros((n, len(model.coupled_limits)), dtype=bool)
     closest_q, closest_phi, closest_violation = np.zeros((n, 7)), np.zeros(n), np.zeros(n)
     resolve_batch(
         poses,
         constants,
+        code,
         weights,
         phi0,
         q_ref,
@@ -244,29 +269,16 @@ def _resolve(
         best_phi,
         best_q,
         best_cost,
+        best_branch,
         reachable,
         excess,
         ever_within,
+        coupled_ever_within,
         closest_q,
         closest_phi,
         closest_violation,
     )
-    coupled_ever_within = None
-    if model.coupled_limits:
-        outcome = _with_coupled(
-            model, poses, objective, sequence, (weights, phi0, q_ref, q_weights), intervals, counts, reachable
-        )
-        intervals, counts = _pack(outcome.intervals)
-        best_phi, best_q, best_cost = outcome.best_phi, outcome.best_q, outcome.best_cost
-        coupled_ever_within = outcome.coupled_ever_within
-        redone = np.asarray(~np.isfinite(best_cost).any(axis=1))
-        closest_q = np.where(redone[:, None], outcome.closest_q, closest_q)
-        closest_phi = np.where(redone, outcome.closest_phi, closest_phi)
-        closest_violation = np.where(redone, outcome.closest_violation, closest_violation)
     finite = np.isfinite(best_cost)
-    lowest = np.where(finite, best_cost, np.inf).min(axis=1)
-    ties = finite & (best_cost <= (lowest + 1e-12 * np.maximum(1.0, np.abs(lowest)))[:, None])
-    best_branch = np.where(ties.any(axis=1), ties.argmax(axis=1), -1).astype(np.int64)  # ties: the first
     return Resolution(
         interval_array=intervals,
         interval_count=counts,
@@ -280,39 +292,8 @@ def _resolve(
         closest_q=closest_q,
         closest_phi=closest_phi,
         closest_violation=closest_violation,
-        coupled_ever_within=coupled_ever_within,
+        coupled_ever_within=coupled_ever_within if model.coupled_limits else None,
     )
-
-
-def _with_coupled(
-    model: ArmModel,
-    poses: FloatArray,
-    objective: Objective,
-    sequence: bool,
-    kernel_objective: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-    intervals: FloatArray,
-    counts: np.ndarray,
-    reachable: np.ndarray,
-) -> CoupledOutcome:
-    n = poses.shape[0]
-    lists = [[[(lo, hi) for lo, hi in intervals[r, b, : counts[r, b]].tolist()] for b in range(8)] for r in range(n)]
-    feasible = [r for r in range(n) if counts[r].any()]
-    return resolve_coupled(
-        model, poses, Objectives(*kernel_objective), sequence, lists, feasible, np.flatnonzero(reachable).tolist()
-    )
-
-
-def _pack(lists: list[list[list[tuple[float, float]]]]) -> tuple[FloatArray, np.ndarray]:
-    """Interval lists (N, 8, k) as the padded array and counts of :class:`Resolution`."""
-    n = len(lists)
-    capacity = max([MAX_INTERVALS, *(len(b) for row in lists for b in row)])
-    array, counts = np.zeros((n, 8, capacity, 2)), np.zeros((n, 8), dtype=np.int64)
-    for r, row in enumerate(lists):
-        for b, items in enumerate(row):
-            counts[r, b] = len(items)
-            if items:
-                array[r, b, : len(items)] = items
-    return array, counts
 
 
 def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees: bool = False) -> str:

@@ -11,7 +11,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
     """transform <- hand pose (4x4); jacobian <- (6, n): rows 0-2 linear, 3-5 angular (world frame)."""
     n = q.shape[0]
@@ -61,7 +61,7 @@ def _forward_and_jacobian(fixed, axes, offsets, q, transform, jacobian):
         jacobian[5, i] = wz
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _rotation_error(target, transform, out):
     """out[0:3] <- rotation vector of R* R^T (world frame) [rad]."""
     m = np.empty((3, 3))
@@ -91,7 +91,7 @@ def _rotation_error(target, transform, out):
         out[0], out[1], out[2] = angle * ax / norm, angle * ay / norm, angle * az / norm
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _solve_spd(matrix, rhs, size):
     """Solve matrix[:size, :size] x = rhs[:size] (symmetric positive definite) by Cholesky; rhs <- x."""
     lower = np.zeros((size, size))
@@ -116,7 +116,7 @@ def _solve_spd(matrix, rhs, size):
         rhs[i] = total / lower[i, i]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def newton_batch(
     fixed,
     axes,

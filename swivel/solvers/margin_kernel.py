@@ -1,0 +1,322 @@
+"""Compiled global ``max_margin`` of one branch: an ascent led by the joints' phi-rates, then exact level sets.
+
+An ascent led by the joints' (and the coupled combinations') phi-rates (closed form,
+``closed_form_kernel.triple_rates``) finds a local maximum to ``PHI_TOLERANCE``, then the set where the margin
+beats it is computed exactly, like the feasible set with every limit moved inwards by that margin; empty, the
+maximum is global, else the search goes on inside it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from swivel.solvers.branch_kernel import (
+    ELBOW,
+    W_MARGIN,
+    has_margin,
+    root_values,
+)
+from swivel.solvers.brent_kernel import (
+    PHI_TOLERANCE,
+    brent_full,
+)
+from swivel.solvers.closed_form_kernel import (
+    HALF,
+    JOINTS,
+    LOWER,
+    OFFSET,
+    TOLERANCES,
+    TRIPLE_P,
+    TRIPLE_SCALARS,
+    TWO_PI,
+    UPPER,
+    affine_at,
+    affine_rate_at,
+    arc_table,
+    triple_rates,
+    wrap_to_pi,
+)
+from swivel.solvers.coupled_kernel import (
+    C_HALF,
+    C_LOWER,
+    C_UPPER,
+    COUPLED,
+    DOF,
+    combination_raw,
+    outer_joints,
+    raw_margin,
+)
+from swivel.solvers.interval_kernel import (
+    intersect,
+    join_wrap,
+    root_sets,
+)
+
+#: How much [normalised margin] a better max_margin optimum must beat the best one found for the level-set
+#: check to look for it (below it, round-off slivers would cost rounds), and the most search rounds (one
+#: round: local ascent, then the level-set check).
+LEVEL_TOLERANCE = 1e-9
+MAX_ROUNDS = 8
+
+#: Scratch of the margin level sets: bounds (2, DOF + L), arc table (DOF, 5), breakpoints, per-root sets and
+#: counts, and the roots to compute.
+LevelBuffers = namedtuple("LevelBuffers", ["bounds", "table", "breakpoints", "sets", "set_counts", "roots"])
+
+
+@njit(cache=True, inline="always")
+def margin_slopes(
+    phi,
+    affine,
+    triple_p,
+    triple_scalars,
+    joints,
+    coupled,
+    tolerances,
+    shoulder_root,
+    wrist_root,
+    q,
+    m,
+    m_rate,
+    work,
+    rates,
+    g,
+    slope,
+):
+    """Normalised margins g (DOF + L,) of the phi-dependent joints (others +inf) and of the L coupled limits,
+    and their phi-derivatives at phi, for one branch (its joint values into q, their rates into ``rates``).
+
+    Returns ``(active, ok)``: the joint with the smallest margin, and False where a triple is at a gimbal (its
+    rates unbounded) or no joint depends on phi.
+    """
+    s, c = math.sin(phi), math.cos(phi)
+    ok = True
+    for triple in range(2):
+        affine_at(affine, triple, s, c, m)
+        affine_rate_at(affine, triple, s, c, m_rate)
+        first = 4 * triple
+        q[first], q[first + 1], q[first + 2], c1, s1, singular = root_values(
+            m, triple_p, triple_scalars, joints, tolerances, triple, shoulder_root if triple == 0 else wrist_root, work
+        )
+        r1, r2, r3, finite = triple_rates(m, m_rate, triple_p, triple, c1, s1)
+        ok = ok and finite and not singular
+        for k in range(3):
+            j = first + k
+            rate = r1 if k == 0 else (r2 if k == 1 else r3)
+            rates[j] = rate
+            if has_margin(joints, j):
+                half = joints[HALF, j]
+                below, above = q[j] - joints[LOWER, j], joints[UPPER, j] - q[j]
+                g[j] = min(below, above) / half
+                slope[j] = (rate if below <= above else -rate) / half
+            else:
+                g[j], slope[j] = math.inf, 0.0
+    g[ELBOW], slope[ELBOW] = math.inf, 0.0
+    for k in range(coupled.shape[0]):
+        a, c = outer_joints(coupled, k)
+        raw = combination_raw(q[a], q[c], coupled, k)
+        lower, upper, half = coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF]
+        g[DOF + k] = raw_margin(raw, lower, upper, half)
+        rate = combination_raw(rates[a], rates[c], coupled, k)
+        value = lower + (raw - lower) % TWO_PI
+        slope[DOF + k] = (rate if value - lower <= upper - value else -rate) / half
+    active, smallest = -1, math.inf
+    for j in range(g.shape[0]):
+        if g[j] < smallest:
+            active, smallest = j, g[j]
+    return active, ok and active >= 0
+
+
+@njit(cache=True, nogil=True)
+def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
+    """A local maximum of one branch's margin in (lo, hi) from x: ``(phi, margin)`` (margin -inf when no joint
+    depends on phi).
+
+    The margin is the smallest of smooth joint margins and does not exceed its value at x at either end (the
+    ends of a level set), so a maximum lies ahead of x in the direction of its slope. Each step goes to where
+    the joints' tangents predict the first turn: a kink (the active joint's tangent meets another's: Newton's
+    step on m_a - m_b) or, with the previous point's slope of the same joint, a smooth maximum (a secant step
+    on the slope); the bracket where the slope changes sign keeps every step inside (bisection otherwise).
+    Near a gimbal (unbounded rates) Brent's method finishes.
+    """
+    affine, model, shoulder_root, wrist_root = ctx.affine, ctx.model, ctx.shoulder_root, ctx.wrist_root
+    weights, q, m, work = ctx.weights, ctx.q, ctx.m, ctx.work
+    triple_p, triple_scalars, joints, tolerances = (
+        model[TRIPLE_P],
+        model[TRIPLE_SCALARS],
+        model[JOINTS],
+        model[TOLERANCES],
+    )
+    coupled = model[COUPLED]
+    m_rate, rates = np.empty((3, 3)), np.empty(DOF)
+    weight = weights[W_MARGIN]
+    active, ok = margin_slopes(
+        x,
+        affine,
+        triple_p,
+        triple_scalars,
+        joints,
+        coupled,
+        tolerances,
+        shoulder_root,
+        wrist_root,
+        q,
+        m,
+        m_rate,
+        work,
+        rates,
+        g,
+        slope,
+    )
+    if active < 0:
+        return x, -math.inf
+    best_x, best = x, g[active]
+    previous_x, previous_active = math.nan, -1
+    for _ in range(60):
+        if not ok:
+            phi, cost = brent_full(lo, hi, best_x, -weight * best, ctx)
+            return phi, -cost / weight
+        rate = slope[active]
+        if rate == 0.0:
+            break
+        if rate > 0.0:
+            lo = x
+        else:
+            hi = x
+        if hi - lo <= PHI_TOLERANCE:
+            break
+        step = math.inf  # distance to the first predicted turn, along the slope
+        for j in range(g.shape[0]):
+            if j != active and math.isfinite(g[j]) and (slope[j] - rate) * rate < 0.0:
+                step = min(step, (g[j] - g[active]) / abs(slope[j] - rate))
+        if previous_active == active and previous_slope[active] != rate:
+            secant = -rate * (x - previous_x) / (rate - previous_slope[active])
+            if secant * rate > 0.0:
+                step = min(step, abs(secant))
+        candidate = x + (step if rate > 0.0 else -step)
+        if not lo < candidate < hi:
+            candidate = 0.5 * (lo + hi)
+        if abs(candidate - x) < 0.25 * PHI_TOLERANCE:
+            break  # the predicted turn is within tolerance of x
+        previous_x, previous_active = x, active
+        previous_slope[:] = slope
+        x = candidate
+        active, ok = margin_slopes(
+            x,
+            affine,
+            triple_p,
+            triple_scalars,
+            joints,
+            coupled,
+            tolerances,
+            shoulder_root,
+            wrist_root,
+            q,
+            m,
+            m_rate,
+            work,
+            rates,
+            g,
+            slope,
+        )
+        if ok and g[active] > best:
+            best_x, best = x, g[active]
+    return best_x, best
+
+
+@njit(cache=True, nogil=True)
+def level_bounds(joints, coupled, level, lower, upper):
+    """Bounds (DOF + L,) of the margin level set {phi : the margin of every phi-dependent joint and of every
+    coupled limit >= level}: the joints', then the L coupled combinations' (level 0: the limits themselves)."""
+    for j in range(DOF):
+        lower[j], upper[j] = joints[LOWER, j], joints[UPPER, j]
+        if j != ELBOW and has_margin(joints, j):
+            lower[j] += level * joints[HALF, j]
+            upper[j] -= level * joints[HALF, j]
+    for k in range(coupled.shape[0]):
+        lower[DOF + k] = coupled[k, C_LOWER] + level * coupled[k, C_HALF]
+        upper[DOF + k] = coupled[k, C_UPPER] - level * coupled[k, C_HALF]
+
+
+@njit(cache=True, nogil=True)
+def branch_level_set(level, ctx, within, within_count, buffers, out):
+    """Intervals (wrap joined) inside ``within`` where the branch's margin exceeds ``level``, into ``out``;
+    returns their count."""
+    affine, model, shoulder_root, wrist_root, m, work = (
+        ctx.affine,
+        ctx.model,
+        ctx.shoulder_root,
+        ctx.wrist_root,
+        ctx.m,
+        ctx.work,
+    )
+    bounds, table, breakpoints = buffers.bounds, buffers.table, buffers.breakpoints
+    sets, set_counts, roots = buffers.sets, buffers.set_counts, buffers.roots
+    level_bounds(model[JOINTS], model[COUPLED], level, bounds[0], bounds[1])
+    arc_table(bounds[0], bounds[1], model[JOINTS][OFFSET], table)
+    for triple in range(2):
+        root = shoulder_root if triple == 0 else wrist_root
+        roots[0] = roots[1] = root
+        if triple == 1:  # the wrist's set matters only where the shoulder's is
+            within, within_count = sets[0, shoulder_root], set_counts[0, shoulder_root]
+        root_sets(
+            affine,
+            model,
+            triple,
+            bounds[0],
+            bounds[1],
+            table,
+            roots,
+            within,
+            within_count,
+            breakpoints,
+            sets[triple],
+            set_counts[triple],
+            m,
+            work,
+        )
+        if set_counts[triple, root] == 0:
+            return 0
+    count = intersect(
+        sets[0, shoulder_root], set_counts[0, shoulder_root], sets[1, wrist_root], set_counts[1, wrist_root], out
+    )
+    return join_wrap(out, count)
+
+
+@njit(cache=True, nogil=True)
+def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slope, previous_slope):
+    """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
+
+    Each round ascends from the widest interval of the candidate set to a local maximum (:func:`ascend_margin`),
+    then computes exactly, as for the feasible set but with the limits moved inwards, the set where the margin
+    exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is global, otherwise it is the
+    next round's candidate set (inside the last one: the level only rises, so the search narrows).
+    """
+    weight = ctx.weights[W_MARGIN]
+    candidates[:count] = intervals[:count]
+    n = join_wrap(candidates, count)
+    best_phi, best_margin = intervals[0, 0], -math.inf
+    for _ in range(MAX_ROUNDS):
+        if n == 0:
+            break
+        pick = 0
+        for c in range(1, n):
+            if candidates[c, 1] - candidates[c, 0] > candidates[pick, 1] - candidates[pick, 0]:
+                pick = c
+        lo, hi = candidates[pick, 0], candidates[pick, 1]
+        start = 0.5 * (lo + hi)
+        if hi - lo >= 2.0 * math.pi:  # the whole circle: the margin at start + 2 pi is its margin at start
+            lo, hi = start - 2.0 * math.pi, start + 2.0 * math.pi
+        phi, margin = ascend_margin(lo, hi, start, ctx, g, slope, previous_slope)
+        if margin == -math.inf:  # no joint depends on phi: margin 1 everywhere, the smallest phi is chosen
+            return intervals[0, 0], -weight
+        if margin > best_margin:
+            best_phi, best_margin = phi, margin
+        if best_margin + LEVEL_TOLERANCE >= 1.0:
+            break  # no margin exceeds 1 (every joint centred)
+        previous[:n] = candidates[:n]
+        n = branch_level_set(best_margin + LEVEL_TOLERANCE, ctx, previous, n, buffers, candidates)
+    return wrap_to_pi(best_phi), -weight * best_margin
