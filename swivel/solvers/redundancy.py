@@ -1,11 +1,13 @@
 """Redundancy resolution: exact feasible swivel-angle intervals per branch and phi optimised against limits.
 
 Data in, data out: an :class:`Objective`, poses (N, 4, 4), and a :class:`Resolution` back. The method is in
-``redundancy_kernel``; the objectives are:
+``redundancy_kernel`` and the kernels it lists (coupled limits included: ``coupled_kernel``); the objectives
+are:
 
 * ``max_margin`` (default): maximise the smallest distance of any joint to its nearer limit, each normalised
-  by the joint's half-range (1 = every joint centred, 0 = one at a limit). The elbow is left out: its angle
-  is fixed by the pose, the same for every phi, and would make the optimum flat whenever it is the nearest.
+  by the joint's half-range (1 = every joint centred, 0 = one at a limit), and of every coupled limit. The
+  elbow is left out: its angle is fixed by the pose, the same for every phi, and would make the optimum flat
+  whenever it is the nearest.
 * ``closest_phi``: the feasible phi nearest (around the circle) to a preferred ``phi``: solved exactly.
 * ``closest_q``: minimise ``sum_j w_j (q_j - q_ref_j)^2`` (angle differences wrapped): continuity.
 * ``natural`` (human arms): ``closest_phi`` to the swivel angle that a published criterion predicts
