@@ -3,12 +3,16 @@ columns and .trc markers of ``swivel plan`` (same core as POST /v1/joint-angles 
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from swivel.anatomy import ISB_NAMES, MOBL_NAMES, AnatomicalAngles, anatomical_angles
+from swivel.cli_io import CLIError, model_from_spec, write
 from swivel.errors import InvalidInputError
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
@@ -72,3 +76,18 @@ def plan_columns(model: ArmModel, samples: Samples, coordinates: str) -> tuple[l
 def plan_trc(model: ArmModel, samples: Samples, name: str) -> str:
     """``swivel plan --format trc``: the FK points of every sample as OpenSim markers."""
     return to_trc(model, samples.t, samples.q, name=name)
+
+
+def cmd_export_osim(args: argparse.Namespace) -> int:
+    """``swivel export-osim``: the model as .osim, or a motion as TRC markers."""
+    model = model_from_spec(args.model)
+    motion = None
+    if args.motion is not None:
+        try:
+            motion = Path(args.motion).read_text()
+        except OSError as exc:
+            raise CLIError(f"cannot read motion file {args.motion!r}: {exc.strerror}") from exc
+    write(args.output, export_osim(model, args.format, motion, Path(args.output or "motion.trc").name, args.clamped))
+    if args.output:
+        print(f"{args.format} of {model.id or model.name} -> {args.output}", file=sys.stderr)
+    return 0

@@ -7,17 +7,16 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import numpy as np
+from swivel.cli_io import CLIError, model_from_spec, plot_format, write
 
-from swivel.cli import CLIError, _model, _write
-from swivel.solvers.sweep import PLOT_MEDIA_TYPES
+#: The map's sizes as swivel.maps.grid and swivel.maps.orientations define them, written out here so that building
+#: the parser does not load the map stack (numba, Dask); tests/test_maps_cli.py checks that they agree.
+DEFAULT_POINTS, MAX_CELLS = 21, 1_000_000
+DEFAULT_ORIENTATIONS, MAX_ORIENTATIONS = 32, 4096
 
 
 def add_map_parser(sub: Any) -> None:
     """The ``map`` subcommand on the ``swivel`` parser's subparsers."""
-    from swivel.maps.grid import DEFAULT_POINTS, MAX_CELLS
-    from swivel.maps.orientations import DEFAULT_ORIENTATIONS, MAX_ORIENTATIONS
-
     p = sub.add_parser(
         "map",
         help="workspace map on Dask: per grid cell, the fraction of hand orientations reachable in the limits",
@@ -60,13 +59,12 @@ def _check_outputs(args: argparse.Namespace) -> str | None:
             raise CLIError(f"cannot write {target}: its folder does not exist")
     if args.plot is None:
         return None
-    image_format = Path(args.plot).suffix.lstrip(".").lower()
-    if image_format not in PLOT_MEDIA_TYPES:
-        raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
-    return image_format
+    return plot_format(args.plot, default="")
 
 
 def _summary(run: Any, seconds: float) -> list[str]:
+    import numpy as np
+
     dataset = run.dataset
     cells, count = int(np.prod(dataset["reachable_fraction"].shape)), dataset.attrs["orientation_count"]
     fraction = dataset["reachable_fraction"]
@@ -90,7 +88,7 @@ def cmd_map(args: argparse.Namespace) -> int:
     from swivel.solvers.closed_form import require_srs
 
     image_format = _check_outputs(args)
-    model = _model(args.model)
+    model = model_from_spec(args.model)
     require_srs(model)
     grid = default_grid(model) if args.grid is None else parse_grid(args.grid)
     bar = None
@@ -123,7 +121,7 @@ def cmd_map(args: argparse.Namespace) -> int:
     write_map(run.dataset, args.output)
     lines = [*_summary(run, seconds), f"map -> {args.output}"]
     if image_format is not None:
-        _write(args.plot, slice_plot(run.dataset, image_format))
+        write(args.plot, slice_plot(run.dataset, image_format))
         lines[-1] += f"; slice plot -> {args.plot}"
     print("\n".join(lines))
     return 0

@@ -5,12 +5,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
-import numpy as np
-
-from swivel.cli import CLIError, _table, _write
+from swivel.cli_io import CLIError, table, write
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -61,13 +60,13 @@ class _Stages:
 
 
 def _prepare(args: argparse.Namespace, stages: _Stages):  # type: ignore[no-untyped-def]
-    from swivel.api.motion_routes import _names, answer_units
     from swivel.motion import LowPass, Options, prepare, read_markers
+    from swivel.motion_answers import answer_units, marker_names
 
     stages.step(f"reading {Path(args.trial).name}")
     markers = read_markers(args.trial)
-    proximal = markers.select(_names(args.proximal, "--proximal"), "--proximal")
-    distal = markers.select(_names(args.distal, "--distal"), "--distal")
+    proximal = markers.select(marker_names(args.proximal, "--proximal"), "--proximal")
+    distal = markers.select(marker_names(args.distal, "--distal"), "--distal")
     options = Options(
         lowpass=None if args.no_filter else LowPass(args.cutoff, args.order, args.trim),
         gaps=args.gaps,
@@ -84,9 +83,9 @@ def _vector(values: list[float]) -> str:
 
 
 def cmd_axis(args: argparse.Namespace) -> int:
-    from swivel.api.motion_routes import axis_response
     from swivel.motion import functional_axis
     from swivel.motion.plot import axis_plot
+    from swivel.motion_answers import axis_answer, without_none
 
     image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
     if image_format is not None and image_format not in ("png", "svg"):
@@ -95,71 +94,71 @@ def cmd_axis(args: argparse.Namespace) -> int:
     markers, prepared, options, units = _prepare(args, stages)
     stages.step(args.method)
     analysis = functional_axis(prepared, args.method, options)
-    answer = axis_response(analysis, units, args.half_width, markers.first_frame)
+    answer = axis_answer(analysis, units, args.half_width, markers.first_frame)
     if args.plot:
         stages.step("plot")
-        _write(args.plot, axis_plot(analysis, units, image_format or "png"))
+        write(args.plot, axis_plot(analysis, units, image_format or "png"))
     stages.close()
     if args.json:
-        print(answer.model_dump_json(exclude_none=True))
+        print(json.dumps(without_none(answer), separators=(",", ":")))
         return 0
-    spread = answer.dispersion
-    chi, chi_unit = (np.degrees(spread.chi_eff), "deg") if args.degrees else (spread.chi_eff, "rad")
-    used = answer.frames_used
+    spread = answer["dispersion"]
+    chi, chi_unit = (math.degrees(spread["chi_eff"]), "deg") if args.degrees else (spread["chi_eff"], "rad")
+    used = answer["frames_used"]
     print(
-        f"{args.method} axis, {Path(args.trial).name}: frames {used.first}-{used.last} ({used.count}) at "
+        f"{args.method} axis, {Path(args.trial).name}: frames {used['first']}-{used['last']} ({used['count']}) at "
         f"{markers.rate:g} Hz"
-        + (f", filter -3 dB at {answer.effective_cutoff:.2f} Hz" if answer.effective_cutoff else ", no filter")
+        + (f", filter -3 dB at {answer['effective_cutoff']:.2f} Hz" if answer["effective_cutoff"] else ", no filter")
     )
     print(
-        f"in the proximal cluster frame [{units}]: point {_vector(answer.axis.point)}, direction "
-        f"{_vector(answer.axis.direction)}"
+        f"in the proximal cluster frame [{units}]: point {_vector(answer['axis']['point'])}, direction "
+        f"{_vector(answer['axis']['direction'])}"
     )
     rows = [
-        ["d_eff", f"{spread.d_eff:.4g}", units],
+        ["d_eff", f"{spread['d_eff']:.4g}", units],
         ["chi_eff", f"{chi:.4g}", chi_unit],
-        ["axes", str(spread.count), ""],
+        ["axes", str(spread["count"]), ""],
     ]
-    if answer.singular_values is not None and answer.residual_rms is not None:
-        s = answer.singular_values
+    if answer["singular_values"] is not None and answer["residual_rms"] is not None:
+        s = answer["singular_values"]
         rows += [
             ["sigma6/sigma5", f"{s[5] / s[4]:.3g}", ""],
-            ["joint residual RMS", f"{answer.residual_rms:.4g}", units],
+            ["joint residual RMS", f"{answer['residual_rms']:.4g}", units],
         ]
-    rows += [[f"{k} cluster fit RMS", f"{v:.4g}", units] for k, v in answer.cluster_rms.items()]
-    if answer.crossings is not None:
+    rows += [[f"{k} cluster fit RMS", f"{v:.4g}", units] for k, v in answer["cluster_rms"].items()]
+    if answer["crossings"] is not None:
         rows += [
-            ["A (y = +h)", _vector(answer.crossings.positive), units],
-            ["B (y = -h)", _vector(answer.crossings.negative), units],
+            ["A (y = +h)", _vector(answer["crossings"]["positive"]), units],
+            ["B (y = -h)", _vector(answer["crossings"]["negative"]), units],
         ]
-    print(_table(["quantity", "value", "unit"], rows))
+    print(table(["quantity", "value", "unit"], rows))
     if args.plot:
         print(f"plot -> {args.plot}", file=sys.stderr)
     return 0
 
 
 def cmd_centre(args: argparse.Namespace) -> int:
-    from swivel.api.motion_routes import centre_response
+    from swivel.motion_answers import centre_answer, without_none
 
     stages = _Stages(args.quiet, 3)
     markers, prepared, _, units = _prepare(args, stages)
     stages.step(args.method)
-    answer = centre_response(prepared, args.method, units, markers.first_frame)
+    answer = centre_answer(prepared, args.method, units, markers.first_frame)
     stages.close()
     if args.json:
-        print(json.dumps(answer.model_dump(exclude_none=True)))
+        print(json.dumps(without_none(answer)))
         return 0
-    used = answer.frames_used
-    what = "centre" if answer.kind == "centre" else "axis point (the trial is hinge-like: no unique centre)"
-    print(f"{args.method} {what}, {Path(args.trial).name}: frames {used.first}-{used.last} ({used.count})")
-    s = answer.singular_values
+    used = answer["frames_used"]
+    what = "centre" if answer["kind"] == "centre" else "axis point (the trial is hinge-like: no unique centre)"
+    print(f"{args.method} {what}, {Path(args.trial).name}: frames {used['first']}-{used['last']} ({used['count']})")
+    s = answer["singular_values"]
     print(
-        _table(
+        table(
             ["quantity", "value", "unit"],
             [
-                ["in the proximal frame", _vector(answer.centre_proximal), units],
-                ["in the distal frame", _vector(answer.centre_distal), units],
-                ["residual RMS", f"{answer.residual_rms:.4g}", units],
+                ["in the proximal frame", _vector(answer["centre_proximal"]), units],
+                ["in the distal frame", _vector(answer["centre_distal"]), units],
+                ["residual RMS", f"{answer['residual_rms']:.4g}", units],
                 ["sigma6/sigma5", f"{s[5] / s[4]:.3g}", ""],
             ],
         )

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from swivel.cli import _angle_in, _angle_out, _table
+from swivel.cli_io import angle_in, angle_out, table
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import chain_from_model
@@ -18,8 +18,8 @@ from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
 
 def ik_numeric(args: argparse.Namespace, model: ArmModel, transform_hand_to_world: FloatArray) -> int:
     """Solve and print (a table, or JSON with ``--json``); errors raise SwivelError (one line, exit 2)."""
-    phi = None if args.phi is None else float(_angle_in([args.phi], args.degrees)[0])
-    q0 = None if args.q0 is None else _angle_in(args.q0, args.degrees)
+    phi = None if args.phi is None else float(angle_in([args.phi], args.degrees)[0])
+    q0 = None if args.q0 is None else angle_in(args.q0, args.degrees)
     result = solve_numeric(
         chain_from_model(model),
         transform_hand_to_world,
@@ -28,8 +28,8 @@ def ik_numeric(args: argparse.Namespace, model: ArmModel, transform_hand_to_worl
     check_converged(result)
     solutions: list[dict[str, Any]] = [
         {
-            "q": _angle_out(s.q, args.degrees),
-            "phi": None if s.phi is None else _angle_out(np.array([s.phi]), args.degrees)[0],
+            "q": angle_out(s.q, args.degrees),
+            "phi": None if s.phi is None else angle_out(np.array([s.phi]), args.degrees)[0],
             "within_limits": s.within_limits,
             "position_error": s.position_error,
             "orientation_error": s.orientation_error,
@@ -54,5 +54,5 @@ def ik_numeric(args: argparse.Namespace, model: ArmModel, transform_hand_to_worl
         for s in solutions
     ]
     print(f"method: {result.method} ({result.starts_tried} start(s), {result.elapsed * 1e3:.1f} ms)")
-    print(_table(header, rows))
+    print(table(header, rows))
     return 0

@@ -6,15 +6,14 @@ import io
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-import numpy as np
-
-from swivel.solvers.closed_form import BRANCHES
-
 if TYPE_CHECKING:
     from swivel.kinematics.model import ArmModel
     from swivel.solvers.sweep import Sweep
     from swivel.trajectories.limits import KinematicLimits
     from swivel.trajectories.samples import Samples
+
+#: The image formats the plots render, with their media types (the HTTP answers' and the files' suffixes).
+PLOT_MEDIA_TYPES = {"png": "image/png", "svg": "image/svg+xml"}
 
 
 def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> bytes:
@@ -22,9 +21,12 @@ def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> byte
     joint limits shaded grey, feasible stretches drawn thick, the first feasible branch's feasible phi in green.
     Degrees for the reader."""
     import matplotlib
+    import numpy as np
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from swivel.solvers.closed_form import BRANCHES
 
     plotted = [b for b in range(len(BRANCHES)) if sweep.intervals[b]] or [0]
     phi_deg = np.degrees(sweep.phi)
@@ -73,6 +75,7 @@ def trajectory_plot(
     """Three panels against time: q [deg], qd [deg/s], qdd [deg/s^2] of every joint, each joint's limits
     (position, velocity, acceleration) drawn dashed in its colour."""
     import matplotlib
+    import numpy as np
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

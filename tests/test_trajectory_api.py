@@ -106,7 +106,10 @@ def test_examples_in_docs_are_valid_specs():
     import json
     from pathlib import Path
 
-    for path in sorted(Path(__file__).parent.parent.joinpath("docs", "examples").glob("*.json")):
+    paths = sorted(Path(__file__).parent.parent.joinpath("docs", "examples").glob("*.json"))
+    kinds = {json.loads(path.read_text()).get("type") for path in paths}
+    assert kinds == {"joint", "cartesian"}, f"docs/examples must hold a joint and a Cartesian spec, found {kinds}"
+    for path in paths:
         spec = json.loads(path.read_text())
         schema = JointTrajectoryRequest if spec.pop("type") == "joint" else CartesianTrajectoryRequest
         schema.model_validate(spec)

@@ -10,10 +10,9 @@ from fastapi import APIRouter, Response
 from pydantic import BaseModel, ConfigDict, Field
 
 from swivel.api import schemas
-from swivel.api.routes import ERRORS, _limit, json_response, resolve_model
+from swivel.api.routes import ERRORS, json_response, limit_out, resolve_model
+from swivel.ik import joint_margins
 from swivel.kinematics.fk import forward_kinematics, joint_frames
-from swivel.kinematics.model import ArmModel
-from swivel.kinematics.rotations import FloatArray
 
 router = APIRouter()
 
@@ -60,15 +59,6 @@ class FramesResponse(BaseModel):
     configurations: list[Configuration]
 
 
-def joint_margins(model: ArmModel, q: FloatArray) -> FloatArray:
-    """Per-joint normalised limit margins, shape (N, n); NaN where a joint has no margin (see ``margins``)."""
-    half = 0.5 * (model.upper - model.lower)
-    counted = np.isfinite(half) & (half < np.pi)
-    distance = np.minimum(q - model.lower, model.upper - q)
-    with np.errstate(invalid="ignore"):
-        return np.where(counted, distance / np.where(counted, half, 1.0), np.nan)
-
-
 @router.post(
     "/v1/fk/frames",
     response_model=FramesResponse,
@@ -109,7 +99,7 @@ def frames_answer(request: FramesRequest) -> Response:
     ]
     return json_response(
         FramesResponse(
-            joints=[JointLimits(name=j.name, lower=_limit(j.lower), upper=_limit(j.upper)) for j in model.joints],
+            joints=[JointLimits(name=j.name, lower=limit_out(j.lower), upper=limit_out(j.upper)) for j in model.joints],
             base=model.base.tolist(),
             up=model.up.tolist(),
             configurations=configurations,

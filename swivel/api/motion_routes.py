@@ -18,17 +18,15 @@ from swivel.motion import (
     Prepared,
     fit_poses,
     functional_axis,
-    functional_centre,
     mean_axis,
     parse_markers,
-    plane_crossings,
     prepare,
     segment_frames,
     template_from,
 )
 from swivel.motion.analysis import AxisAnalysis, check_budget
 from swivel.motion.markers import MarkerData, as_marker_array, unit_scale
-from swivel.motion.mean_axis import MeanAxis
+from swivel.motion_answers import answer_units, axis_answer, centre_answer, crossings, dispersion, marker_names
 
 router = APIRouter(tags=["motion capture"])
 ERRORS = error_responses(
@@ -71,83 +69,16 @@ def _clusters(request: Request, body: ms.AxisRequest | ms.CentreRequest) -> tupl
     return proximal, distal
 
 
-def _frames_used(prepared: Prepared, first_frame: int) -> ms.FramesUsed:
-    return ms.FramesUsed(
-        count=int(prepared.frames.size),
-        first=first_frame + int(prepared.frames[0]),
-        last=first_frame + int(prepared.frames[-1]),
-    )
-
-
-def _cluster_rms(prepared: Prepared, scale: float) -> dict[str, float]:
-    return {
-        "proximal": float(prepared.proximal.rms.mean() / scale),
-        "distal": float(prepared.distal.rms.mean() / scale),
-    }
-
-
-def _dispersion(spread: MeanAxis, scale: float) -> dict[str, Any]:
-    return {
-        "point": (spread.point / scale).tolist(),
-        "direction": spread.direction.tolist(),
-        "d_eff": spread.d_eff / scale,
-        "chi_eff": spread.chi_eff,
-        "parallel": spread.parallel,
-        "count": spread.count,
-    }
-
-
-def _crossings(point: FloatArray, direction: FloatArray, half_width: float | None, scale: float) -> ms.Crossings | None:
-    """Where the line crosses y = +-half_width ([units]; None without a half-width)."""
-    if half_width is None:
-        return None
-    c = plane_crossings(point, direction, half_width * scale)
-    return ms.Crossings(
-        positive=(c.positive / scale).tolist(),
-        negative=(c.negative / scale).tolist(),
-        transverse=c.transverse,
-        frontal=c.frontal,
-    )
-
-
 def axis_response(
     analysis: AxisAnalysis, units: ms.Units, half_width: float | None, first_frame: int = 1
 ) -> ms.AxisResponse:
-    """The answer to an axis request (in ``units``), shared with ``swivel axis --json``."""
-    scale = unit_scale(units)
-    fit = analysis.fit
-    return ms.AxisResponse(
-        method=analysis.method,
-        units=units,
-        axis=ms.Line(point=(analysis.point / scale).tolist(), direction=analysis.direction.tolist()),
-        axis_lab=ms.LabLines(points=(analysis.point_lab / scale).tolist(), directions=analysis.direction_lab.tolist()),
-        singular_values=None if fit is None else fit.singular_values.tolist(),
-        residual_rms=None if fit is None else fit.rms_residual / scale,
-        dispersion=ms.Dispersion(**_dispersion(analysis.dispersion, scale)),
-        crossings=_crossings(analysis.point, analysis.direction, half_width, scale),
-        cluster_rms=_cluster_rms(analysis.prepared, scale),
-        frames_used=_frames_used(analysis.prepared, first_frame),
-        effective_cutoff=analysis.prepared.effective_cutoff,
-    )
+    """The answer to an axis request (in ``units``); the use case's data, as the schema."""
+    return ms.AxisResponse(**axis_answer(analysis, units, half_width, first_frame))
 
 
 def centre_response(prepared: Prepared, method: str, units: ms.Units, first_frame: int = 1) -> ms.CentreResponse:
-    """The answer to a centre request (in ``units``), shared with ``swivel centre --json``."""
-    scale = unit_scale(units)
-    fit = functional_centre(prepared, method)  # type: ignore[arg-type]
-    return ms.CentreResponse(
-        method=method,
-        units=units,
-        kind=fit.kind,
-        centre_proximal=(fit.point_proximal / scale).tolist(),
-        centre_distal=(fit.point_distal / scale).tolist(),
-        centre_lab=(fit.point_lab / scale).tolist(),
-        singular_values=fit.singular_values.tolist(),
-        residual_rms=fit.rms_residual / scale,
-        cluster_rms=_cluster_rms(prepared, scale),
-        frames_used=_frames_used(prepared, first_frame),
-        effective_cutoff=prepared.effective_cutoff,
-    )
+    """The answer to a centre request (in ``units``); the use case's data, as the schema."""
+    return ms.CentreResponse(**centre_answer(prepared, method, units, first_frame))
 
 
 @router.post("/v1/motion/axis", response_model=ms.AxisResponse, responses=ERRORS)
@@ -167,13 +98,6 @@ def motion_centre(request: Request, body: ms.CentreRequest) -> ms.CentreResponse
     return centre_response(prepared, body.method, body.units)
 
 
-def _names(text: str, what: str) -> list[str]:
-    names = [n.strip() for n in text.split(",") if n.strip()]
-    if len(names) < 3:
-        raise InvalidInputError(f"{what}: a rigid cluster needs at least 3 marker names, got {len(names)}")
-    return names
-
-
 def _upload(
     request: Request, file: UploadFile, proximal: str, distal: str
 ) -> tuple[MarkerData, FloatArray, FloatArray]:
@@ -181,14 +105,9 @@ def _upload(
     check_budget(markers.frames, len(markers.names), *_caps(request))
     return (
         markers,
-        markers.select(_names(proximal, "proximal"), "proximal"),
-        markers.select(_names(distal, "distal"), "distal"),
+        markers.select(marker_names(proximal, "proximal"), "proximal"),
+        markers.select(marker_names(distal, "distal"), "distal"),
     )
-
-
-def answer_units(markers: MarkerData) -> ms.Units:
-    """The unit to answer in: the file's own when it is mm or m, else mm."""
-    return "m" if markers.units == "m" else "mm"
 
 
 FileField = Annotated[UploadFile, File(description="a C3D, OpenSim TRC or Vicon Trajectories CSV file")]
@@ -251,8 +170,8 @@ def motion_mean_axis(body: ms.MeanAxisRequest) -> ms.MeanAxisResponse:
     result = mean_axis(points, directions, reference)
     return ms.MeanAxisResponse(
         units=body.units,
-        crossings=_crossings(result.point, result.direction, body.half_width, scale),
-        **_dispersion(result, scale),
+        crossings=crossings(result.point, result.direction, body.half_width, scale),
+        **dispersion(result, scale),
     )
 
 

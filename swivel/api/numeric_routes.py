@@ -12,9 +12,8 @@ from swivel.api import schemas
 from swivel.api.poses import parse_pose
 from swivel.api.routes import error_responses, json_response, resolve_model
 from swivel.api.work import Work, guarded
-from swivel.models import BUILTIN_MODEL_IDS, load_model
 from swivel.solvers.numeric.chain import Chain, chain_from_model
-from swivel.solvers.numeric.ipopt import MAX_ITERATIONS, AxisTolerance, warm_up
+from swivel.solvers.numeric.ipopt import MAX_ITERATIONS, AxisTolerance
 from swivel.solvers.numeric.mink_ik import MinkIKInput
 from swivel.solvers.numeric.result import NumericSolution, check_converged
 from swivel.solvers.numeric.solve import NumericIKInput, solve_numeric
@@ -66,12 +65,6 @@ def _solution(solution: NumericSolution) -> ns.NumericSolutionOut:
     )
 
 
-def warm_up_builtins() -> None:
-    """Build the built-in models' IPOPT solvers up front (about 0.2 s each) so first requests do not pay."""
-    for model_id in BUILTIN_MODEL_IDS:
-        warm_up(chain_from_model(load_model(model_id)))
-
-
 @router.post(
     "/v1/ik/numeric",
     response_model=ns.NumericIKResponse,
@@ -109,15 +102,11 @@ def ik_numeric(request: ns.NumericIKRequest, work: Annotated[Work, Depends(guard
         NumericIKInput(
             method=request.method,
             q0=None if request.q0 is None else np.asarray(request.q0),
-            position_weight=weights.position,
-            orientation_weight=weights.orientation,
-            reference_weight=weights.reference,
-            margin_weight=weights.margin,
-            posture_weight=weights.posture,
+            # weights.position is position_weight, and so on: one name per weight, with the "_weight" suffix
+            **{f"{name}_weight": value for name, value in weights.model_dump().items()},
             phi=request.phi,
             phi_interval=None if request.phi_interval is None else (request.phi_interval[0], request.phi_interval[1]),
-            position_tolerance=tolerance.position,
-            orientation_tolerance=tolerance.orientation,
+            **{f"{name}_tolerance": value for name, value in tolerance.model_dump().items()},
             max_time=request.max_time,
             starts=request.starts,
             seed=request.seed,

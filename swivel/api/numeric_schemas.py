@@ -7,7 +7,11 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 
 from swivel.api.schemas import ModelRef, PhiIn, Pose, Strict
+from swivel.solvers.numeric.solve import NumericIKInput
 from swivel.solvers.numeric.urdf import MAX_URDF_BYTES
+
+#: The defaults, declared once (the core's): the schemas below show them.
+DEFAULTS = NumericIKInput()
 
 #: Server-side cap on ``max_time`` [s]: a request cannot hold a worker longer than this.
 MAX_TIME_CAP = 10.0
@@ -59,16 +63,26 @@ NumericModelRef = Annotated[
 
 
 class Weights(Strict):
-    position: float = Field(1.0, ge=0, description="weight of |p - p*|^2 [1/m^2]")
-    orientation: float = Field(1.0, ge=0, description="weight of the rotation error; 0: position only")
-    reference: float = Field(0.0, ge=0, description="ipopt: weight of |q - q0|^2 [1/rad^2] (needs q0)")
-    margin: float = Field(0.0, ge=0, description="ipopt: weight pulling joints to the middle of their limits")
-    posture: float = Field(1e-3, ge=0, description="mink: posture-task cost (toward q0 or the limits' centre)")
+    position: float = Field(DEFAULTS.position_weight, ge=0, description="weight of |p - p*|^2 [1/m^2]")
+    orientation: float = Field(
+        DEFAULTS.orientation_weight, ge=0, description="weight of the rotation error; 0: position only"
+    )
+    reference: float = Field(
+        DEFAULTS.reference_weight, ge=0, description="ipopt: weight of |q - q0|^2 [1/rad^2] (needs q0)"
+    )
+    margin: float = Field(
+        DEFAULTS.margin_weight, ge=0, description="ipopt: weight pulling joints to the middle of their limits"
+    )
+    posture: float = Field(
+        DEFAULTS.posture_weight, ge=0, description="mink: posture-task cost (toward q0 or the limits' centre)"
+    )
 
 
 class Tolerance(Strict):
-    position: float = Field(1e-6, gt=0, le=0.1, description="success threshold [m]")
-    orientation: float = Field(1e-6, gt=0, le=1.0, description="success threshold [rad] (also on phi)")
+    position: float = Field(DEFAULTS.position_tolerance, gt=0, le=0.1, description="success threshold [m]")
+    orientation: float = Field(
+        DEFAULTS.orientation_tolerance, gt=0, le=1.0, description="success threshold [rad] (also on phi)"
+    )
 
 
 AxisBound = Annotated[float, Field(gt=0)] | None
@@ -133,10 +147,12 @@ class NumericIKRequest(Strict):
     phi_interval: Annotated[list[PhiIn], Field(min_length=2, max_length=2)] | None = Field(
         None, description="ipopt, SRS models: [lo, hi] [rad] the swivel angle must lie in"
     )
-    max_time: float = Field(1.0, gt=0, le=MAX_TIME_CAP, description=f"deadline [s], at most {MAX_TIME_CAP}")
+    max_time: float = Field(
+        DEFAULTS.max_time, gt=0, le=MAX_TIME_CAP, description=f"deadline [s], at most {MAX_TIME_CAP}"
+    )
     all: bool = Field(False, description="ipopt: run every start and return all distinct solutions")
-    starts: int = Field(32, ge=1, le=64, description="ipopt: largest number of starts")
-    seed: int = Field(0, ge=0, le=2**32 - 1, description="ipopt: seed of the random starts")
+    starts: int = Field(DEFAULTS.starts, ge=1, le=64, description="ipopt: largest number of starts")
+    seed: int = Field(DEFAULTS.seed, ge=0, le=2**32 - 1, description="ipopt: seed of the random starts")
     axis_tolerance: AxisTolerance | None = Field(
         None,
         description="ipopt: per-axis boxes as constraints instead of the full-pose tolerance (weights.position "

@@ -13,24 +13,16 @@ from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.poses import parse_pose, parse_poses
 from swivel.api.problems import KINDS, problem_response
 from swivel.api.work import Work, body_schema, guarded, json_body
-from swivel.errors import InfeasibleError
+from swivel.ik import IKAnswer, Solution, solve_ik, solve_ik_batch
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
 from swivel.models import BUILTIN_MODEL_IDS, load_model
-from swivel.plots import sweep_plot
-from swivel.solvers.angles import wrap_to_pi
-from swivel.solvers.closed_form import (
-    BRANCHES,
-    ClosedFormIK,
-    check_reachable,
-    require_srs,
-    solve_at_phi,
-)
-from swivel.solvers.coupled_resolve import total_margin
-from swivel.solvers.redundancy import Objective, Resolution, blocking_message, resolve
-from swivel.solvers.sweep import PLOT_MEDIA_TYPES, sweep_phi, sweep_points
+from swivel.plots import PLOT_MEDIA_TYPES, sweep_plot
+from swivel.solvers.closed_form import BRANCHES, check_reachable, require_srs
+from swivel.solvers.redundancy import Objective
+from swivel.solvers.sweep import sweep_phi, sweep_points
 
 router = APIRouter()
 
@@ -57,7 +49,7 @@ def resolve_model(ref: str | schemas.BuiltinOverride | schemas.InlineModel) -> A
     return load_model(ref if isinstance(ref, str) else ref.model_dump(exclude_none=True))
 
 
-def _limit(value: float) -> float | None:
+def limit_out(value: float) -> float | None:
     return float(value) if np.isfinite(value) else None
 
 
@@ -79,24 +71,17 @@ def pose_out(matrix: FloatArray) -> schemas.PoseOut:
     )
 
 
-def solution_of(model: ArmModel, result: ClosedFormIK, row: int, index: int) -> schemas.IKSolution:
-    """Branch ``index`` of pose ``row`` of a closed-form result."""
-    flags: tuple[tuple[Any, Any], ...] = (
-        ("shoulder", result.shoulder_singular[row, index]),
-        ("elbow", result.elbow_singular[row]),
-        ("wrist", result.wrist_singular[row, index]),
-        ("phi_reference", result.phi_fallback[row]),
-    )
-    q = result.q[row, index]
+def solution_out(solution: Solution) -> schemas.IKSolution:
+    """A use-case solution as its schema."""
     return schemas.IKSolution(
-        q=q.tolist(),
-        limit_margin=float(total_margin(model, q, skip_elbow=False)),
-        phi=float(result.phi[row]),
-        branch=BRANCH_LABELS[index],
-        within_limits=bool(result.within_limits[row, index]),
-        position_error=float(result.position_error[row, index]),
-        orientation_error=float(result.orientation_error[row, index]),
-        singular=[name for name, flag in flags if flag],
+        q=solution.q.tolist(),
+        limit_margin=solution.limit_margin,
+        phi=solution.phi,
+        branch=BRANCH_LABELS[solution.branch],
+        within_limits=solution.within_limits,
+        position_error=solution.position_error,
+        orientation_error=solution.orientation_error,
+        singular=list(solution.singular),
     )
 
 
@@ -114,37 +99,6 @@ def objective_of(spec: schemas.ObjectiveSpec | None) -> Objective:
 
 #: The eight branch labels, built once (answers share them; nothing mutates them).
 BRANCH_LABELS = tuple(schemas.Branch(shoulder=s, elbow=e, wrist=w) for s, e, w in BRANCHES)
-
-
-def best_solutions(
-    model: ArmModel, poses: FloatArray, resolution: Resolution, rows: list[int], all_branches: bool
-) -> dict[int, list[schemas.IKSolution]]:
-    """The closed-form solutions at each feasible branch's optimal phi (best first), for the given rows."""
-    pairs = [
-        (row, b)
-        for row in rows
-        for b in (resolution.ranked_branches(row) if all_branches else resolution.ranked_branches(row)[:1])
-    ]
-    out: dict[int, list[schemas.IKSolution]] = {row: [] for row in rows}
-    if not pairs:
-        return out
-    index = np.array(pairs)
-    closed = solve_at_phi(model, poses[index[:, 0]], resolution.best_phi[index[:, 0], index[:, 1]])
-    for k, (row, branch) in enumerate(pairs):
-        out[row].append(solution_of(model, closed, k, branch))
-    return out
-
-
-def check_feasible(model: ArmModel, resolution: Resolution, row: int = 0) -> None:
-    if resolution.status_of(row) == "infeasible":
-        raise InfeasibleError(
-            blocking_message(model, resolution, row),
-            closest={
-                "q": resolution.closest_q[row].tolist(),
-                "phi": float(resolution.closest_phi[row]),
-                "violation": float(resolution.closest_violation[row]),
-            },
-        )
 
 
 @router.get("/healthz", tags=["service"], summary="Liveness")
@@ -196,8 +150,8 @@ def get_model(model_id: str) -> schemas.ModelDetail:
                 alpha=j.alpha,
                 d=j.d,
                 theta_offset=j.theta_offset,
-                lower=_limit(j.lower),
-                upper=_limit(j.upper),
+                lower=limit_out(j.lower),
+                upper=limit_out(j.upper),
                 velocity=j.velocity,
             )
             for j in model.joints
@@ -266,17 +220,15 @@ async def ik(request: schemas.IKRequest) -> Response:
     """
     model = resolve_model(request.model)
     require_srs(model)
-    pose = parse_pose(request.pose, model)[None]
+    pose = parse_pose(request.pose, model)
     if request.phi is not None:
-        return json_response(ik_at_phi(model, pose, request.phi, request.respect_limits), exclude_none=True)
-    resolution = resolve(model, pose, objective_of(request.objective))
-    check_reachable(model, resolution)
-    check_feasible(model, resolution)
+        answer = solve_ik(model, pose, request.phi, respect_limits=request.respect_limits)
+        return json_response(at_phi_response(answer), exclude_none=True)
+    answer = solve_ik(model, pose, objective=objective_of(request.objective))
+    if answer.status == "infeasible":
+        raise answer.infeasible_error()
     return json_response(
-        schemas.IKResponse(
-            solutions=best_solutions(model, pose, resolution, [0], all_branches=True)[0],
-            feasible_phi=feasible_sets(resolution),
-        ),
+        schemas.IKResponse(solutions=[solution_out(s) for s in answer.solutions], feasible_phi=feasible_sets(answer)),
         exclude_none=True,
     )
 
@@ -288,42 +240,40 @@ def _batch_precheck(request: Request, data: Any) -> None:
         check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
 
 
-def feasible_sets(resolution: Resolution) -> list[schemas.FeasiblePhi]:
+def feasible_sets(answer: IKAnswer) -> list[schemas.FeasiblePhi]:
     return [
         schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
-        for b, intervals in enumerate(resolution.intervals_of(0))
+        for b, intervals in enumerate(answer.feasible_phi or [])
     ]
 
 
-def ik_at_phi(model: ArmModel, pose: FloatArray, phi: float, respect_limits: bool) -> schemas.IKResponse:
-    """The branches at ``phi`` (wrapped to (-pi, pi]); with none inside the limits, why and where phi is feasible."""
-    inside = -np.pi < phi <= np.pi
-    solved = phi if inside else float(wrap_to_pi(np.array(phi)))
-    requested = None if inside else phi
-    result = solve_at_phi(model, pose, np.array([solved]))
-    check_reachable(model, result)
-    indices = [b for b in range(len(BRANCHES)) if result.within_limits[0, b] or not respect_limits]
-    solutions = [solution_of(model, result, 0, b) for b in indices]
-    if solutions or not respect_limits:
-        return schemas.IKResponse(solutions=solutions, phi_requested=requested)
-    outside = [violations(model, result.q[0, b]) for b in range(len(BRANCHES))]
-    resolution = resolve(model, pose)
-    fewest = min(range(len(BRANCHES)), key=lambda b: len(outside[b]))
-    where = "no phi" if resolution.status_of(0) == "infeasible" else "other phi (feasible_phi)"
+def at_phi_response(answer: IKAnswer) -> schemas.IKResponse:
+    """The answer at a given phi; with no branch inside the limits, why and where phi is feasible."""
+    solutions = [solution_out(s) for s in answer.solutions]
+    if answer.status == "ok":
+        return schemas.IKResponse(solutions=solutions, phi_requested=answer.phi_requested)
+    outside = answer.outside or []
+    where = "other phi (feasible_phi)" if answer.feasible_anywhere else "no phi"
     detail = (
-        f"no branch is within the joint limits at phi = {solved:.6g} rad; the closest branch breaks "
-        f"{describe(outside[fewest])}; the limits admit {where}"
+        f"no branch is within the joint limits at phi = {answer.phi:.6g} rad; the closest branch breaks "
+        f"{describe(outside[answer.closest_branch])}; the limits admit {where}"
     )
     return schemas.IKResponse(
         solutions=[],
-        phi_requested=requested,
+        phi_requested=answer.phi_requested,
         detail=detail,
-        feasible_phi=feasible_sets(resolution),
+        feasible_phi=feasible_sets(answer),
         outside=[
-            schemas.BranchViolations(branch=BRANCH_LABELS[b], outside=[violation_out(v) for v in outside[b]])
-            for b in range(len(BRANCHES))
+            schemas.BranchViolations(branch=BRANCH_LABELS[b], outside=[violation_out(v) for v in violations])
+            for b, violations in enumerate(outside)
         ],
     )
+
+
+def batch_result(answer: IKAnswer) -> schemas.BatchResult:
+    if answer.status == "ok":
+        return schemas.BatchResult(status="ok", solution=solution_out(answer.solutions[0]))
+    return schemas.BatchResult(status=answer.status, solution=None, detail=answer.reason())
 
 
 @router.post(
@@ -347,23 +297,10 @@ def ik_batch(
     model = resolve_model(request.model)
     require_srs(model)
     poses = parse_poses(request.poses, model)
-    resolution = resolve(
+    answers = solve_ik_batch(
         model, poses, objective_of(request.objective), sequence=request.sequence, deadline=work.deadline
     )
-    statuses = resolution.status
-    rows = [i for i, status in enumerate(statuses) if status == "ok"]
-    solutions = best_solutions(model, poses, resolution, rows, all_branches=False)
-    results = []
-    for row, status in enumerate(statuses):
-        if status == "ok":
-            results.append(schemas.BatchResult(status="ok", solution=solutions[row][0]))
-        elif status == "unreachable":
-            detail = f"the wrist centre is {resolution.reach_excess[row]:.6g} m outside the reachable shell"
-            results.append(schemas.BatchResult(status="unreachable", solution=None, detail=detail))
-        else:
-            results.append(
-                schemas.BatchResult(status="infeasible", solution=None, detail=blocking_message(model, resolution, row))
-            )
+    results = [batch_result(answer) for answer in answers]
     work.deadline.check()
     return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
 
@@ -410,7 +347,7 @@ def ik_sweep(
         schemas.SweepResponse(
             phi=sweep.phi.tolist(),
             joint_names=model.joint_names,
-            limits=[[_limit(j.lower), _limit(j.upper)] for j in model.joints],
+            limits=[[limit_out(j.lower), limit_out(j.upper)] for j in model.joints],
             branches=[
                 schemas.SweepBranch(
                     branch=BRANCH_LABELS[b],

@@ -160,6 +160,15 @@ def human_arm(
     return mirror_model(left, "Human arm (right)", "human-arm-right", _describe("right", segments))
 
 
+#: Which way is medial along the world Y axis (+1: the left arms, whose +Y points to the body; -1: the right arm).
+MEDIAL_SIGN = {"human-arm-left": 1.0, "human-arm-right": -1.0, "human-arm-seed": 1.0}
+
+
+def medial_sign(model: ArmModel) -> float | None:
+    """+1 or -1 for a built-in human arm (see ``MEDIAL_SIGN``), None for any other model."""
+    return MEDIAL_SIGN.get(model.id or "")
+
+
 def seed_arm(
     height: float | None = None,
     lengths: Mapping[str, float] | None = None,

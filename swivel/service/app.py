@@ -9,7 +9,6 @@ from contextlib import asynccontextmanager
 
 import anyio
 import anyio.to_thread
-import numpy as np
 from fastapi import FastAPI
 from fastapi.telemetry import TelemetryConfig
 from starlette.middleware.cors import CORSMiddleware
@@ -19,8 +18,7 @@ from swivel.api import anatomy_routes, frame_routes, motion_routes, numeric_rout
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.api.trajectory_routes import router as trajectory_router
-from swivel.kinematics.fk import forward_kinematics
-from swivel.models import BUILTIN_MODEL_IDS, load_model
+from swivel.models import BUILTIN_MODEL_IDS
 from swivel.service import probes
 from swivel.service.auth import ApiKeyMiddleware
 from swivel.service.contract import install_contract
@@ -31,9 +29,7 @@ from swivel.service.metrics import Metrics, MetricsMiddleware
 from swivel.service.request_id import RequestIdMiddleware, access_log
 from swivel.service.settings import Settings
 from swivel.service.viewer import install_viewer
-from swivel.solvers.closed_form import solve_at_phi
-from swivel.solvers.redundancy import resolve
-from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
+from swivel.warm import warm_up as warm_kernels
 
 DESCRIPTION = """
 Inverse kinematics for 7-DOF arms with a spherical shoulder, a revolute elbow and a spherical wrist:
@@ -54,20 +50,6 @@ FAST_LANE_PATHS = ("/v1/fk", "/v1/ik")
 NO_TELEMETRY: TelemetryConfig = {"tracing": False, "metrics": False, "logs": False}
 
 
-def warm(model_ids: tuple[str, ...], warmed: list[str]) -> None:
-    """Load each built-in model and run the kernels once (compiles them, or loads numba's cache)."""
-    for model_id in model_ids:
-        model = load_model(model_id)
-        middle = 0.5 * (model.lower + model.upper)
-        pose = forward_kinematics(model, np.where(np.isfinite(middle), middle, 0.0)).pose  # unlimited joints: 0
-        solve_at_phi(model, pose, np.zeros(1))
-        resolve(model, pose)
-        rest, unit = np.zeros(model.dof), np.ones(model.dof)
-        sample_joint_trajectory(plan_waypoints([rest, rest + 0.01], limits_for(model, unit, unit, unit)), 10.0)
-        warmed.append(model_id)
-    numeric_routes.warm_up_builtins()  # the IPOPT solvers of the built-ins
-
-
 @asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
@@ -76,7 +58,7 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     async with anyio.create_task_group() as tasks:
 
         async def warm_up() -> None:
-            await anyio.to_thread.run_sync(warm, BUILTIN_MODEL_IDS, app.state.warmed)
+            await anyio.to_thread.run_sync(warm_kernels, BUILTIN_MODEL_IDS, app.state.warmed)
             # Everything loaded so far (numba, matplotlib, the models) lives as long as the process: moving it
             # out of the collector's generations keeps full collections short (they were p99 spikes of ~50 ms).
             gc.collect()

@@ -1,4 +1,6 @@
-"""Inverse-kinematics solvers: closed form for SRS arms (more in later issues)."""
+"""Inverse-kinematics solvers: closed form for SRS arms at a swivel angle (``closed_form``), redundancy
+resolution over phi (``redundancy``, ``coupled_resolve``, ``natural``), phi sweeps (``sweep``), and numeric IK
+for any chain (``numeric``: IPOPT, mink, the Newton kernel)."""
 
 from swivel.solvers.closed_form import BRANCHES, ClosedFormIK, solve_at_phi
 

@@ -23,6 +23,7 @@ from swivel.errors import InvalidInputError
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
 from swivel.kinematics.swivel_angle import reference_direction
+from swivel.models.human_arm import UPPER_ARM_RATIO, medial_sign
 from swivel.solvers.angles import wrap_to_pi
 from swivel.solvers.closed_form import require_srs
 
@@ -31,12 +32,11 @@ from swivel.solvers.closed_form import require_srs
 #: value; pass ``head`` to use a subject's own.
 HEAD_MEDIAL_RATIO = 0.12
 HEAD_UP_RATIO = 0.11
-UPPER_ARM_RATIO = 0.186
 
 
 def default_head(model: ArmModel) -> FloatArray:
     """Virtual head target [m] in the world frame of a built-in human arm (scaled by its upper arm)."""
-    side = {"human-arm-left": 1.0, "human-arm-right": -1.0, "human-arm-seed": 1.0}.get(model.id or "")
+    side = medial_sign(model)
     if side is None:
         raise InvalidInputError(
             "the natural objective needs a human-arm model, or an explicit head target [m] for other models"

@@ -12,8 +12,6 @@ from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
 
-PLOT_MEDIA_TYPES = {"png": "image/png", "svg": "image/svg+xml"}
-
 
 @dataclass(frozen=True)
 class Sweep:
