@@ -85,3 +85,13 @@ def test_an_unreachable_scheduler(tmp_path, capsys, monkeypatch):
     assert (
         err.startswith("swivel: error: cannot reach the Dask scheduler at tcp://127.0.0.1:9") and err.count("\n") == 1
     )
+
+
+def test_the_parser_sizes_are_the_maps_own():
+    # maps_cli writes them out so that building the parser does not load the map stack; they must agree.
+    from swivel import maps_cli
+    from swivel.maps.grid import DEFAULT_POINTS, MAX_CELLS
+    from swivel.maps.orientations import DEFAULT_ORIENTATIONS, MAX_ORIENTATIONS
+
+    assert (maps_cli.DEFAULT_POINTS, maps_cli.MAX_CELLS) == (DEFAULT_POINTS, MAX_CELLS)
+    assert (maps_cli.DEFAULT_ORIENTATIONS, maps_cli.MAX_ORIENTATIONS) == (DEFAULT_ORIENTATIONS, MAX_ORIENTATIONS)
