@@ -63,7 +63,9 @@ def dispersion(spread: MeanAxis, scale: float) -> dict[str, Any]:
     }
 
 
-def crossings(point: FloatArray, direction: FloatArray, half_width: float | None, scale: float) -> dict | None:  # type: ignore[type-arg]
+def crossings(
+    point: FloatArray, direction: FloatArray, half_width: float | None, scale: float
+) -> dict[str, Any] | None:
     """Where the line crosses y = +-half_width ([answer units]; None without a half-width)."""
     if half_width is None:
         return None

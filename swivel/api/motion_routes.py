@@ -170,7 +170,9 @@ def motion_mean_axis(body: ms.MeanAxisRequest) -> ms.MeanAxisResponse:
     result = mean_axis(points, directions, reference)
     return ms.MeanAxisResponse(
         units=body.units,
-        crossings=crossings(result.point, result.direction, body.half_width, scale),
+        crossings=None
+        if (lines := crossings(result.point, result.direction, body.half_width, scale)) is None
+        else ms.Crossings(**lines),
         **dispersion(result, scale),
     )
 
