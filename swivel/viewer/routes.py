@@ -16,10 +16,10 @@ from fastapi import APIRouter, Depends, Response
 from pydantic import BaseModel, ConfigDict, Field
 
 from swivel.api import schemas
-from swivel.api.frame_routes import joint_margins
 from swivel.api.poses import parse_pose
 from swivel.api.routes import BRANCH_LABELS, ERRORS, feasible_sets, json_response, resolve_model
 from swivel.api.work import Work, guarded
+from swivel.ik import joint_margins
 from swivel.kinematics.fk import forward_kinematics, joint_frames
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import BRANCHES, check_reachable, require_srs, solve_at_phi
@@ -135,6 +135,6 @@ def phi_grid(request: PhiGridRequest, work: Annotated[Work, Depends(guarded("vie
         points={name: getattr(fk, name).tolist() for name in ("shoulder", "elbow", "wrist", "hand")},
         fk_phi=[p if defined else None for p, defined in zip(fk.phi.tolist(), fk.phi_defined.tolist(), strict=True)],
         min_margin=_nan_to_none(np.where(np.isinf(smallest), np.nan, smallest).T),
-        feasible_phi=feasible_sets(resolve(model, pose[None])),
+        feasible_phi=feasible_sets(resolve(model, pose[None]).intervals_of(0)),
     )
     return json_response(answer)  # serialised here, in the worker thread
