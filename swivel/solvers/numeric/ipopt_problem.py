@@ -54,6 +54,20 @@ PARAMETER_FIELDS: tuple[tuple[str, tuple[int | str, ...]], ...] = (
 )
 
 
+@lru_cache(maxsize=16)
+def _shapes(dof: int) -> dict[str, tuple[int, ...]]:
+    return {name: tuple(dof if size == "n" else int(size) for size in shape) for name, shape in PARAMETER_FIELDS}
+
+
+@lru_cache(maxsize=16)
+def _slices(dof: int) -> dict[str, slice]:
+    out, start = {}, 0
+    for name, shape in _shapes(dof).items():
+        out[name] = slice(start, start + math.prod(shape))
+        start += math.prod(shape)
+    return out
+
+
 @dataclass(frozen=True)
 class ParameterLayout:
     """Where each of :data:`PARAMETER_FIELDS` sits in the parameter vector of a chain with ``dof`` joints."""
@@ -62,23 +76,17 @@ class ParameterLayout:
 
     def shape(self, name: str) -> tuple[int, ...]:
         """The shape of field ``name``."""
-        shape = dict(PARAMETER_FIELDS)[name]
-        return tuple(self.dof if size == "n" else int(size) for size in shape)
+        return _shapes(self.dof)[name]
 
     @property
     def slices(self) -> dict[str, slice]:
-        """Each field's slice of the vector."""
-        out, start = {}, 0
-        for name, _ in PARAMETER_FIELDS:
-            size = math.prod(self.shape(name))
-            out[name] = slice(start, start + size)
-            start += size
-        return out
+        """Each field's slice of the vector (do not modify: shared)."""
+        return _slices(self.dof)
 
     @property
     def size(self) -> int:
         """Length of the vector."""
-        return sum(math.prod(self.shape(name)) for name, _ in PARAMETER_FIELDS)
+        return int(next(reversed(self.slices.values())).stop)
 
     def split(self, p: ca.SX) -> dict[str, ca.SX]:
         """The fields of a symbolic vector ``p``: scalars, vectors and 3x3 matrices."""
