@@ -36,11 +36,19 @@ def assert_problem(response, status, kind):  # type: ignore[no-untyped-def]
 #: their own after the parallel one, so that no CPU-heavy test shares the two cores with them (`pytest -m serial`;
 #: the rest: `-m "not serial"`).
 SERIAL_MODULES = ("test_fault.py", "test_hardening.py", "test_viewer_browser.py")
+#: Single tests elsewhere that assert a time bound (a deadline kept within 0.15-3 s, /healthz during a batch).
+SERIAL_TESTS = (
+    "test_numeric_api.py::test_deadline",
+    "test_numeric_ipopt.py::test_deadline_honoured",
+    "test_service.py::test_healthz_answers_while_a_ten_thousand_pose_batch_runs",
+    "test_service.py::test_past_the_deadline_the_answer_is_a_504assert_problem",
+    "test_service.py::test_shutdown_lets_in_flight_requests_finish",
+)
 
 
 def pytest_collection_modifyitems(config, items):  # type: ignore[no-untyped-def]
     for item in items:
-        if item.path.name in SERIAL_MODULES:
+        if item.path.name in SERIAL_MODULES or f"{item.path.name}::{item.originalname}" in SERIAL_TESTS:
             item.add_marker(pytest.mark.serial)
 
 
