@@ -21,6 +21,7 @@ from swivel.solvers.closed_form_kernel import (
     TRIPLE_SCALARS,
     UPPER,
     affine_at,
+    first_joint,
     representative,
     triple_angles,
     wrap_to_pi,
@@ -120,7 +121,7 @@ def root_values(m, triple_p, triple_scalars, joints, tolerances, triple, root, w
     th1, th2, th3, c1, s1, singular = triple_angles(
         m, triple_p, triple_scalars, joints, triple, root, tolerances[GIMBAL_TOL], work
     )
-    first, tolerance = 4 * triple, tolerances[LIMIT_TOL]
+    first, tolerance = first_joint(triple), tolerances[LIMIT_TOL]
     v1 = representative(th1, joints[LOWER, first], joints[UPPER, first], tolerance)
     v2 = representative(th2, joints[LOWER, first + 1], joints[UPPER, first + 1], tolerance)
     v3 = representative(th3, joints[LOWER, first + 2], joints[UPPER, first + 2], tolerance)
@@ -140,7 +141,7 @@ def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work)
     for triple in range(2):
         affine_at(affine, triple, s, c, m)
         root = shoulder_root if triple == 0 else wrist_root
-        first = 4 * triple
+        first = first_joint(triple)
         q[first], q[first + 1], q[first + 2], _, _, _ = root_values(
             m, triple_p, triple_scalars, joints, tolerances, triple, root, work
         )

@@ -79,6 +79,13 @@ def representative(angle, lower, upper, tolerance):
 
 
 @njit(cache=True, inline="always")
+def first_joint(triple):
+    """0-based index of the first joint of triple ``triple`` (0 shoulder: joints 0-2; 1 wrist: joints 4-6; the
+    elbow, joint 3, sits between them)."""
+    return 4 * triple
+
+
+@njit(cache=True, inline="always")
 def add_roots(a, b, c, out, count):
     """Append the roots in (-pi, pi] of a sin(phi) + b cos(phi) + c = 0 to ``out``; returns the new count."""
     r = math.hypot(a, b)
@@ -179,7 +186,7 @@ def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tole
     c1, s1, c2, s2, c3, s3, sign, singular = triple_directions(
         m, triple_p, triple_scalars, triple, root, gimbal_tolerance, work
     )
-    first = 4 * triple
+    first = first_joint(triple)
     th1 = math.atan2(s1, c1) - joints[OFFSET, first]
     th2 = math.atan2(s2, c2) - joints[OFFSET, first + 1]
     th3 = math.atan2(s3, c3) - joints[OFFSET, first + 2]

@@ -16,7 +16,7 @@ import math
 
 from numba import njit
 
-from swivel.solvers.closed_form_kernel import TWO_PI, add_roots
+from swivel.solvers.closed_form_kernel import TWO_PI, add_roots, first_joint
 
 #: Joints of a chain the closed form solves; combination k's bounds follow the joints' in a bounds array.
 DOF = 7
@@ -25,8 +25,6 @@ COUPLED = 9
 # Columns of the ``coupled`` table.
 C_TRIPLE, C_FIRST_SIGN, C_PAIR_SIGN, C_PHASE, C_LOWER, C_UPPER, C_HALF = range(7)
 COUPLED_COLUMNS = 7
-#: Joints 4 t, 4 t + 1, 4 t + 2 (0-based) form triple t (0 shoulder, 1 wrist); joint 3 is the elbow.
-JOINTS_PER_TRIPLE_STRIDE = 4
 
 
 @njit(cache=True, inline="always")
@@ -38,7 +36,7 @@ def combination_raw(q1, q3, coupled, k):
 @njit(cache=True, inline="always")
 def outer_joints(coupled, k):
     """0-based indices of the two joints limit k combines."""
-    first = JOINTS_PER_TRIPLE_STRIDE * int(coupled[k, C_TRIPLE])
+    first = first_joint(int(coupled[k, C_TRIPLE]))
     return first, first + 2
 
 
@@ -71,13 +69,7 @@ def coupled_margin(q, coupled):
 @njit(cache=True, inline="always")
 def coupled_violation(q, coupled):
     """Largest normalised violation of the coupled limits by q (7,) (0 when inside all)."""
-    violation = 0.0
-    for k in range(coupled.shape[0]):
-        a, c = outer_joints(coupled, k)
-        raw = combination_raw(q[a], q[c], coupled, k)
-        margin = raw_margin(raw, coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF])
-        violation = max(violation, -margin)
-    return violation
+    return max(0.0, -coupled_margin(q, coupled))
 
 
 @njit(cache=True, inline="always")

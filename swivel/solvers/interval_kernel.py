@@ -41,6 +41,7 @@ from swivel.solvers.closed_form_kernel import (
     add_roots,
     affine_at,
     direction_within,
+    first_joint,
     triple_directions,
     wrap_to_pi,
 )
@@ -77,7 +78,7 @@ def triple_crossings(affine, model, triple, table, out, count):
         out[count + 1] = wrap_to_pi(psi + math.pi)
         count += 2
     for local in range(3):
-        joint = 4 * triple + local
+        joint = first_joint(triple) + local
         if table[joint, 4] == math.inf:
             continue
         for end in range(2):  # t = lower + offset, then t = upper + offset
@@ -210,7 +211,7 @@ def triple_within(m, model, triple, root, lower, upper, work):
     v1, v2, v3, _, _, _ = root_values(
         m, model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS], model[TOLERANCES], triple, root, work
     )
-    first = 4 * triple
+    first = first_joint(triple)
     return (
         lower[first] <= v1 <= upper[first]
         and lower[first + 1] <= v2 <= upper[first + 1]
@@ -237,7 +238,7 @@ def triple_inside(m, triple_p, triple_scalars, gimbal_tolerance, triple, root, t
     )
     if singular:
         return -1
-    first = 4 * triple
+    first = first_joint(triple)
     inside = (
         direction_within(c1, s1, table, first)
         and direction_within(c2, s2, table, first + 1)

@@ -37,6 +37,7 @@ from swivel.solvers.closed_form_kernel import (
     affine_at,
     affine_rate_at,
     arc_table,
+    first_joint,
     triple_rates,
     wrap_to_pi,
 )
@@ -97,7 +98,7 @@ def margin_slopes(
     for triple in range(2):
         affine_at(affine, triple, s, c, m)
         affine_rate_at(affine, triple, s, c, m_rate)
-        first = 4 * triple
+        first = first_joint(triple)
         q[first], q[first + 1], q[first + 2], c1, s1, singular = root_values(
             m, triple_p, triple_scalars, joints, tolerances, triple, shoulder_root if triple == 0 else wrist_root, work
         )
@@ -153,29 +154,35 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
     coupled = model[COUPLED]
     m_rate, rates = np.empty((3, 3)), np.empty(DOF)
     weight = weights[W_MARGIN]
-    active, ok = margin_slopes(
-        x,
-        affine,
-        triple_p,
-        triple_scalars,
-        joints,
-        coupled,
-        tolerances,
-        shoulder_root,
-        wrist_root,
-        q,
-        m,
-        m_rate,
-        work,
-        rates,
-        g,
-        slope,
-    )
-    if active < 0:
-        return x, -math.inf
-    best_x, best = x, g[active]
+    best_x, best = x, -math.inf
     previous_x, previous_active = math.nan, -1
-    for _ in range(60):
+    for step_index in range(61):  # the first evaluation, then at most 60 steps
+        active, ok = margin_slopes(
+            x,
+            affine,
+            triple_p,
+            triple_scalars,
+            joints,
+            coupled,
+            tolerances,
+            shoulder_root,
+            wrist_root,
+            q,
+            m,
+            m_rate,
+            work,
+            rates,
+            g,
+            slope,
+        )
+        if step_index == 0:
+            if active < 0:
+                return x, -math.inf
+            best = g[active]
+        elif ok and g[active] > best:
+            best_x, best = x, g[active]
+        if step_index == 60:
+            break
         if not ok:
             phi, cost = brent_full(lo, hi, best_x, -weight * best, ctx)
             return phi, -cost / weight
@@ -204,26 +211,6 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
         previous_x, previous_active = x, active
         previous_slope[:] = slope
         x = candidate
-        active, ok = margin_slopes(
-            x,
-            affine,
-            triple_p,
-            triple_scalars,
-            joints,
-            coupled,
-            tolerances,
-            shoulder_root,
-            wrist_root,
-            q,
-            m,
-            m_rate,
-            work,
-            rates,
-            g,
-            slope,
-        )
-        if ok and g[active] > best:
-            best_x, best = x, g[active]
     return best_x, best
 
 
