@@ -11,6 +11,7 @@ timeout.
 from __future__ import annotations
 
 import contextlib
+import os
 import resource
 import socket
 import threading
@@ -90,7 +91,23 @@ def _expensive(i: int) -> tuple[str, dict]:
     return kinds[i % len(kinds)]
 
 
+def _cheap_latencies(url: str, seconds: float) -> list[float]:
+    """Alternating /v1/ik and 1-pose batches for ``seconds``: each one's time [s]."""
+    cheap: list[float] = []
+    ik = {"model": "kuka-iiwa14", "pose": IIWA_POSE}
+    batch = {"model": "kuka-iiwa14", "poses": [IIWA_POSE]}
+    with httpx.Client(base_url=url, timeout=30) as http:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            for path, body in (("/v1/ik", ik), ("/v1/ik/batch", batch)):
+                start = time.perf_counter()
+                assert http.post(path, json=body).status_code == 200
+                cheap.append(time.perf_counter() - start)
+    return cheap
+
+
 def test_cheap_requests_stay_fast_while_eight_expensive_ones_are_bounded(guarded_server):
+    quiet = _cheap_latencies(guarded_server.url, 3)  # the same stream alone first: what the machine gives today
     stop = threading.Event()
     statuses: list[int] = []
     durations: list[float] = []
@@ -110,28 +127,22 @@ def test_cheap_requests_stay_fast_while_eight_expensive_ones_are_bounded(guarded
     for worker in workers:
         worker.start()
     time.sleep(0.5)
-    cheap: list[float] = []
-    ik = {"model": "kuka-iiwa14", "pose": IIWA_POSE}
-    batch = {"model": "kuka-iiwa14", "poses": [IIWA_POSE]}
-    with httpx.Client(base_url=guarded_server.url, timeout=30) as http:
-        end = time.monotonic() + 5
-        while time.monotonic() < end:
-            for path, body in (("/v1/ik", ik), ("/v1/ik/batch", batch)):
-                start = time.perf_counter()
-                assert http.post(path, json=body).status_code == 200
-                cheap.append(time.perf_counter() - start)
+    cheap = _cheap_latencies(guarded_server.url, 5)
     stop.set()
     for worker in workers:
         worker.join()
     p50, p99 = np.percentile(cheap, [50, 99])
-    print(f"cheap: {len(cheap)} requests, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms; expensive: {statuses}")
+    quiet50, quiet99 = np.percentile(quiet, [50, 99])
+    print(
+        f"cheap alone: {len(quiet)} requests, p50 {1000 * quiet50:.1f} ms, p99 {1000 * quiet99:.1f} ms; beside eight"
+        f" expensive: {len(cheap)}, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms; expensive: {statuses};"
+        f" load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs"
+    )
     assert set(statuses) <= {200, 413, 422, 503, 504}, statuses
     assert max(durations) < TIMEOUT + 1.0  # bounded by the deadline (or refused at once by a full bulkhead)
-    if p99 >= 0.1:
-        # Known and open (issue 12): the 1-pose batches wait for a pool thread that abandoned work still holds
-        # (its slot is freed at the 504, its thread only at the next deadline check), and C calls (CasADi/IPOPT,
-        # ruckig) hold the GIL; reported as an expected failure with the measured numbers until that is fixed.
-        pytest.xfail(f"cheap requests p99 {1000 * p99:.0f} ms >= 100 ms beside eight expensive ones")
+    # By construction (swivel.service.workers): the expensive routes run in worker processes at a lower CPU
+    # priority, killed at their deadline, so neither their threads nor the GIL are the cheap routes'.
+    assert p99 < 0.1, f"cheap requests p99 {1000 * p99:.0f} ms"
 
 
 def test_after_a_504_the_work_stops_within_a_second(guarded_server):
@@ -154,6 +165,10 @@ def test_after_a_504_the_work_stops_within_a_second(guarded_server):
             time.sleep(0.02)
         assert status == 200
         print(f"slot free {1000 * (time.monotonic() - answered):.0f} ms after the 504")
+    # The work stopped: the worker that planned it was killed and replaced (none runs past its deadline).
+    process = psutil.Process(guarded_server.process.pid)
+    busy = [c for c in process.children(recursive=True) if c.name().startswith("python") and c.cpu_percent(0.2) > 50]
+    assert len(busy) <= 1, busy  # at most the one planning the last 200 (a short plan), never the abandoned one
 
 
 def _raise_descriptor_limit(needed: int) -> None:

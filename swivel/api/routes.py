@@ -9,10 +9,9 @@ from fastapi import APIRouter, Depends, Request, Response
 from pydantic import BaseModel
 
 from swivel.api import schemas
-from swivel.api.limits import check_count, max_batch_poses
-from swivel.api.poses import parse_pose, parse_poses
+from swivel.api.poses import parse_pose
 from swivel.api.problems import KINDS, problem_response
-from swivel.api.work import Work, body_schema, guarded, json_body
+from swivel.api.work import Work, guarded
 from swivel.errors import InfeasibleError
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
@@ -281,13 +280,6 @@ async def ik(request: schemas.IKRequest) -> Response:
     )
 
 
-def _batch_precheck(request: Request, data: Any) -> None:
-    """The pose cap, on the parsed JSON before the full validation (100,001 poses are a 413, not a 422)."""
-    poses = data.get("poses") if isinstance(data, dict) else None
-    if isinstance(poses, list):
-        check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
-
-
 def feasible_sets(resolution: Resolution) -> list[schemas.FeasiblePhi]:
     return [
         schemas.FeasiblePhi(branch=BRANCH_LABELS[b], intervals=[list(i) for i in intervals])
@@ -324,48 +316,6 @@ def ik_at_phi(model: ArmModel, pose: FloatArray, phi: float, respect_limits: boo
             for b in range(len(BRANCHES))
         ],
     )
-
-
-@router.post(
-    "/v1/ik/batch",
-    response_model=schemas.BatchResponse,
-    tags=["kinematics"],
-    summary="IK with phi optimised, for many poses (vectorised)",
-    responses=ERRORS,
-    openapi_extra=body_schema(schemas.BatchRequest),
-)
-def ik_batch(
-    work: Annotated[Work, Depends(guarded("batch"))],  # first: a slot before the body is parsed
-    request: Annotated[schemas.BatchRequest, Depends(json_body(schemas.BatchRequest, _batch_precheck))],
-) -> Response:
-    """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
-
-    With ``sequence``, each pose after the first minimises the joint distance to the previous answer, so a
-    sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
-    more is a 413 ``too-large`` naming the cap (checked before the poses are validated).
-    """
-    model = resolve_model(request.model)
-    require_srs(model)
-    poses = parse_poses(request.poses, model)
-    resolution = resolve(
-        model, poses, objective_of(request.objective), sequence=request.sequence, deadline=work.deadline
-    )
-    statuses = resolution.status
-    rows = [i for i, status in enumerate(statuses) if status == "ok"]
-    solutions = best_solutions(model, poses, resolution, rows, all_branches=False)
-    results = []
-    for row, status in enumerate(statuses):
-        if status == "ok":
-            results.append(schemas.BatchResult(status="ok", solution=solutions[row][0]))
-        elif status == "unreachable":
-            detail = f"the wrist centre is {resolution.reach_excess[row]:.6g} m outside the reachable shell"
-            results.append(schemas.BatchResult(status="unreachable", solution=None, detail=detail))
-        else:
-            results.append(
-                schemas.BatchResult(status="infeasible", solution=None, detail=blocking_message(model, resolution, row))
-            )
-    work.deadline.check()
-    return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
 
 
 @router.post(

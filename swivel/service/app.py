@@ -15,7 +15,7 @@ from fastapi.telemetry import TelemetryConfig
 from starlette.middleware.cors import CORSMiddleware
 
 import swivel
-from swivel.api import anatomy_routes, frame_routes, motion_routes, numeric_routes
+from swivel.api import anatomy_routes, batch_routes, frame_routes, motion_routes, numeric_routes
 from swivel.api.problems import install_problem_handlers
 from swivel.api.routes import router
 from swivel.api.trajectory_routes import router as trajectory_router
@@ -28,9 +28,11 @@ from swivel.service.deadline import DeadlineMiddleware
 from swivel.service.fast_lane import FastLane
 from swivel.service.limits import BodyLimitMiddleware
 from swivel.service.metrics import Metrics, MetricsMiddleware
+from swivel.service.offload import OffloadMiddleware
 from swivel.service.request_id import RequestIdMiddleware, access_log
 from swivel.service.settings import Settings
 from swivel.service.viewer import install_viewer
+from swivel.service.workers import WorkerPool
 from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import resolve
 from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
@@ -76,7 +78,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     async with anyio.create_task_group() as tasks:
 
         async def warm_up() -> None:
-            await anyio.to_thread.run_sync(warm, BUILTIN_MODEL_IDS, app.state.warmed)
+            async with anyio.create_task_group() as starting:
+                if settings.worker_processes:  # the expensive routes' processes (swivel.service.offload)
+                    pool = WorkerPool(settings.worker_processes, settings.worker_nice, settings.worker_max_rss)
+                    starting.start_soon(pool.start)
+                    app.state.workers = pool
+                await anyio.to_thread.run_sync(warm, BUILTIN_MODEL_IDS, app.state.warmed)
             # Everything loaded so far (numba, matplotlib, the models) lives as long as the process: moving it
             # out of the collector's generations keeps full collections short (they were p99 spikes of ~50 ms).
             gc.collect()
@@ -85,8 +92,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
             log.info("ready: %s", ", ".join(app.state.warmed))
 
         tasks.start_soon(warm_up)  # /healthz answers meanwhile; /readyz says 503 until it is done
-        yield
-        tasks.cancel_scope.cancel()
+        try:
+            yield
+        finally:
+            tasks.cancel_scope.cancel()
+            if getattr(app.state, "workers", None) is not None:
+                app.state.workers.close()
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -107,6 +118,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.metrics = Metrics()
     install_problem_handlers(app)
     app.include_router(router)
+    app.include_router(batch_routes.router)  # /v1/ik/batch: JSON, NDJSON, .npy
     app.include_router(trajectory_router)
     app.include_router(numeric_routes.router)
     app.include_router(frame_routes.router)
@@ -124,6 +136,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.add_middleware(
             FastLane, routes=router.routes, paths=FAST_LANE_PATHS, app_dependencies=app.router.dependencies
         )
+    app.add_middleware(OffloadMiddleware, state=app.state, routes=app.routes)  # inside the deadline: it stops them
     app.add_middleware(DeadlineMiddleware, timeout=settings.request_timeout)
     app.add_middleware(probes.ReadinessGate, state=app.state)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)

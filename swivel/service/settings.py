@@ -53,6 +53,10 @@ class Settings(BaseSettings):
     bulkhead_sweep: int = Field(1, ge=1, description="sweeps (data or plots) at once")
     bulkhead_numeric: int = Field(2, ge=1, description="numeric IK solves at once")
     bulkhead_batch: int = Field(2, ge=1, description="batch IK calls at once")
+    # Worker processes for trajectories, sweeps and numeric IK (swivel.service.workers); 0: in the server process.
+    worker_processes: int = Field(2, ge=0, le=64, description="processes answering the expensive routes")
+    worker_nice: int = Field(10, ge=0, le=19, description="their added CPU niceness (cheap routes win the cores)")
+    worker_max_rss_mib: int = Field(1024, ge=256, description="a worker past this memory is replaced [MiB]")
     bulkhead_queue: int = Field(4, ge=0, description="requests of each kind that may wait; past it a 503")
 
     @model_validator(mode="after")
@@ -68,6 +72,10 @@ class Settings(BaseSettings):
         if self.log_level.lower() not in ("critical", "error", "warning", "info", "debug", "trace"):
             raise ValueError(f"SWIVEL_LOG_LEVEL {self.log_level!r} is not a log level")
         return self
+
+    @property
+    def worker_max_rss(self) -> int:
+        return self.worker_max_rss_mib * MIB
 
     @property
     def api_key_list(self) -> tuple[str, ...]:
