@@ -241,7 +241,8 @@ def _body_not_json(request: Request, errors: Sequence[Any]) -> bool:
     """FastAPI leaves a non-JSON body as bytes, which then fails as "not an object": say what is wrong."""
     media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
     is_json = media_type == "application/json" or media_type.endswith("+json")
-    return not is_json and any(tuple(e.get("loc", ())) == ("body",) for e in errors)
+    parsed = media_type in ("application/x-ndjson", "application/x-npy")  # /v1/ik/batch reads these too
+    return not (is_json or parsed) and any(tuple(e.get("loc", ())) == ("body",) for e in errors)
 
 
 def _location(loc: tuple[Any, ...]) -> str:

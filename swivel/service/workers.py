@@ -32,8 +32,8 @@ log = logging.getLogger("swivel.service")
 #: Largest body message a worker sends [bytes]: the server relays it without holding the event loop long.
 CHUNK = 1024 * 1024
 #: Scope keys a worker gets (plain data) and may send back (what the middleware and the access log read).
-SCOPE_KEYS = ("type", "http_version", "method", "scheme", "path", "raw_path", "query_string", "root_path")
-SCOPE_KEYS += ("headers", "client", "server")
+SCOPE_KEYS: tuple[str, ...] = ("type", "http_version", "method", "scheme", "path", "raw_path", "query_string")
+SCOPE_KEYS += ("root_path", "headers", "client", "server")
 RETURNED_PREFIX = "swivel."
 
 
