@@ -39,7 +39,8 @@ bench: $(DEV_STAMP)
 
 # The schemathesis contract run of `make test`, with many more examples per operation (a few minutes).
 fuzz: $(DEV_STAMP)
-	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-400} $(BIN)/pytest tests/test_contract_fuzz.py
+	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-400} SWIVEL_FUZZ_RECORD=$${SWIVEL_FUZZ_RECORD:-fuzz-record.json} \
+		$(BIN)/pytest -s tests/test_contract_fuzz.py
 
 wrk:
 	@command -v wrk >/dev/null || (apt-get update -qq && apt-get install -y -qq wrk)

@@ -7,11 +7,12 @@ from dataclasses import dataclass
 from typing import Annotated
 
 import numpy as np
-from fastapi import APIRouter, Depends, Response
+from fastapi import APIRouter, Depends, Request, Response
 
 from swivel.api import trajectory_schemas as ts
 from swivel.api.poses import parse_poses
 from swivel.api.routes import ERRORS, json_response, pose_out, resolve_model
+from swivel.api.streaming import ndjson_rows, wants_ndjson
 from swivel.api.work import Budget, Work, fields_per_sample, guarded
 from swivel.deadline import Deadline
 from swivel.errors import TooLargeError
@@ -178,9 +179,36 @@ def plan_cartesian_request(
     return Planned(model, limits, trajectory.samples, response)
 
 
-@router.post("/v1/trajectories/joint", response_model=ts.TrajectoryResponse, responses=ERRORS)
+def _answer(response: ts.TrajectoryResponse, http: Request) -> Response:
+    """JSON, or with ``Accept: application/x-ndjson`` a header line and one line per sample (streamed)."""
+    if not wants_ndjson(http):
+        return json_response(response)  # serialised here, in the worker thread
+    samples = response.samples
+    hand = None if samples.hand_pose is None else [p.model_dump() for p in samples.hand_pose]
+    columns = {"t": samples.t, "q": samples.q, "qd": samples.qd, "qdd": samples.qdd, "qddd": samples.qddd}
+    return ndjson_rows(response.model_dump(exclude={"samples"}), {**columns, "phi": samples.phi, "hand_pose": hand})
+
+
+#: The NDJSON answer in the OpenAPI document.
+_STREAMED = {
+    **ERRORS,
+    200: {
+        "description": "JSON; or with Accept: application/x-ndjson a first line with everything but the samples, "
+        "then one line per sample (t, q, qd, qdd, qddd, and phi / hand_pose when included), streamed",
+        "content": {
+            "application/x-ndjson": {
+                "schema": {"type": "string"},
+                "example": '{"duration": 1.2, "waypoint_times": [0, 1.2], "joint_names": ["A1", "..."]}\n'
+                '{"t": 0.0, "q": [0, 0, 0, 0, 0, 0, 0], "qd": ["..."], "qdd": ["..."], "qddd": ["..."]}\n',
+            }
+        },
+    },
+}
+
+
+@router.post("/v1/trajectories/joint", response_model=ts.TrajectoryResponse, responses=_STREAMED)
 def joint_trajectory(
-    request: ts.JointTrajectoryRequest, work: Annotated[Work, Depends(guarded("trajectory"))]
+    request: ts.JointTrajectoryRequest, work: Annotated[Work, Depends(guarded("trajectory"))], http: Request
 ) -> Response:
     """Time-optimal jerk-limited motion through joint waypoints (passes each exactly), sampled at a rate.
 
@@ -190,12 +218,12 @@ def joint_trajectory(
     """
     planned = plan_joint_request(request, work.deadline, work.budget)
     work.deadline.check()
-    return json_response(planned.response)  # serialised here, in the worker thread
+    return _answer(planned.response, http)
 
 
-@router.post("/v1/trajectories/cartesian", response_model=ts.TrajectoryResponse, responses=ERRORS)
+@router.post("/v1/trajectories/cartesian", response_model=ts.TrajectoryResponse, responses=_STREAMED)
 def cartesian_trajectory(
-    request: ts.CartesianTrajectoryRequest, work: Annotated[Work, Depends(guarded("trajectory"))]
+    request: ts.CartesianTrajectoryRequest, work: Annotated[Work, Depends(guarded("trajectory"))], http: Request
 ) -> Response:
     """A hand path (straight lines with slerped orientation, or a dense pose list) with a phi policy; every
     sample is an exact closed-form IK solution of a path point. A path the arm cannot follow is a 422
@@ -203,4 +231,4 @@ def cartesian_trajectory(
     ``SWIVEL_MAX_PATH_SUBSECTIONS`` sub-sections or ``SWIVEL_MAX_ANSWER_VALUES`` numbers is a 413."""
     planned = plan_cartesian_request(request, deadline=work.deadline, budget=work.budget)
     work.deadline.check()
-    return json_response(planned.response)  # serialised here, in the worker thread
+    return _answer(planned.response, http)
