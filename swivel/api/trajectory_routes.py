@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 from fastapi import APIRouter, Depends, Request, Response
@@ -185,8 +185,9 @@ def _answer(response: ts.TrajectoryResponse, http: Request) -> Response:
         return json_response(response)  # serialised here, in the worker thread
     samples = response.samples
     hand = None if samples.hand_pose is None else [p.model_dump() for p in samples.hand_pose]
-    columns = {"t": samples.t, "q": samples.q, "qd": samples.qd, "qdd": samples.qdd, "qddd": samples.qddd}
-    return ndjson_rows(response.model_dump(exclude={"samples"}), {**columns, "phi": samples.phi, "hand_pose": hand})
+    columns: dict[str, Sequence[Any] | None] = {"t": samples.t, "q": samples.q, "qd": samples.qd}
+    columns.update(qdd=samples.qdd, qddd=samples.qddd, phi=samples.phi, hand_pose=hand)
+    return ndjson_rows(response.model_dump(exclude={"samples"}), columns)
 
 
 #: The NDJSON answer in the OpenAPI document.
