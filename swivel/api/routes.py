@@ -9,11 +9,10 @@ from fastapi import APIRouter, Depends, Request, Response
 from pydantic import BaseModel
 
 from swivel.api import schemas
-from swivel.api.limits import check_count, max_batch_poses
-from swivel.api.poses import parse_pose, parse_poses
+from swivel.api.poses import parse_pose
 from swivel.api.problems import KINDS, problem_response
-from swivel.api.work import Work, body_schema, guarded, json_body
-from swivel.ik import IKAnswer, Solution, solve_ik, solve_ik_batch
+from swivel.api.work import Work, guarded
+from swivel.ik import IKAnswer, Solution, solve_ik
 from swivel.kinematics.fk import forward_kinematics
 from swivel.kinematics.limit_check import Violation, degrees_hint, describe, violations
 from swivel.kinematics.model import ArmModel
@@ -235,13 +234,6 @@ async def ik(request: schemas.IKRequest) -> Response:
     )
 
 
-def _batch_precheck(request: Request, data: Any) -> None:
-    """The pose cap, on the parsed JSON before the full validation (100,001 poses are a 413, not a 422)."""
-    poses = data.get("poses") if isinstance(data, dict) else None
-    if isinstance(poses, list):
-        check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
-
-
 def feasible_sets(feasible_phi: list[list[tuple[float, float]]] | None) -> list[schemas.FeasiblePhi]:
     """Per branch, its exact feasible phi intervals [rad] as the answers carry them."""
     return [
@@ -277,35 +269,6 @@ def batch_result(answer: IKAnswer) -> schemas.BatchResult:
     if answer.status == "ok":
         return schemas.BatchResult(status="ok", solution=solution_out(answer.solutions[0]))
     return schemas.BatchResult(status=answer.status, solution=None, detail=answer.reason())
-
-
-@router.post(
-    "/v1/ik/batch",
-    response_model=schemas.BatchResponse,
-    tags=["kinematics"],
-    summary="IK with phi optimised, for many poses (vectorised)",
-    responses=ERRORS,
-    openapi_extra=body_schema(schemas.BatchRequest),
-)
-def ik_batch(
-    work: Annotated[Work, Depends(guarded("batch"))],  # first: a slot before the body is parsed
-    request: Annotated[schemas.BatchRequest, Depends(json_body(schemas.BatchRequest, _batch_precheck))],
-) -> Response:
-    """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
-
-    With ``sequence``, each pose after the first minimises the joint distance to the previous answer, so a
-    sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
-    more is a 413 ``too-large`` naming the cap (checked before the poses are validated).
-    """
-    model = resolve_model(request.model)
-    require_srs(model)
-    poses = parse_poses(request.poses, model)
-    answers = solve_ik_batch(
-        model, poses, objective_of(request.objective), sequence=request.sequence, deadline=work.deadline
-    )
-    results = [batch_result(answer) for answer in answers]
-    work.deadline.check()
-    return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
 
 
 @router.post(
