@@ -51,10 +51,13 @@ class SegmentPlanner:
         self._lower = limits.lower - POSITION_TOLERANCE
         self._upper = limits.upper + POSITION_TOLERANCE
 
-    def _calculate(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> bool:
+    def _calculate(
+        self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...], minimum_duration: float | None = None
+    ) -> bool:
         given = self._input
         given.current_position, given.current_velocity, given.current_acceleration = (s.tolist() for s in start)
         given.target_position, given.target_velocity, given.target_acceleration = (s.tolist() for s in target)
+        given.minimum_duration = minimum_duration
         try:
             result = self._ruckig.calculate(given, self._trajectory)
         # RuntimeError, RuckigError: target states its limits cannot hold (e.g. |v| > max); ValueError: a result
@@ -81,14 +84,16 @@ class SegmentPlanner:
                 return float("inf")
         return float(self._trajectory.duration)
 
-    def segment(self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...]) -> Segment:
-        """The segment itself.
+    def segment(
+        self, start: tuple[FloatArray, ...], target: tuple[FloatArray, ...], minimum_duration: float | None = None
+    ) -> Segment:
+        """The segment itself (lasting at least ``minimum_duration`` [s] when given).
 
         Raises:
             InvalidInputError: ruckig finds no motion, or the start state needs a braking phase.
             PositionLimitError: The motion leaves the position limits (``joints`` says which).
         """
-        if not self._calculate(start, target):
+        if not self._calculate(start, target, minimum_duration):
             raise InvalidInputError(
                 "ruckig finds no jerk-limited motion between these states within these limits (a motion of more"
                 " than a few thousand seconds, or limits too extreme for its arithmetic)"
@@ -139,6 +144,19 @@ def position_range(segment: Segment, durations: FloatArray, end: FloatArray) -> 
         high,
     )
     return low, high
+
+
+def time_scaled(segment: Segment, factor: float) -> Segment:
+    """``segment`` slowed down by ``factor`` >= 1: q(t / factor), so velocity / factor, acceleration /
+    factor^2, jerk / factor^3 (the same positions, inside the same limits)."""
+    return Segment(
+        duration=segment.duration * factor,
+        phase_start=segment.phase_start * factor,
+        jerk=segment.jerk / factor**3,
+        position=segment.position,
+        velocity=segment.velocity / factor,
+        acceleration=segment.acceleration / factor**2,
+    )
 
 
 def evaluate(segment: Segment, times: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

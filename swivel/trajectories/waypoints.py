@@ -2,33 +2,26 @@
 
 Any motion through the waypoints passes each one with some velocity and acceleration; between two
 waypoints the fastest motion given those states is exactly a time-synchronised ruckig segment. So the
-time-optimal motion is the best choice of the intermediate states, and each candidate costs only a few
-ruckig calls (microseconds each). We start from stop-and-go (every state at rest) and from a heuristic
-pass-through velocity, then improve by coordinate descent on each waypoint's velocity and acceleration,
-with shrinking steps, accepting a move only if the two adjacent segments get shorter in total.
-
-Each segment may have its own limits (the Cartesian planner's path-speed bounds vary along the path); the
-state at a waypoint then respects both neighbours' limits.
+time-optimal motion is the best choice of the intermediate states (searched in
+:mod:`swivel.trajectories.waypoint_search`, from stop-and-go and a direction-keeping heuristic). A requested
+``duration`` longer than the minimum is met by stretching the fastest plan in time.
 """
 
 from __future__ import annotations
 
-import time
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from swivel.deadline import Deadline, check
+from swivel.deadline import Deadline
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import KinematicLimits, check_waypoints
-from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner
+from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner, time_scaled
+from swivel.trajectories.waypoint_search import SEARCH_TIME, JointTimes, StateSearch, descend, heuristic_velocity
 
-# Coordinate-descent step sizes, as fractions of each joint's velocity / acceleration limit.
-STEP_FRACTIONS = (0.4, 0.15, 0.05, 0.015)
-MAX_PASSES = 3
-SEARCH_TIME = 0.5  # [s] the search stops improving after this; the result is valid either way
+HEURISTIC_ROUNDS = 1
+DURATION_TOLERANCE = 1e-9  # [s] a requested duration this close to the minimum is the minimum
 
 
 @dataclass(frozen=True)
@@ -41,6 +34,7 @@ class JointTrajectory:
         waypoint_velocity, waypoint_acceleration: The state at each waypoint [rad/s], [rad/s^2], (M, dof).
         limits: The limits it was planned (and checked) against.
         stop_and_go_duration: Duration [s] of stopping at every waypoint, for comparison.
+        minimum_duration: Duration [s] of the fastest plan found (the duration unless one was requested).
     """
 
     segments: tuple[Segment, ...]
@@ -49,6 +43,7 @@ class JointTrajectory:
     waypoint_acceleration: FloatArray
     limits: KinematicLimits
     stop_and_go_duration: float = field(default=float("nan"))
+    minimum_duration: float = field(default=float("nan"))
 
     @property
     def duration(self) -> float:
@@ -60,6 +55,7 @@ class StatePlan:
     """The result of :func:`plan_states`: segments, the chosen waypoint states, the stop-and-go duration."""
 
     segments: tuple[Segment, ...]
+    points: FloatArray
     velocity: FloatArray
     acceleration: FloatArray
     stop_and_go_duration: float
@@ -81,176 +77,121 @@ def _state_array(value: object, dof: int, what: str, bound: FloatArray) -> Float
     return array
 
 
-class _Search:
-    """Total duration of the waypoint states ``velocity``/``acceleration`` (M, dof), segment by segment.
-
-    Segments in ``exact`` are evaluated with exact position extrema (those the fast screen got wrong)."""
-
-    def __init__(
-        self,
-        planners: Sequence[SegmentPlanner],
-        waypoints: FloatArray,
-        velocity: FloatArray,
-        acceleration: FloatArray,
-        exact: set[int] | None = None,
-    ):
-        self.planners, self.waypoints = planners, waypoints
-        self.velocity, self.acceleration = velocity.copy(), acceleration.copy()
-        self.exact = set() if exact is None else exact
-        limits = [p.limits for p in planners]
-        # A waypoint's state must hold in both adjacent segments: the tighter of their limits.
-        self.velocity_bound = _neighbour_min([lim.velocity for lim in limits])
-        self.acceleration_bound = _neighbour_min([lim.acceleration for lim in limits])
-        self.jerk_bound = _neighbour_min([lim.jerk for lim in limits])
-        self.durations = np.array([self.segment_duration(i) for i in range(len(waypoints) - 1)])
-
-    def state(self, i: int) -> tuple[FloatArray, FloatArray, FloatArray]:
-        return self.waypoints[i], self.velocity[i], self.acceleration[i]
-
-    def segment_duration(self, i: int) -> float:
-        return self.planners[i].duration(self.state(i), self.state(i + 1), exact=i in self.exact)
-
-    def holds_velocity(self, i: int, joint: int) -> bool:
-        """Whether the state can bring its acceleration to zero without passing the velocity limit (else
-        ruckig would need a braking phase, which leaves the limits)."""
-        acceleration = self.acceleration[i, joint]
-        coast = self.velocity[i, joint] + acceleration * abs(acceleration) / (2 * self.jerk_bound[i, joint])
-        return bool(abs(coast) <= self.velocity_bound[i, joint])
-
-    def try_move(self, values: FloatArray, i: int, joint: int, new_value: float) -> bool:
-        """Set ``values[i, joint]`` to ``new_value`` if that shortens the two segments around waypoint i."""
-        old_value = values[i, joint]
-        values[i, joint] = new_value
-        if not self.holds_velocity(i, joint):
-            values[i, joint] = old_value
-            return False
-        current = self.durations[i - 1] + self.durations[i] - 1e-12
-        before = self.segment_duration(i - 1)
-        after = self.segment_duration(i) if before < current else float("inf")  # no gain possible: skip
-        if before + after < current:
-            self.durations[i - 1], self.durations[i] = before, after
-            return True
-        values[i, joint] = old_value
-        return False
-
-
-def _neighbour_min(per_segment: list[FloatArray]) -> FloatArray:
-    """Per waypoint, the smaller of the two adjacent segments' values (the ends have one neighbour)."""
-    values = np.array(per_segment)
-    return np.minimum(np.vstack([values[:1], values]), np.vstack([values, values[-1:]]))
-
-
-def _heuristic_velocity(search: _Search) -> FloatArray:
-    """Pass-through velocities: the slower of the two adjacent mean velocities where a joint keeps its
-    direction, zero where it turns back (at the first and last waypoint the caller's states apply)."""
-    mean = np.diff(search.waypoints, axis=0) / np.maximum(search.durations, 1e-12)[:, None]
-    before, after = mean[:-1], mean[1:]
-    same_direction = np.sign(before) * np.sign(after) > 0
-    speed = np.minimum(np.minimum(np.abs(before), np.abs(after)), search.velocity_bound[1:-1])
-    velocity = search.velocity.copy()
-    velocity[1:-1] = np.where(same_direction, np.sign(before) * speed, 0.0)
-    return velocity
-
-
-def _descend(
-    search: _Search,
-    steps: tuple[float, ...],
-    passes: int,
-    frozen: set[tuple[int, int]],
-    deadline: float,
-    token: Deadline | None = None,
-) -> None:
-    interior = range(1, len(search.waypoints) - 1)
-    dof = search.waypoints.shape[1]
-    for fraction in steps:
-        for _ in range(passes):
-            if time.perf_counter() > deadline:
-                return
-            improved = False
-            for i in interior:
-                check(token)
-                for values, bounds in (
-                    (search.velocity, search.velocity_bound),
-                    (search.acceleration, search.acceleration_bound),
-                ):
-                    for joint in range(dof):
-                        if (i, joint) in frozen:
-                            continue
-                        bound = bounds[i, joint]
-                        step = fraction * bound
-                        for candidate in (values[i, joint] + step, values[i, joint] - step):
-                            if abs(candidate) <= bound and search.try_move(values, i, joint, candidate):
-                                improved = True
-                                break
-            if not improved:
-                break
+def _stuck(i: int, joints: list[int]) -> InvalidInputError:
+    return InvalidInputError(
+        f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits of joints "
+        f"{[j + 1 for j in joints]} with the given start/target states"
+    )
 
 
 def plan_states(
-    planners: Sequence[SegmentPlanner],
+    limits: KinematicLimits,
     points: FloatArray,
     velocity: FloatArray,
     acceleration: FloatArray,
     optimise: bool = True,
-    steps: tuple[float, ...] = STEP_FRACTIONS,
-    passes: int = MAX_PASSES,
     search_time: float = SEARCH_TIME,
-    token: Deadline | None = None,
+    deadline: Deadline | None = None,
 ) -> StatePlan:
-    """Segments through ``points`` (M, dof), segment i planned by ``planners[i]``, with the interior states
-    searched (the first and last rows of ``velocity``/``acceleration`` are kept).
+    """Segments through ``points`` (M, dof) with the interior states searched (the first and last rows of
+    ``velocity``/``acceleration`` are kept).
 
-    The search screens position limits with ruckig's extrema; each resulting segment is checked exactly,
-    and a segment that fails is re-searched with exact extrema (its blocked joints first put at rest at its
-    interior ends, where no motion leaves the hull of the end positions).
+    The search screens position limits with ruckig's extrema; each resulting segment is checked exactly. A
+    segment that fails is searched again with exact extrema (ruckig 0.19's can miss a turning point inside a
+    zero-jerk phase); if it still fails, its blocked joints are put at rest at its interior ends (where no
+    motion leaves the hull of the end positions) and the search repeated.
 
     Raises:
         InvalidInputError: No motion within the limits for the given first/last states.
-        DeadlineExceeded: ``token`` (the caller's deadline) expired or was cancelled.
+        DeadlineExceeded: ``deadline`` expired.
     """
-    check(token)
-    deadline = time.perf_counter() + search_time
-    search = _Search(planners, points, velocity, acceleration)
+    times, planner = JointTimes(limits), SegmentPlanner(limits)
     count = points.shape[0]
-    if not np.all(np.isfinite(search.durations)):
-        segment = int(np.argmax(~np.isfinite(search.durations)))
-        raise InvalidInputError(
-            f"no jerk-limited motion from waypoint {segment} to {segment + 1} stays inside the position limits "
-            "with the given start/target states"
-        )
+    exact: set[int] = set()
+    search = StateSearch(times, limits, points, velocity, acceleration, exact)
+    if not np.all(np.isfinite(search.table)):
+        i, joint = np.argwhere(~np.isfinite(search.table))[0]
+        raise _stuck(int(i), [int(joint)])
     stop_and_go = float(search.durations.sum())
     frozen: set[tuple[int, int]] = set()
     if optimise and count > 2:
-        guess = _Search(planners, points, _heuristic_velocity(search), acceleration)
-        if guess.durations.sum() < search.durations.sum():
-            search = guess
-        _descend(search, steps, passes, frozen, deadline, token)
+        for _ in range(HEURISTIC_ROUNDS):  # the heuristic from the best durations so far
+            guess = StateSearch(times, limits, points, heuristic_velocity(search), acceleration, exact)
+            if guess.durations.sum() < search.durations.sum():
+                search = guess
+        descend(search, frozen, search_time=search_time, deadline=deadline)
     while True:
-        check(token)
         segments: list[Segment] = []
         failed: list[tuple[int, list[int]]] = []
         for i in range(count - 1):
+            state = (points[i], search.velocity[i], search.acceleration[i])
+            target = (points[i + 1], search.velocity[i + 1], search.acceleration[i + 1])
             try:
-                segments.append(planners[i].segment(search.state(i), search.state(i + 1)))
+                segments.append(planner.segment(state, target))
             except PositionLimitError as error:
                 failed.append((i, error.joints))
         if not failed:
-            return StatePlan(tuple(segments), search.velocity, search.acceleration, stop_and_go)
+            return StatePlan(tuple(segments), points, search.velocity, search.acceleration, stop_and_go)
         for i, joints in failed:
-            if i in search.exact:  # already searched exactly and still outside: rest is the fallback
-                ends = [end for end in (i, i + 1) if 0 < end < count - 1]
-                if not ends or all((end, j) in frozen for end in ends for j in joints):
-                    raise InvalidInputError(
-                        f"no jerk-limited motion from waypoint {i} to {i + 1} stays inside the position limits "
-                        f"of joints {[j + 1 for j in joints]}"
-                    )
-                for end in ends:
-                    for joint in joints:
-                        frozen.add((end, joint))
-                        search.velocity[end, joint] = search.acceleration[end, joint] = 0.0
-            search.exact.add(i)
-        search = _Search(planners, points, search.velocity, search.acceleration, search.exact)
-        _descend(search, steps, passes, frozen, deadline, token)
+            if i not in exact:
+                exact.add(i)
+                continue
+            ends = [end for end in (i, i + 1) if 0 < end < count - 1]
+            if not ends or all((end, j) in frozen for end in ends for j in joints):
+                raise _stuck(i, joints)
+            for end in ends:
+                for joint in joints:
+                    frozen.add((end, joint))
+                    search.freeze(end, joint)
+        search = StateSearch(times, limits, points, search.velocity, search.acceleration, exact)
+        descend(search, frozen, search_time=search_time, deadline=deadline)
+
+
+def stretch(plan: StatePlan, limits: KinematicLimits, duration: float) -> StatePlan:
+    """``plan`` slowed down to last ``duration`` [s]: every interior state and segment scaled in time by
+    k = duration / minimum (velocities / k, accelerations / k^2, jerks / k^3: the same path, inside the
+    limits); a first or last segment whose given end state is not at rest is replanned by ruckig with that
+    segment's scaled duration as its minimum duration.
+
+    Raises:
+        InvalidInputError: ``duration`` is shorter than the plan's, or cannot be met exactly.
+    """
+    minimum = float(plan.waypoint_times[-1])
+    if not (np.isfinite(duration) and duration > 0):
+        raise InvalidInputError(f"duration must be positive and finite, got {duration!r}")
+    if duration < minimum - DURATION_TOLERANCE:
+        raise InvalidInputError(
+            f"duration {duration:.6g} s is shorter than the minimum {minimum:.6g} s for these waypoints and limits"
+        )
+    if duration <= minimum:
+        return plan
+    factor = duration / minimum
+    velocity, acceleration = plan.velocity / factor, plan.acceleration / factor**2
+    velocity[[0, -1]], acceleration[[0, -1]] = plan.velocity[[0, -1]], plan.acceleration[[0, -1]]
+    at_rest = ~(plan.velocity.any(axis=1) | plan.acceleration.any(axis=1))
+    at_rest[1:-1] = True  # interior states are scaled with their segments
+    planner = SegmentPlanner(limits)
+    segments = []
+    for i, segment in enumerate(plan.segments):
+        if at_rest[i] and at_rest[i + 1]:
+            segments.append(time_scaled(segment, factor))
+            continue
+        target = factor * segment.duration
+        try:
+            replanned = planner.segment(
+                (plan.points[i], velocity[i], acceleration[i]),
+                (plan.points[i + 1], velocity[i + 1], acceleration[i + 1]),
+                minimum_duration=target,
+            )
+        except (PositionLimitError, InvalidInputError):
+            replanned = None
+        if replanned is None or abs(replanned.duration - target) > DURATION_TOLERANCE:
+            raise InvalidInputError(
+                f"duration {duration:.6g} s cannot be met exactly with the given start/target states (segment {i} "
+                "cannot be stretched to its share); at rest at both ends every duration above the minimum can"
+            )
+        segments.append(replanned)
+    return StatePlan(tuple(segments), plan.points, velocity, acceleration, plan.stop_and_go_duration)
 
 
 def plan_waypoints(
@@ -261,13 +202,11 @@ def plan_waypoints(
     target_velocity: object = None,
     target_acceleration: object = None,
     optimise: bool = True,
-    search_steps: tuple[float, ...] = STEP_FRACTIONS,
-    search_passes: int = MAX_PASSES,
+    duration: float | None = None,
     search_time: float = SEARCH_TIME,
-    *,
     deadline: Deadline | None = None,
 ) -> JointTrajectory:
-    """The jerk-limited motion through every waypoint, as short as the search finds.
+    """The jerk-limited motion through every waypoint, as short as the search finds (or ``duration`` long).
 
     Args:
         waypoints: Joint configurations [rad], shape (M, dof), M >= 2, each inside the position limits.
@@ -275,17 +214,17 @@ def plan_waypoints(
         start_velocity, start_acceleration: State at the first waypoint [rad/s], [rad/s^2] (default rest).
         target_velocity, target_acceleration: State at the last waypoint (default rest).
         optimise: Choose pass-through states (True) or stop at every waypoint (False).
-        search_steps, search_passes: Coordinate-descent step sizes (fractions of each limit) and passes per
-            step size; longer searches cost time for (usually small) further gains.
+        duration: Total time [s] to take, at least the minimum: the fastest plan stretched in time.
         search_time: Time budget [s] of the search (long waypoint lists stop improving when it is spent).
-        deadline: Checked in the search's loops: past it the planning stops with DeadlineExceeded.
+        deadline: Checked in the search loops; DeadlineExceeded when it expires.
 
     Returns:
         The trajectory; it passes every waypoint exactly and never leaves the limits.
 
     Raises:
-        InvalidInputError: Waypoints or states malformed or outside the limits, or no motion within the
-            position limits from the given start or to the given target state.
+        InvalidInputError: Waypoints or states malformed or outside the limits, no motion within the
+            position limits from the given start or to the given target state, or ``duration`` shorter
+            than the minimum (the message gives the minimum).
     """
     points = check_waypoints(waypoints, limits)
     dof, count = limits.dof, points.shape[0]
@@ -294,30 +233,19 @@ def plan_waypoints(
     acceleration[0] = _state_array(start_acceleration, dof, "start_acceleration", limits.acceleration)
     velocity[-1] = _state_array(target_velocity, dof, "target_velocity", limits.velocity)
     acceleration[-1] = _state_array(target_acceleration, dof, "target_acceleration", limits.acceleration)
-    planner = SegmentPlanner(limits)
     if count == 2:  # point to point: one ruckig motion, nothing to choose (and no search set-up to pay for)
         try:
-            segment = planner.segment(
+            segment = SegmentPlanner(limits).segment(
                 (points[0], velocity[0], acceleration[0]), (points[1], velocity[1], acceleration[1])
             )
         except PositionLimitError as error:
-            raise InvalidInputError(
-                f"no jerk-limited motion from waypoint 0 to 1 stays inside the position limits of joints "
-                f"{[j + 1 for j in error.joints]} with the given start/target states"
-            ) from error
-        plan = StatePlan((segment,), velocity, acceleration, segment.duration)
+            raise _stuck(0, error.joints) from error
+        plan = StatePlan((segment,), points, velocity, acceleration, segment.duration)
     else:
-        plan = plan_states(
-            [planner] * (count - 1),
-            points,
-            velocity,
-            acceleration,
-            optimise,
-            search_steps,
-            search_passes,
-            search_time,
-            token=deadline,
-        )
+        plan = plan_states(limits, points, velocity, acceleration, optimise, search_time, deadline)
+    minimum = float(plan.waypoint_times[-1])
+    if duration is not None:
+        plan = stretch(plan, limits, duration)
     return JointTrajectory(
         segments=plan.segments,
         waypoint_times=plan.waypoint_times,
@@ -325,4 +253,5 @@ def plan_waypoints(
         waypoint_acceleration=plan.acceleration,
         limits=limits,
         stop_and_go_duration=plan.stop_and_go_duration,
+        minimum_duration=minimum,
     )
