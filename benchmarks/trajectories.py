@@ -9,13 +9,14 @@ import time
 import numpy as np
 import ruckig
 
+from benchmarks.baseline import old_waypoints
+from benchmarks.time_optimal import waypoint_reference
 from swivel import forward_kinematics, load_model
 from swivel.trajectories import PhiPolicy, limits_for, plan_cartesian, plan_waypoints, sample_joint_trajectory
 
 SEED = 20261214
 IIWA = load_model("kuka-iiwa14")
 IIWA_LIMITS = limits_for(IIWA, np.radians([85, 85, 100, 75, 130, 135, 135]), [5.0] * 7, [50.0] * 7)
-LONG_SEARCH = tuple(0.4 * 0.7**k for k in range(16))
 
 Row = tuple[str, str, str, str]
 
@@ -49,49 +50,69 @@ def _toppra_duration(waypoints: np.ndarray) -> tuple[float, bool, float]:
     return float(trajectory.duration), inside, float(jerk.max())
 
 
+def waypoint_problems(count: int, problems: int) -> list[np.ndarray]:
+    """``problems`` random sets of ``count`` iiwa14 waypoints inside the limits (fixed seed per count)."""
+    rng = np.random.default_rng(SEED + count)
+    return [rng.uniform(IIWA.lower, IIWA.upper, size=(count, 7)) for _ in range(problems)]
+
+
+def _cpu(call):  # type: ignore[no-untyped-def]
+    start = time.process_time()
+    result = call()
+    return result, time.process_time() - start
+
+
 def waypoint_rows(problems: int = 50) -> list[Row]:
-    rng = np.random.default_rng(SEED)
-    ours, longer, topp, compute, topp_inside, topp_jerk = [], [], [], [], [], []
-    for _ in range(problems):
-        waypoints = rng.uniform(IIWA.lower, IIWA.upper, size=(5, 7))
-        start = time.perf_counter()
-        trajectory = plan_waypoints(waypoints, IIWA_LIMITS)
-        compute.append(time.perf_counter() - start)
-        sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
-        stop = trajectory.stop_and_go_duration
-        ours.append(trajectory.duration / stop)
-        longer.append(
-            plan_waypoints(
-                waypoints, IIWA_LIMITS, search_steps=LONG_SEARCH, search_passes=12, search_time=60.0
-            ).duration
-            / stop
-        )
-        duration, inside, jerk = _toppra_duration(waypoints)
-        topp.append(duration / stop)
-        topp_inside.append(inside)
-        topp_jerk.append(jerk)
-    ours_a, longer_a, topp_a = np.array(ours), np.array(longer), np.array(topp)
-    spread = "median {:.3f} ({:.3f} .. {:.3f})"
+    """Swivel's planner and the one before issue 16, each against the collocation reference."""
+    rows: list[Row] = []
+    spread = "{:.4f} median, {:.4f} max"
+    for count in (5, 10):
+        ratios: dict[str, list[float]] = {"new": [], "old": []}
+        cpu: dict[str, list[float]] = {"new": [], "old": []}
+        for waypoints in waypoint_problems(count, problems):
+            reference = waypoint_reference(waypoints, IIWA_LIMITS)
+            for name, planner in (("new", plan_waypoints), ("old", old_waypoints.plan_waypoints)):
+                trajectory, seconds = _cpu(lambda planner=planner: planner(waypoints, IIWA_LIMITS))
+                sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
+                ratios[name].append(trajectory.duration / reference)
+                cpu[name].append(seconds)
+        new, old = np.array(ratios["new"]), np.array(ratios["old"])
+        rows += [
+            (
+                f"{problems} x {count} waypoints, iiwa14: Swivel",
+                f"{np.median(cpu['new']) * 1e3:.2f} ms CPU",
+                "duration / time-optimal " + spread.format(np.median(new), new.max()),
+                f"{100 * np.mean(new <= 1.02):.0f}% within 1.02x; every sample within limits (1 kHz check)",
+            ),
+            (
+                "  before issue 16 (7-DOF coordinate descent)",
+                f"{np.median(cpu['old']) * 1e3:.2f} ms CPU",
+                spread.format(np.median(old), old.max()),
+                f"speed-up {np.median(cpu['old']) / np.median(cpu['new']):.1f}x (median CPU)",
+            ),
+        ]
+    return rows
+
+
+def toppra_rows(problems: int = 50) -> list[Row]:
+    """TOPP-RA on a cubic spline through the same 5-waypoint problems (velocity and acceleration only)."""
+    topp, inside, jerk = [], [], []
+    for waypoints in waypoint_problems(5, problems):
+        duration, within, peak = _toppra_duration(waypoints)
+        topp.append(duration / waypoint_reference(waypoints, IIWA_LIMITS))
+        inside.append(within)
+        jerk.append(peak)
+    ratio = np.array(topp)
     return [
         (
-            f"{problems} x 5 waypoints, iiwa14: Swivel",
-            f"{np.median(compute) * 1e3:.1f} ms",
-            spread.format(np.median(ours_a), ours_a.min(), ours_a.max()) + " x stop-and-go",
-            "every sample within limits (1 kHz check)",
-        ),
-        (
-            "  long search (16 step sizes, 12 passes)",
+            "  TOPP-RA, cubic spline (v, a only), 5 waypoints",
             "",
-            spread.format(np.median(longer_a), longer_a.min(), longer_a.max()),
-            f"Swivel within {100 * (np.median(ours_a / longer_a) - 1):.2f}% (median)",
-        ),
-        (
-            "  TOPP-RA, cubic spline (v, a only)",
-            "",
-            spread.format(np.median(topp_a), topp_a.min(), topp_a.max()),
-            f"{100 * (1 - np.mean(topp_inside)):.0f}% leave position limits, jerk up to "
-            f"{np.median(topp_jerk):.0f}x limit (median)",
-        ),
+            "duration / time-optimal {:.3f} median ({:.3f} .. {:.3f})".format(
+                np.median(ratio), ratio.min(), ratio.max()
+            ),
+            f"{100 * (1 - np.mean(inside)):.0f}% leave position limits, jerk up to "
+            f"{np.median(jerk):.0f}x limit (median)",
+        )
     ]
 
 

@@ -15,7 +15,6 @@ corner); with ``none`` the poses are one dense path travelled without stopping.
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -23,7 +22,7 @@ from typing import Literal
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from swivel.deadline import Deadline, check
+from swivel.deadline import Deadline
 from swivel.errors import InvalidInputError, PathError
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
@@ -31,10 +30,9 @@ from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import Objective, resolve
 from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.path import PosePath, pose_path
+from swivel.trajectories.path_timing import PathDerivatives, PathTiming, limit_excess, optimal_timing
 from swivel.trajectories.samples import Samples, check_limits, sample_times
 from swivel.trajectories.sampling_kernel import follow_branches, nearest_branches
-from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
-from swivel.trajectories.waypoints import plan_states
 
 GRID_SPACING = 5e-4  # [m of path parameter] between grid points
 MIN_GRID_INTERVALS = 64
@@ -43,10 +41,7 @@ MAX_GRID_POINTS = 200_000
 # (a faster path), a finer one follows the optimum (and the feasible set) more closely.
 PHI_SPACINGS = (5e-2, 2e-2, 5e-3)
 MIN_PHI_INTERVALS = 8
-SUBSECTION_LENGTH = 0.02  # [m of path parameter] each with its own path-speed bounds
-MAX_SUBSECTIONS = 64  # per section
 JUMP = 0.05  # [rad] a joint step between neighbouring grid points larger than this is a discontinuity
-DERIVATIVE_MARGIN = 1.01  # grid derivative bounds are inflated by this factor
 
 PhiPolicyKind = Literal["fixed", "interpolate", "closest_q", "max_margin"]
 Interpolation = Literal["linear", "none"]
@@ -222,18 +217,12 @@ def _branch_and_phi(
 
 
 def _solve_grid(
-    model: ArmModel,
-    path: PosePath,
-    sections: list[tuple[float, float]],
-    policy: PhiPolicy,
-    q0: FloatArray | None,
-    token: Deadline | None = None,
+    model: ArmModel, path: PosePath, sections: list[tuple[float, float]], policy: PhiPolicy, q0: FloatArray | None
 ) -> tuple[int, _Grid]:
     s, section = _grid_s(sections)
     poses = path.at(s)
     spacings = PHI_SPACINGS if policy.kind in ("closest_q", "max_margin") else PHI_SPACINGS[-1:]
     for attempt, spacing in enumerate(spacings):
-        check(token)
         try:
             branch, phi = _branch_and_phi(model, path, s, section, poses, policy, q0, spacing)
             return branch, _follow(model, path, s, section, poses, branch, phi, len(sections))
@@ -281,43 +270,30 @@ def _follow(
     return _Grid(s, section, phi, q, (derivatives[0], derivatives[1], derivatives[2]))
 
 
-def _path_speed_bounds(
-    d1: FloatArray, d2: FloatArray, d3: FloatArray, velocity: FloatArray, acceleration: FloatArray, jerk: FloatArray
-) -> tuple[float, float, float]:
-    """Bounds (sd, sdd, sddd) such that every coordinate with derivative bounds d1, d2, d3 along s stays
-    within its velocity, acceleration and jerk: half of the acceleration and a quarter of the jerk are
-    kept for the curvature terms."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        speed = np.min(np.concatenate([velocity / d1, np.sqrt(0.5 * acceleration / d2), np.cbrt(0.25 * jerk / d3)]))
-        accel = np.min(np.concatenate([(acceleration - d2 * speed**2) / d1, 0.25 * jerk / (3 * d2 * speed)]))
-        jerk_s = np.min((jerk - d3 * speed**3 - 3 * d2 * speed * accel) / d1)
-    bounds = (float(speed), float(accel), float(jerk_s))
-    if not all(np.isfinite(b) and b > 0 for b in bounds):
-        raise InvalidInputError("the path does not move the arm: no finite path-speed bound")
-    return bounds
-
-
 @dataclass(frozen=True)
 class _PathMotion:
-    """s(t): 1-D jerk-limited segments through sub-section knots, at rest at every section end."""
+    """s(t) section after section, each from rest to rest (:mod:`swivel.trajectories.path_timing`)."""
 
-    segments: tuple[Segment, ...]
-    starts: FloatArray  # start time of each segment [s], plus the end time
-    knots: FloatArray  # s at the start of each segment, plus the end
-    section: np.ndarray  # section index per segment
+    timings: tuple[PathTiming, ...]
+
+    @property
+    def ends(self) -> FloatArray:
+        """Start time of each section [s], plus the end time."""
+        return np.concatenate([[0.0], np.cumsum([t.duration for t in self.timings])])
 
     @property
     def duration(self) -> float:
-        return float(self.starts[-1])
+        return float(self.ends[-1])
 
     def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
-        """Segment index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
-        index = np.clip(np.searchsorted(self.starts, times, side="right") - 1, 0, len(self.segments) - 1)
+        """Section index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
+        ends = self.ends
+        index = np.clip(np.searchsorted(ends, times, side="right") - 1, 0, len(self.timings) - 1)
         motion = np.zeros((times.size, 4))
-        for i, segment in enumerate(self.segments):
+        for i, timing in enumerate(self.timings):
             rows = index == i
             if rows.any():
-                motion[rows] = np.hstack(evaluate(segment, times[rows] - self.starts[i]))
+                motion[rows] = timing.at(times[rows] - ends[i])
         return index, motion
 
     def times_at(self, s_targets: FloatArray) -> FloatArray:
@@ -333,77 +309,27 @@ class _PathMotion:
         return times
 
 
-def _sub_knots(start: float, end: float) -> FloatArray:
-    count = int(np.clip(np.ceil((end - start) / SUBSECTION_LENGTH), 1, MAX_SUBSECTIONS))
-    return np.linspace(start, end, count + 1)
-
-
-def _path_limits(
-    grid: _Grid,
-    rows: np.ndarray,
-    start: float,
-    end: float,
-    limits: KinematicLimits,
-    cartesian: CartesianLimits,
-    hand: FloatArray,
-) -> KinematicLimits:
-    """Limits on (s, sd, sdd, sddd) over [start, end] from the grid rows there."""
-    d1, d2, d3 = (DERIVATIVE_MARGIN * np.abs(d[rows]).max(axis=0) for d in grid.dq)
-    velocity, acceleration, jerk = limits.velocity, limits.acceleration, limits.jerk
-    if cartesian.speed is not None or cartesian.acceleration is not None:
-        norms = [DERIVATIVE_MARGIN * np.linalg.norm(v[rows], axis=1).max() for v in hand]
-        d1, d2, d3 = np.append(d1, norms[0]), np.append(d2, norms[1]), np.append(d3, 0.0)
-        velocity = np.append(velocity, cartesian.speed or np.inf)
-        acceleration = np.append(acceleration, cartesian.acceleration or np.inf)
-        jerk = np.append(jerk, np.inf)
-    speed, accel, jerk_s = _path_speed_bounds(d1, d2, d3, velocity, acceleration, jerk)
-    return KinematicLimits(
-        lower=np.array([start]),
-        upper=np.array([end]),
-        velocity=np.array([speed]),
-        acceleration=np.array([accel]),
-        jerk=np.array([jerk_s]),
-        names=("path",),
-    )
-
-
 def _path_motion(
     grid: _Grid,
-    sections: list[tuple[float, float]],
+    hand: list[FloatArray],
     limits: KinematicLimits,
     cartesian: CartesianLimits,
-    hand: FloatArray,
-    token: Deadline | None = None,
+    deadline: Deadline | None,
 ) -> _PathMotion:
-    """Each section split into sub-sections with their own path-speed bounds, joined without stopping
-    (the multi-waypoint planner in one dimension), at rest at the section ends."""
-    segments: list[Segment] = []
-    knots: list[float] = []
-    owners: list[int] = []
-    for index, (start, end) in enumerate(sections):
-        check(token)
-        on_section = grid.section == index
-        sub = _sub_knots(start, end)
-        planners = []
-        for lo, hi in itertools.pairwise(sub):
-            # grid rows covering [lo, hi], one beyond each end: the bounds hold across the knots too
-            inside = np.flatnonzero(on_section & (grid.s >= lo) & (grid.s <= hi))
-            rows = np.zeros_like(on_section)
-            rows[max(inside[0] - 1, int(np.flatnonzero(on_section)[0])) : inside[-1] + 2] = True
-            rows &= on_section
-            planners.append(SegmentPlanner(_path_limits(grid, rows, lo, hi, limits, cartesian, hand)))
-        zeros = np.zeros((sub.size, 1))
-        plan = plan_states(planners, sub[:, None], zeros, zeros.copy(), token=token)
-        segments += plan.segments
-        knots += sub[:-1].tolist()
-        owners += [index] * len(plan.segments)
-    durations = np.array([segment.duration for segment in segments])
-    return _PathMotion(
-        segments=tuple(segments),
-        starts=np.concatenate([[0.0], np.cumsum(durations)]),
-        knots=np.array([*knots, sections[-1][1]]),
-        section=np.array(owners),
-    )
+    """Each section's time-optimal s(t) (collocation), stretched until it is inside every limit."""
+    timings = []
+    for index in range(int(grid.section.max()) + 1):
+        rows = grid.section == index
+        derivatives = PathDerivatives(grid.s[rows], *(d[rows] for d in grid.dq), hand[0][rows], hand[1][rows])
+        bounds = (cartesian.speed, cartesian.acceleration)
+        timing = optimal_timing(derivatives, limits, *bounds, deadline=deadline)
+        for _ in range(3):  # the excess is measured on the stretched motion itself: once is (almost) always enough
+            excess = limit_excess(derivatives, timing, limits, *bounds)
+            if excess <= 1.0:
+                break
+            timing = timing.slowed(excess * (1 + 1e-9))
+        timings.append(timing)
+    return _PathMotion(tuple(timings))
 
 
 def plan_cartesian(
@@ -416,9 +342,7 @@ def plan_cartesian(
     cartesian_limits: CartesianLimits | None = None,
     sample_rate: float = 100.0,
     progress: Callable[[float], None] | None = None,
-    *,
     deadline: Deadline | None = None,
-    max_samples: int | None = None,
 ) -> CartesianTrajectory:
     """A jerk-limited motion of the hand along a path through ``poses``, every sample an exact IK solution.
 
@@ -432,8 +356,7 @@ def plan_cartesian(
         cartesian_limits: Optional hand speed [m/s] and acceleration [m/s^2] bounds.
         sample_rate: Output rate [Hz].
         progress: Called with the fraction done, for progress bars.
-        deadline: Checked in the planning loops: past it the planning stops with DeadlineExceeded.
-        max_samples: Cap on the samples (a TooLargeError past it, before they are computed).
+        deadline: Checked between the planning steps and given to the solver as its time budget.
 
     Raises:
         PathError: The path cannot be followed (where and why in the message and attributes).
@@ -449,32 +372,26 @@ def plan_cartesian(
             raise InvalidInputError(f"q0 must have {model.dof} finite values, got shape {reference.shape}")
     path = pose_path(np.asarray(poses, dtype=float))
     sections = _sections(path, interpolation)
-    branch, grid = _solve_grid(model, path, sections, policy, reference, deadline)
-    check(deadline)
+    branch, grid = _solve_grid(model, path, sections, policy, reference)
     report(0.4)
     hand_grid = path.at(grid.s)[:, :3, 3]
-    hand_derivatives = []
-    if cartesian.speed is not None or cartesian.acceleration is not None:
-        p1 = np.zeros_like(hand_grid)
-        p2 = np.zeros_like(hand_grid)
-        for index in range(len(sections)):
-            rows = grid.section == index
-            p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
-            p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
-        hand_derivatives = [p1, p2]
-    motion = _path_motion(grid, sections, limits, cartesian, np.array(hand_derivatives), deadline)
+    p1, p2 = np.zeros_like(hand_grid), np.zeros_like(hand_grid)
+    for index in range(len(sections)):
+        rows = grid.section == index
+        p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
+        p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
+    if deadline is not None:
+        deadline.check()
+    motion = _path_motion(grid, [p1, p2], limits, cartesian, deadline)
     report(0.5)
-    section_ends = np.concatenate(
-        [[0.0], [motion.starts[np.flatnonzero(motion.section == i)[-1] + 1] for i in range(len(sections))]]
-    )
+    section_ends = motion.ends
     if interpolation == "linear":
         waypoint_times = section_ends
     else:
         waypoint_times = motion.times_at(path.knots)
         waypoint_times[0], waypoint_times[-1] = 0.0, motion.duration
-    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate, max_samples)
-    segment_of, values = motion.at(times)
-    section_of = motion.section[segment_of]
+    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate)
+    section_of, values = motion.at(times)
     s, sd, sdd, sddd = values.T
     s = np.clip(s, 0.0, path.length)
     hand_poses = path.at(s)
