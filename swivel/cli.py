@@ -389,7 +389,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from swivel.plots import trajectory_plot
     from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
 
-    kind, request = _plan_request(_read_json(args.spec, "spec"))
+    spec = _read_json(args.spec, "spec")
+    if args.duration is not None:
+        if not isinstance(spec, dict) or spec.get("type") != "joint":
+            raise CLIError('--duration applies to joint plans (a spec with "type": "joint")')
+        spec = {**spec, "duration": args.duration}
+    kind, request = _plan_request(spec)
     out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
     if out_format not in (*FORMATS, "trc"):
         raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
@@ -427,7 +432,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
         text = to_json(response.model_dump(exclude_none=True))
     _write(args.output, text.encode())
     if image_format is not None:
-        _write(args.plot, trajectory_plot(names, planned.samples, planned.limits, image_format))
+        plot = trajectory_plot(names, planned.samples, planned.limits, image_format, planned.phi, planned.hand_speed)
+        _write(args.plot, plot)
     if args.output:
         print(
             f"{kind} trajectory: {response.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
@@ -567,9 +573,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="csv/mot columns: the model's joints (default) or the MoBL-ARMS coordinates of each sample",
     )
     plan.add_argument("-o", "--output", help="output file (default stdout)")
-    plan.add_argument("--plot", help="also write q, qd, qdd against time with the limits to this .png or .svg")
+    plan.add_argument(
+        "--plot",
+        help="also write q, qd, qdd against time with the limits (Cartesian: and hand speed, phi) to a .png or .svg",
+    )
     plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")
     plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
+    plan.add_argument(
+        "--duration", type=float, help="joint plans: total time [s], at least the minimum (the plan is stretched)"
+    )
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
     plan.set_defaults(func=cmd_plan)
 

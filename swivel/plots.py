@@ -68,23 +68,38 @@ def sweep_plot(model: ArmModel, sweep: Sweep, image_format: str = "png") -> byte
 
 
 def trajectory_plot(
-    names: Sequence[str], samples: Samples, limits: KinematicLimits | None = None, image_format: str = "png"
+    names: Sequence[str],
+    samples: Samples,
+    limits: KinematicLimits | None = None,
+    image_format: str = "png",
+    phi: np.ndarray | None = None,
+    hand_speed: np.ndarray | None = None,
 ) -> bytes:
-    """Three panels against time: q [deg], qd [deg/s], qdd [deg/s^2] of every joint, each joint's limits
-    (position, velocity, acceleration) drawn dashed in its colour."""
+    """Panels against time: q [deg], qd [deg/s], qdd [deg/s^2] of every joint, each joint's limits
+    (position, velocity, acceleration) drawn dashed in its colour; for Cartesian plans also the hand speed
+    [m/s] and the swivel angle phi [deg] when given (one value per sample)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True, constrained_layout=True)
+    extra = [
+        (label, values) for label, values in (("hand speed [m/s]", hand_speed), ("φ [deg]", phi)) if values is not None
+    ]
+    figure, axes = plt.subplots(
+        3 + len(extra), 1, figsize=(10, 9 + 2.5 * len(extra)), sharex=True, constrained_layout=True
+    )
     colours = plt.get_cmap("tab10")
     panels = (
         ("q [deg]", samples.q, None if limits is None else (limits.lower, limits.upper)),
         ("qd [deg/s]", samples.qd, None if limits is None else (-limits.velocity, limits.velocity)),
         ("qdd [deg/s²]", samples.qdd, None if limits is None else (-limits.acceleration, limits.acceleration)),
     )
-    for axis, (label, values, bound) in zip(axes, panels, strict=True):
+    for axis, (label, values) in zip(axes[3:], extra, strict=True):
+        axis.plot(samples.t, np.degrees(np.unwrap(values)) if label.startswith("φ") else values, color="black")
+        axis.set_ylabel(label)
+        axis.grid(True, alpha=0.3)
+    for axis, (label, values, bound) in zip(axes[:3], panels, strict=True):
         for joint, name in enumerate(names):
             axis.plot(samples.t, np.degrees(values[:, joint]), color=colours(joint), linewidth=1.2, label=name)
             for value in () if bound is None else (bound[0][joint], bound[1][joint]):

@@ -59,6 +59,8 @@ class Planned:
     limits: KinematicLimits
     samples: Samples
     response: ts.TrajectoryResponse
+    phi: np.ndarray | None = None  # Cartesian plans: swivel angle [rad] per sample
+    hand_speed: np.ndarray | None = None  # Cartesian plans: hand speed [m/s] per sample
 
 
 def path_subsections(poses: np.ndarray, interpolation: str) -> int:
@@ -99,6 +101,7 @@ def plan_joint_request(
         target_acceleration=target.acceleration,
         optimise=request.optimise,
         deadline=deadline,
+        duration=request.duration,
     )
     try:
         samples = sample_joint_trajectory(
@@ -118,6 +121,7 @@ def plan_joint_request(
         joint_names=model.joint_names,
         samples=_samples_out(samples, phi, hand),
         stop_and_go_duration=trajectory.stop_and_go_duration,
+        minimum_duration=trajectory.minimum_duration,
     )
     return Planned(model, limits, samples, response)
 
@@ -175,7 +179,7 @@ def plan_cartesian_request(
         ),
         branch=trajectory.branch,
     )
-    return Planned(model, limits, trajectory.samples, response)
+    return Planned(model, limits, trajectory.samples, response, trajectory.phi, trajectory.hand_speed)
 
 
 @router.post("/v1/trajectories/joint", response_model=ts.TrajectoryResponse, responses=ERRORS)

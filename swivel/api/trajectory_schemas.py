@@ -57,6 +57,13 @@ class JointTrajectoryRequest(Strict):
     start: StateSpec | None = Field(None, description="state at the first waypoint (default rest)")
     target: StateSpec | None = Field(None, description="state at the last waypoint (default rest)")
     optimise: bool = Field(True, description="choose pass-through velocities (false: stop at every waypoint)")
+    duration: float | None = Field(
+        None,
+        gt=0,
+        le=1e6,
+        description="total time to take [s], at least the minimum (the fastest plan is stretched in time); "
+        "a shorter one is a 422 giving the minimum",
+    )
     sample_rate: float = Field(100.0, gt=0, le=10_000, description="[Hz]")
     include: list[Include] = Field(default_factory=list, description="extra per-sample outputs")
 
@@ -146,4 +153,5 @@ class TrajectoryResponse(BaseModel):
     stop_and_go_duration: float | None = Field(
         None, description="joint plans: duration if stopping at each waypoint [s]"
     )
+    minimum_duration: float | None = Field(None, description="joint plans: duration of the fastest plan found [s]")
     branch: int | None = Field(None, description="Cartesian plans: the closed-form branch followed")

@@ -4,11 +4,10 @@ Planning in three steps. (1) A dense grid along the path (GRID_SPACING apart) is
 point on the branch nearest the previous one, so a crossing of a wrist or shoulder gimbal is followed),
 phi chosen by the policy; the grid gives q(s) and its derivatives along the path parameter s and shows
 where the path is unreachable, blocked or crosses a singularity. (2) The path speed s(t) of each section
-is a jerk-limited motion in one dimension through sub-sections of SUBSECTION_LENGTH, each with bounds on
-sd, sdd, sddd chosen so that qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd
-stay inside the joint limits everywhere on it (conservative within a sub-section), joined without stopping
-by the multi-waypoint planner. (3) Each sample time is mapped to s, the hand pose there is solved exactly at
-the interpolated phi, on the branch nearest the grid's configuration.
+is the time-optimal jerk-limited motion along it (:mod:`swivel.trajectories.path_timing`: collocation with
+every joint's velocity, acceleration and jerk and the hand's speed and acceleration bounded, then stretched
+in time until a dense check finds every limit held). (3) Each sample time is mapped to s, the hand pose
+there is solved exactly at the interpolated phi, on the branch nearest the grid's configuration.
 With ``linear`` interpolation each straight piece is a section (the hand stops at each given pose, a
 corner); with ``none`` the poses are one dense path travelled without stopping.
 """
@@ -30,7 +29,7 @@ from swivel.solvers.closed_form import solve_at_phi
 from swivel.solvers.redundancy import Objective, resolve
 from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.path import PosePath, pose_path
-from swivel.trajectories.path_timing import PathDerivatives, PathTiming, limit_excess, optimal_timing
+from swivel.trajectories.path_timing import PathDerivatives, PathMotion, limit_excess, optimal_timing
 from swivel.trajectories.samples import Samples, check_limits, sample_times
 from swivel.trajectories.sampling_kernel import follow_branches, nearest_branches
 
@@ -85,6 +84,7 @@ class CartesianTrajectory:
             joint space; through a wrist or shoulder gimbal (theta6 or theta2 through 0) the branch label of
             the configuration flips while its joint values do not jump.
         length: Path length [m of path parameter].
+        hand_speed: Translational speed of the hand [m/s] per sample.
     """
 
     samples: Samples
@@ -93,6 +93,7 @@ class CartesianTrajectory:
     hand_poses: FloatArray
     branch: int
     length: float
+    hand_speed: FloatArray
 
     @property
     def duration(self) -> float:
@@ -270,57 +271,19 @@ def _follow(
     return _Grid(s, section, phi, q, (derivatives[0], derivatives[1], derivatives[2]))
 
 
-@dataclass(frozen=True)
-class _PathMotion:
-    """s(t) section after section, each from rest to rest (:mod:`swivel.trajectories.path_timing`)."""
-
-    timings: tuple[PathTiming, ...]
-
-    @property
-    def ends(self) -> FloatArray:
-        """Start time of each section [s], plus the end time."""
-        return np.concatenate([[0.0], np.cumsum([t.duration for t in self.timings])])
-
-    @property
-    def duration(self) -> float:
-        return float(self.ends[-1])
-
-    def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
-        """Section index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
-        ends = self.ends
-        index = np.clip(np.searchsorted(ends, times, side="right") - 1, 0, len(self.timings) - 1)
-        motion = np.zeros((times.size, 4))
-        for i, timing in enumerate(self.timings):
-            rows = index == i
-            if rows.any():
-                motion[rows] = timing.at(times[rows] - ends[i])
-        return index, motion
-
-    def times_at(self, s_targets: FloatArray) -> FloatArray:
-        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
-        fine = np.linspace(0.0, self.duration, 50_001)
-        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
-        times = np.interp(s_targets, s_fine, fine)
-        for _ in range(3):  # Newton on s(t) = target
-            s, sd = self.at(times)[1][:, :2].T
-            times = np.clip(
-                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
-            )
-        return times
-
-
 def _path_motion(
     grid: _Grid,
     hand: list[FloatArray],
     limits: KinematicLimits,
     cartesian: CartesianLimits,
     deadline: Deadline | None,
-) -> _PathMotion:
+) -> PathMotion:
     """Each section's time-optimal s(t) (collocation), stretched until it is inside every limit."""
     timings = []
     for index in range(int(grid.section.max()) + 1):
         rows = grid.section == index
-        derivatives = PathDerivatives(grid.s[rows], *(d[rows] for d in grid.dq), hand[0][rows], hand[1][rows])
+        d1, d2, d3 = (d[rows] for d in grid.dq)
+        derivatives = PathDerivatives(grid.s[rows], d1, d2, d3, hand[0][rows], hand[1][rows])
         bounds = (cartesian.speed, cartesian.acceleration)
         timing = optimal_timing(derivatives, limits, *bounds, deadline=deadline)
         for _ in range(3):  # the excess is measured on the stretched motion itself: once is (almost) always enough
@@ -329,7 +292,7 @@ def _path_motion(
                 break
             timing = timing.slowed(excess * (1 + 1e-9))
         timings.append(timing)
-    return _PathMotion(tuple(timings))
+    return PathMotion(tuple(timings))
 
 
 def plan_cartesian(
@@ -396,12 +359,13 @@ def plan_cartesian(
     s = np.clip(s, 0.0, path.length)
     hand_poses = path.at(s)
     # Interpolate along the section each sample belongs to (section ends repeat an s value on the grid).
-    phi = np.empty(times.size)
+    phi, speed_along = np.empty(times.size), np.empty(times.size)
     q_guess = np.empty((times.size, model.dof))
     derivatives = [np.empty((times.size, model.dof)) for _ in range(3)]
     for i in range(len(sections)):
         rows, grid_rows = section_of == i, grid.section == i
         phi[rows] = np.interp(s[rows], grid.s[grid_rows], grid.phi[grid_rows])
+        speed_along[rows] = np.interp(s[rows], grid.s[grid_rows], np.linalg.norm(p1[grid_rows], axis=1))
         for target, values in zip([q_guess, *derivatives], [grid.q, *grid.dq], strict=True):
             for joint in range(model.dof):
                 target[rows, joint] = np.interp(s[rows], grid.s[grid_rows], values[grid_rows, joint])
@@ -428,4 +392,5 @@ def plan_cartesian(
         hand_poses=hand_poses,
         branch=branch,
         length=path.length,
+        hand_speed=speed_along * sd,
     )

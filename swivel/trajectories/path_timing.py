@@ -15,6 +15,7 @@ should IPOPT fail.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -106,7 +107,7 @@ def _land_exactly(h: FloatArray, u: FloatArray, length: float) -> FloatArray:
         unit[k] = 1.0
         effect[:, k] = _integrate(h, unit)[-1]
     miss = np.array([length, 0.0, 0.0]) - _integrate(h, u)[-1]
-    return u + effect.T @ np.linalg.lstsq(effect @ effect.T, miss, rcond=None)[0]
+    return np.asarray(u + effect.T @ np.linalg.lstsq(effect @ effect.T, miss, rcond=None)[0], dtype=float)
 
 
 def speed_bounds(
@@ -180,11 +181,12 @@ def optimal_timing(
     s_nodes = np.linspace(path.s[0], path.s[-1], nodes + 1)
     length = float(s_nodes[-1] - s_nodes[0])
     h0, state0 = _resampled(start, s_nodes - s_nodes[0])
+    h0 = np.maximum(h0, 1e-6)
     d1, d2, d3, p1, p2 = path.at(s_nodes)
     opti = ca.Opti()
     h, sd, sdd, u = opti.variable(nodes), opti.variable(nodes + 1), opti.variable(nodes + 1), opti.variable(nodes)
     step = np.diff(s_nodes)
-    opti.subject_to(step == h * sd[:-1] + h**2 / 2 * sdd[:-1] + h**3 / 6 * u)
+    opti.subject_to(h * sd[:-1] + h**2 / 2 * sdd[:-1] + h**3 / 6 * u == ca.DM(step))
     opti.subject_to(sd[1:] == sd[:-1] + h * sdd[:-1] + h**2 / 2 * u)
     opti.subject_to(sdd[1:] == sdd[:-1] + h * u)
     for x in (sd, sdd):
@@ -204,7 +206,7 @@ def optimal_timing(
         for jerk_s in (u_before, u_after):
             opti.subject_to(opti.bounded(-limits.jerk[j], curvature + d1[:, j] * jerk_s, limits.jerk[j]))
     if hand_acceleration is not None:
-        hand = [p2[:, i] * sd**2 + p1[:, i] * sdd for i in range(3)]
+        hand = [ca.DM(p2[:, i]) * sd**2 + ca.DM(p1[:, i]) * sdd for i in range(3)]
         opti.subject_to(hand[0] ** 2 + hand[1] ** 2 + hand[2] ** 2 <= hand_acceleration**2)
     opti.minimize(ca.sum1(h))
     opti.set_initial(h, h0)
@@ -212,7 +214,7 @@ def optimal_timing(
     opti.set_initial(sdd, state0[:, 2])
     opti.set_initial(u, np.diff(state0[:, 2]) / h0)
     budget = SOLVER_TIME if deadline is None else max(min(SOLVER_TIME, deadline.remaining()), 1e-3)
-    options = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 500}
+    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 500}
     opti.solver("ipopt", {"print_time": False, "expand": True}, options)
     try:
         solution = opti.solve()
@@ -237,8 +239,11 @@ def limit_excess(
     hand_acceleration: float | None = None,
     samples: int = 4000,
 ) -> float:
-    """The smallest time stretch (>= 1) that brings ``timing`` inside every limit on a dense time grid."""
+    """The smallest time stretch (>= 1) that brings ``timing`` inside every limit on a dense time grid and at
+    the instants it passes each grid point of ``path`` (between those the derivatives are interpolated)."""
     times = np.union1d(np.linspace(0.0, timing.duration, samples), timing.starts * timing.stretch)
+    passing = np.maximum.accumulate(timing.at(times)[:, 0])  # and the instants s passes each grid point
+    times = np.union1d(times, np.interp(path.s, passing, times))
     s, sd, sdd, sddd = timing.at(times).T
     d1, d2, d3, p1, p2 = path.at(np.clip(s, path.s[0], path.s[-1]))
     sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
@@ -252,3 +257,42 @@ def limit_excess(
     if hand_acceleration is not None:
         ratios.append(np.sqrt([np.linalg.norm(p2 * sd**2 + p1 * sdd, axis=1).max() / hand_acceleration]))
     return max(1.0, float(np.max(np.concatenate(ratios))))
+
+
+@dataclass(frozen=True)
+class PathMotion:
+    """s(t) section after section, each from rest to rest (:mod:`swivel.trajectories.path_timing`)."""
+
+    timings: tuple[PathTiming, ...]
+
+    @property
+    def ends(self) -> FloatArray:
+        """Start time of each section [s], plus the end time."""
+        return np.concatenate([[0.0], np.cumsum([t.duration for t in self.timings])])
+
+    @property
+    def duration(self) -> float:
+        return float(self.ends[-1])
+
+    def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
+        """Section index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
+        ends = self.ends
+        index = np.clip(np.searchsorted(ends, times, side="right") - 1, 0, len(self.timings) - 1)
+        motion = np.zeros((times.size, 4))
+        for i, timing in enumerate(self.timings):
+            rows = index == i
+            if rows.any():
+                motion[rows] = timing.at(times[rows] - ends[i])
+        return index, motion
+
+    def times_at(self, s_targets: FloatArray) -> FloatArray:
+        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
+        fine = np.linspace(0.0, self.duration, 50_001)
+        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
+        times = np.interp(s_targets, s_fine, fine)
+        for _ in range(3):  # Newton on s(t) = target
+            s, sd = self.at(times)[1][:, :2].T
+            times = np.clip(
+                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
+            )
+        return times

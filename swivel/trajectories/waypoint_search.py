@@ -143,7 +143,7 @@ class StateSearch:
         ruckig would need a braking phase, which leaves the limits)."""
         acceleration = self.states[2][joint][i]
         coast = self.states[1][joint][i] + acceleration * abs(acceleration) / (2 * self.jerk[joint])
-        return abs(coast) <= self.bounds[0][joint]
+        return bool(abs(coast) <= self.bounds[0][joint])
 
     def try_move(self, kind: int, i: int, joint: int, new_value: float) -> bool:
         """Set the velocity (``kind`` 1) or acceleration (2) of ``joint`` at interior waypoint i to

@@ -168,7 +168,7 @@ def stretch(plan: StatePlan, limits: KinematicLimits, duration: float) -> StateP
     factor = duration / minimum
     velocity, acceleration = plan.velocity / factor, plan.acceleration / factor**2
     velocity[[0, -1]], acceleration[[0, -1]] = plan.velocity[[0, -1]], plan.acceleration[[0, -1]]
-    at_rest = ~(plan.velocity.any(axis=1) | plan.acceleration.any(axis=1))
+    at_rest = np.asarray(~(plan.velocity.any(axis=1) | plan.acceleration.any(axis=1)), dtype=bool)
     at_rest[1:-1] = True  # interior states are scaled with their segments
     planner = SegmentPlanner(limits)
     segments = []
