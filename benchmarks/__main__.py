@@ -202,7 +202,13 @@ def closed_form_rows() -> list[tuple[str, str, str, str]]:
 def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
-    trajectory_rows = trajectories.waypoint_rows() + trajectories.point_to_point_rows() + trajectories.cartesian_rows()
+    trajectory_rows = (
+        trajectories.waypoint_rows()
+        + trajectories.toppra_rows()
+        + trajectories.point_to_point_rows()
+        + trajectories.cartesian_optimality_rows()
+        + trajectories.cartesian_rows()
+    )
     _print(trajectory_rows, ("trajectories", "compute", "result", "check / ratio"))
     _print(numeric_rows(), NUMERIC_HEADER)  # IPOPT / mink vs TRAC-IK (size: SWIVEL_BENCH_POSES)
     _print(service_rows(), ("service, whole app in-process", "per request", "baseline", "ratio / check"))

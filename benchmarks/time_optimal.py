@@ -1,9 +1,14 @@
 """Time-optimal references for the trajectory benchmarks: direct collocation with CasADi + IPOPT.
 
+Cartesian paths: the planner's own collocation with four times the nodes (limits at nodes 0.5-1 mm apart,
+nothing stretched: if anything slightly optimistic), and TOPP-RA (joint velocity and acceleration only, no jerk,
+no hand speed, on a spline through the same joint path), a lower bound of the jerk-limited optimum.
+
 Waypoints: each segment between two waypoints has its own duration T_k split into N equal intervals of
 constant jerk per joint; positions, velocities and accelerations are integrated exactly; velocity,
 acceleration and position bounds hold at the nodes (acceleration is linear within an interval, so its
-bound holds everywhere), jerk bounds everywhere; minimise sum T_k. Started from stop-and-go. Results are cached on disk (a solve takes seconds).
+bound holds everywhere), jerk bounds everywhere; minimise sum T_k. Started from stop-and-go.
+Results are cached on disk (a solve takes seconds).
 """
 
 from __future__ import annotations
@@ -17,6 +22,8 @@ import casadi as ca
 import numpy as np
 
 from swivel.trajectories import KinematicLimits, plan_waypoints, sample_joint_trajectory
+from swivel.trajectories.path import pose_path
+from swivel.trajectories.path_timing import NODES, PathDerivatives, optimal_timing
 from swivel.trajectories.waypoints import JointTrajectory
 
 INTERVALS = 30  # per segment
@@ -46,7 +53,10 @@ def _initial(trajectory: JointTrajectory, intervals: int) -> tuple[np.ndarray, n
     samples = sample_joint_trajectory(trajectory, 1000.0)
     durations = np.diff(trajectory.waypoint_times)
     times = np.concatenate(
-        [start + d * np.arange(intervals) / intervals for start, d in zip(trajectory.waypoint_times, durations)]
+        [
+            start + d * np.arange(intervals) / intervals
+            for start, d in zip(trajectory.waypoint_times, durations, strict=False)
+        ]
         + [[trajectory.duration]]
     )
     states = np.stack(
@@ -112,3 +122,52 @@ def _solve(waypoints: np.ndarray, limits: KinematicLimits, start, intervals: int
     except RuntimeError:
         return float("inf")
     return float(np.sum(solution.value(T)))
+
+
+def _section_derivatives(model, poses, limits, q0, policy) -> list[PathDerivatives]:  # type: ignore[no-untyped-def]
+    from swivel.trajectories import cartesian
+
+    path = pose_path(poses)
+    sections = cartesian._sections(path, "linear")
+    _, grid = cartesian._solve_grid(model, path, sections, policy, q0)
+    out = []
+    for index in range(len(sections)):
+        rows = grid.section == index
+        hand = path.at(grid.s[rows])[:, :3, 3]
+        p1 = np.gradient(hand, grid.s[rows], axis=0)
+        out.append(
+            PathDerivatives(grid.s[rows], *(d[rows] for d in grid.dq), p1, np.gradient(p1, grid.s[rows], axis=0))
+        )
+    return out
+
+
+def cartesian_reference(model, poses, limits, q0, speed, policy) -> tuple[float, float]:  # type: ignore[no-untyped-def]
+    """(collocation with 4x the nodes, TOPP-RA v/a lower bound) durations [s] of a linear Cartesian path."""
+    colloc = topp = 0.0
+    for derivatives in _section_derivatives(model, poses, limits, q0, policy):
+        colloc += optimal_timing(derivatives, limits, speed, nodes=4 * NODES).duration
+        topp += _toppra_path(model, poses, limits, q0, policy)
+    return colloc, topp
+
+
+def _toppra_path(model, poses, limits, q0, policy) -> float:  # type: ignore[no-untyped-def]
+    import logging
+
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint
+
+    from swivel.trajectories import cartesian
+
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    path = pose_path(poses)
+    _, grid = cartesian._solve_grid(model, path, cartesian._sections(path, "linear"), policy, q0)
+    s = grid.s - grid.s[0]
+    spline = toppra.SplineInterpolator(s[::4], grid.q[::4])
+    constraints = [
+        toppra.constraint.JointVelocityConstraint(np.stack([-limits.velocity, limits.velocity], axis=1)),
+        toppra.constraint.JointAccelerationConstraint(np.stack([-limits.acceleration, limits.acceleration], axis=1)),
+    ]
+    instance = toppra.algorithm.TOPPRA(constraints, spline, gridpoints=np.linspace(0, s[-1], 801))
+    trajectory = instance.compute_trajectory()
+    return float(trajectory.duration) if trajectory is not None else float("nan")

@@ -8,11 +8,20 @@ import time
 
 import numpy as np
 import ruckig
+from scipy.spatial.transform import Rotation
 
-from benchmarks.baseline import old_waypoints
-from benchmarks.time_optimal import waypoint_reference
-from swivel import forward_kinematics, load_model
-from swivel.trajectories import PhiPolicy, limits_for, plan_cartesian, plan_waypoints, sample_joint_trajectory
+from benchmarks.baseline import old_cartesian, old_waypoints
+from benchmarks.time_optimal import cached, cartesian_reference, waypoint_reference
+from swivel import PathError, forward_kinematics, load_model
+from swivel.trajectories import (
+    CartesianLimits,
+    PhiPolicy,
+    limits_for,
+    plan_cartesian,
+    plan_waypoints,
+    sample_joint_trajectory,
+)
+from swivel.trajectories.path_timing import NODES
 
 SEED = 20261214
 IIWA = load_model("kuka-iiwa14")
@@ -62,17 +71,18 @@ def _cpu(call):  # type: ignore[no-untyped-def]
     return result, time.process_time() - start
 
 
-def waypoint_rows(problems: int = 50) -> list[Row]:
-    """Swivel's planner and the one before issue 16, each against the collocation reference."""
+def waypoint_rows(problems: int = 50, problems_10: int | None = None) -> list[Row]:
+    """Swivel's planner and the one before issue 16, each against the collocation reference, on ``problems``
+    5-waypoint and ``problems_10`` (default the same) 10-waypoint problems."""
     rows: list[Row] = []
     spread = "{:.4f} median, {:.4f} max"
-    for count in (5, 10):
+    for count, problems in ((5, problems), (10, problems if problems_10 is None else problems_10)):
         ratios: dict[str, list[float]] = {"new": [], "old": []}
         cpu: dict[str, list[float]] = {"new": [], "old": []}
         for waypoints in waypoint_problems(count, problems):
             reference = waypoint_reference(waypoints, IIWA_LIMITS)
             for name, planner in (("new", plan_waypoints), ("old", old_waypoints.plan_waypoints)):
-                trajectory, seconds = _cpu(lambda planner=planner: planner(waypoints, IIWA_LIMITS))
+                trajectory, seconds = _cpu(lambda planner=planner, w=waypoints: planner(w, IIWA_LIMITS))
                 sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
                 ratios[name].append(trajectory.duration / reference)
                 cpu[name].append(seconds)
@@ -107,9 +117,7 @@ def toppra_rows(problems: int = 50) -> list[Row]:
         (
             "  TOPP-RA, cubic spline (v, a only), 5 waypoints",
             "",
-            "duration / time-optimal {:.3f} median ({:.3f} .. {:.3f})".format(
-                np.median(ratio), ratio.min(), ratio.max()
-            ),
+            f"duration / time-optimal {np.median(ratio):.3f} median ({ratio.min():.3f} .. {ratio.max():.3f})",
             f"{100 * (1 - np.mean(inside)):.0f}% leave position limits, jerk up to "
             f"{np.median(jerk):.0f}x limit (median)",
         )
@@ -154,6 +162,89 @@ def point_to_point_rows(problems: int = 2000) -> list[Row]:
                 f"overhead ratio {timings['ours'] / timings['raw']:.2f}",
             )
         )
+    return rows
+
+
+HUMAN = load_model("human-arm-left")
+HUMAN_LIMITS = limits_for(HUMAN, [2.0] * 7, [10.0] * 7, [100.0] * 7)
+CRAWL_Q0 = np.radians([30, 60, 20, 70, 0, 10, 0])
+HAND_SPEED = 0.5  # [m/s]
+
+
+def crawl_case() -> np.ndarray:
+    """Issue 16's crawl case on the human arm: a 0.22 m line with 34 degrees of re-orientation."""
+    start = forward_kinematics(HUMAN, CRAWL_Q0).pose[0]
+    end = start.copy()
+    end[:3, 3] += 0.22 * np.array([0.0, 0.2, -0.09]) / np.linalg.norm([0.0, 0.2, -0.09])
+    end[:3, :3] = Rotation.from_rotvec(np.radians(34) * np.array([0.0, 0.0, 1.0])).as_matrix() @ end[:3, :3]
+    return np.stack([start, end])
+
+
+def random_lines(count: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``count`` followable lines (0.1-0.25 m, up to 0.5 rad of re-orientation) from random human-arm postures."""
+    rng = np.random.default_rng(SEED + 2)
+    span = HUMAN.upper - HUMAN.lower
+    lines: list[tuple[np.ndarray, np.ndarray]] = []
+    for _ in range(20 * count):
+        if len(lines) == count:
+            break
+        q0 = rng.uniform(HUMAN.lower + 0.15 * span, HUMAN.upper - 0.15 * span)
+        start = forward_kinematics(HUMAN, q0).pose[0]
+        end = start.copy()
+        direction = rng.normal(size=3)
+        end[:3, 3] += rng.uniform(0.1, 0.25) * direction / np.linalg.norm(direction)
+        rotation = Rotation.from_rotvec(rng.uniform(0, 0.5) * Rotation.random(random_state=rng).as_rotvec())
+        end[:3, :3] = rotation.as_matrix() @ end[:3, :3]
+        poses = np.stack([start, end])
+        try:
+            old_cartesian.plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, sample_rate=10.0)
+            plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, sample_rate=10.0)
+        except PathError:
+            continue
+        lines.append((poses, q0))
+    return lines
+
+
+def _cartesian_case(poses: np.ndarray, q0: np.ndarray, speed: float | None) -> dict[str, float]:
+    new, new_cpu = _cpu(
+        lambda: plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=CartesianLimits(speed=speed))
+    )
+    old, old_cpu = _cpu(
+        lambda: old_cartesian.plan_cartesian(
+            HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=old_cartesian.CartesianLimits(speed=speed)
+        )
+    )
+    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, 4 * NODES]
+    colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy())[0])
+    topp = cached([*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy())[1])
+    return {"new": new.duration, "old": old.duration, "ref": colloc, "topp": topp, "cpu": new_cpu, "old_cpu": old_cpu}
+
+
+def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
+    """The crawl case and random lines: duration / the reference, new planner and the one before issue 16."""
+    crawl = _cartesian_case(crawl_case(), CRAWL_Q0, HAND_SPEED)
+    rows: list[Row] = [
+        (
+            "Cartesian crawl case (0.22 m, 34 deg; 2 rad/s, 10, 100; 0.5 m/s)",
+            f"{crawl['cpu'] * 1e3:.0f} ms CPU (before: {crawl['old_cpu'] * 1e3:.0f})",
+            f"{crawl['new']:.3f} s = {crawl['new'] / crawl['ref']:.3f}x reference {crawl['ref']:.3f} s",
+            f"before issue 16: {crawl['old']:.3f} s = {crawl['old'] / crawl['ref']:.2f}x; TOPP-RA v/a bound "
+            f"{crawl['topp']:.3f} s",
+        )
+    ]
+    cases = [_cartesian_case(poses, q0, HAND_SPEED) for poses, q0 in random_lines(lines)]
+    new = np.array([c["new"] / c["ref"] for c in cases])
+    old = np.array([c["old"] / c["ref"] for c in cases])
+    lower = np.array([c["new"] / c["topp"] for c in cases])
+    rows.append(
+        (
+            f"{len(cases)} random lines, human arm, same limits",
+            f"{np.median([c['cpu'] for c in cases]) * 1e3:.0f} ms CPU median",
+            f"duration / reference {np.median(new):.3f} median, {new.max():.3f} max",
+            f"before issue 16: {np.median(old):.2f} median, {old.max():.2f} max; / TOPP-RA v/a bound "
+            f"{np.median(lower):.2f} median",
+        )
+    )
     return rows
 
 

@@ -162,3 +162,59 @@ def test_a_wrist_gimbal_crossing_is_followed_continuously():
     assert q[:, 5].max() > 0.29 and q[:, 5].min() < -0.29
     assert np.all(np.abs(np.diff(q, axis=0)) <= limits.velocity * np.diff(trajectory.samples.t)[:, None] * 1.01 + 1e-9)
     np.testing.assert_allclose(forward_kinematics(iiwa, q).pose, trajectory.hand_poses, atol=1e-9)
+
+
+def _crawl_case():
+    """A 0.22 m line with 34 degrees of re-orientation (issue 16's crawl case, on the human arm)."""
+    from scipy.spatial.transform import Rotation
+
+    end = START.pose[0].copy()
+    end[:3, 3] += 0.22 * np.array([0.0, 0.2, -0.09]) / np.linalg.norm([0.0, 0.2, -0.09])
+    end[:3, :3] = Rotation.from_rotvec(np.radians(34) * np.array([0.0, 0.0, 1.0])).as_matrix() @ end[:3, :3]
+    return np.stack([START.pose[0], end])
+
+
+def test_a_time_optimal_path_never_crawls_and_its_acceleration_is_continuous():
+    trajectory = plan_cartesian(
+        ARM, _crawl_case(), LIMITS, q0=Q_START, cartesian_limits=CartesianLimits(speed=0.5), sample_rate=1000
+    )
+    samples = trajectory.samples
+    # jerk bound between every pair of samples: no saw-tooth, no jump of acceleration anywhere
+    step = np.abs(np.diff(samples.qdd, axis=0)) / np.diff(samples.t)[:, None]
+    assert np.all(step <= LIMITS.jerk * (1 + 1e-6))
+    # time-optimal: at every instant some limit is well used (the subsection scheme had 1.6 s below 8%)
+    usage = np.max(
+        [
+            np.abs(samples.qd / LIMITS.velocity).max(axis=1),
+            np.abs(samples.qdd / LIMITS.acceleration).max(axis=1),
+            np.abs(samples.qddd / LIMITS.jerk).max(axis=1),
+            trajectory.hand_speed / 0.5,
+        ],
+        axis=0,
+    )
+    assert np.all(usage >= 0.5)
+    assert trajectory.hand_speed.max() <= 0.5 * (1 + 1e-9)
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.floats(0.05, 0.25), st.floats(0.0, 0.6))
+def test_random_lines_keep_every_limit_with_continuous_acceleration(seed, length, rotation):
+    from scipy.spatial.transform import Rotation
+
+    from swivel.trajectories.samples import check_limits
+
+    rng = np.random.default_rng(seed)
+    end = START.pose[0].copy()
+    direction = rng.normal(size=3)
+    end[:3, 3] += length * direction / np.linalg.norm(direction)
+    turn = Rotation.from_rotvec(rotation * Rotation.random(random_state=seed).as_rotvec())
+    end[:3, :3] = turn.as_matrix() @ end[:3, :3]
+    try:
+        trajectory = plan_cartesian(ARM, np.stack([START.pose[0], end]), LIMITS, q0=Q_START, sample_rate=500)
+    except PathError:
+        return
+    check_limits(trajectory.samples, LIMITS)
+    step = np.abs(np.diff(trajectory.samples.qdd, axis=0)) / np.diff(trajectory.samples.t)[:, None]
+    assert np.all(step <= LIMITS.jerk * (1 + 1e-6))
+    np.testing.assert_allclose(trajectory.samples.qd[[0, -1]], 0, atol=1e-9)
+    _check(trajectory)

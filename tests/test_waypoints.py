@@ -90,3 +90,48 @@ def test_sample_count_is_capped():
     trajectory = plan_waypoints([np.zeros(7), np.full(7, 2.0)], slow)  # 200 s
     with pytest.raises(InvalidInputError, match="more than the cap of 500000: lower sample_rate"):
         sample_joint_trajectory(trajectory, 10_000.0)
+
+
+def test_a_requested_duration_stretches_the_plan_and_keeps_every_limit():
+    waypoints = np.random.default_rng(3).uniform(IIWA.lower, IIWA.upper, size=(5, 7))
+    fastest = plan_waypoints(waypoints, LIMITS)
+    slow = plan_waypoints(waypoints, LIMITS, duration=1.7 * fastest.duration)
+    assert slow.duration == pytest.approx(1.7 * fastest.duration, rel=1e-12)
+    assert slow.minimum_duration == pytest.approx(fastest.duration)
+    samples = _dense(slow)  # raises if any sample leaves a limit
+    np.testing.assert_allclose(samples.q[np.searchsorted(samples.t, slow.waypoint_times)], waypoints, atol=1e-9)
+    np.testing.assert_allclose(slow.waypoint_times, 1.7 * fastest.waypoint_times, rtol=1e-12)
+    # the same path, slower: peak velocity / 1.7, acceleration / 1.7^2
+    fast_samples = _dense(fastest)
+    assert np.abs(samples.qd).max() == pytest.approx(np.abs(fast_samples.qd).max() / 1.7, rel=1e-3)
+    assert np.abs(samples.qdd).max() == pytest.approx(np.abs(fast_samples.qdd).max() / 1.7**2, rel=1e-3)
+    np.testing.assert_allclose(samples.qd[[0, -1]], 0, atol=1e-12)
+
+
+def test_a_duration_below_the_minimum_is_refused_with_the_minimum():
+    waypoints = np.linspace(np.full(7, -0.5), np.full(7, 0.5), 3)
+    minimum = plan_waypoints(waypoints, LIMITS).duration
+    with pytest.raises(InvalidInputError, match=rf"shorter than the minimum {minimum:.6g} s"):
+        plan_waypoints(waypoints, LIMITS, duration=0.9 * minimum)
+    assert plan_waypoints(waypoints, LIMITS, duration=minimum).duration == pytest.approx(minimum)
+
+
+def test_a_duration_with_moving_end_states_keeps_them():
+    waypoints = np.linspace(np.zeros(7), np.full(7, 0.8), 3)
+    v0 = np.full(7, 0.2)
+    fastest = plan_waypoints(waypoints, LIMITS, start_velocity=v0)
+    slow = plan_waypoints(waypoints, LIMITS, start_velocity=v0, duration=1.3 * fastest.duration)
+    assert slow.duration == pytest.approx(1.3 * fastest.duration, rel=1e-9)
+    samples = _dense(slow)
+    np.testing.assert_allclose(samples.qd[0], v0, atol=1e-9)
+    np.testing.assert_allclose(samples.q[np.searchsorted(samples.t, slow.waypoint_times)], waypoints, atol=1e-9)
+
+
+def test_a_deadline_stops_the_search():
+    from swivel.deadline import Deadline
+    from swivel.errors import DeadlineExceeded
+
+    deadline = Deadline(None)
+    deadline.cancel()
+    with pytest.raises(DeadlineExceeded):
+        plan_waypoints(np.random.default_rng(1).uniform(IIWA.lower, IIWA.upper, size=(6, 7)), LIMITS, deadline=deadline)

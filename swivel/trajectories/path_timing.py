@@ -252,6 +252,15 @@ def limit_excess(
         np.sqrt(np.abs(d2 * sd**2 + d1 * sdd).max(axis=0) / limits.acceleration),
         np.cbrt(np.abs(d3 * sd**3 + 3 * d2 * sd * sdd + d1 * sddd).max(axis=0) / limits.jerk),
     ]
+    # The samples' qdd interpolates q'' and q' linearly between grid points: its time derivative uses their
+    # slopes in the cell (on both sides of a grid point), which differ from q''' where the path turns
+    # sharply (next to a wrist gimbal); bound that jerk too.
+    width = np.diff(path.s)[:, None]
+    slope1, slope2 = np.diff(path.d1, axis=0) / width, np.diff(path.d2, axis=0) / width
+    for side in ("left", "right"):
+        cell = np.clip(np.searchsorted(path.s, s, side=side) - 1, 0, width.size - 1)
+        jerk = slope2[cell] * sd**3 + (2 * d2 + slope1[cell]) * sd * sdd + d1 * sddd
+        ratios.append(np.cbrt(np.abs(jerk).max(axis=0) / limits.jerk))
     if speed is not None:
         ratios.append(np.array([np.linalg.norm(p1 * sd, axis=1).max() / speed]))
     if hand_acceleration is not None:
