@@ -76,10 +76,10 @@ def waypoint_rows(problems: int = 50, problems_10: int | None = None) -> list[Ro
     5-waypoint and ``problems_10`` (default the same) 10-waypoint problems."""
     rows: list[Row] = []
     spread = "{:.4f} median, {:.4f} max"
-    for count, problems in ((5, problems), (10, problems if problems_10 is None else problems_10)):
+    for count, size in ((5, problems), (10, problems if problems_10 is None else problems_10)):
         ratios: dict[str, list[float]] = {"new": [], "old": []}
         cpu: dict[str, list[float]] = {"new": [], "old": []}
-        for waypoints in waypoint_problems(count, problems):
+        for waypoints in waypoint_problems(count, size):
             reference = waypoint_reference(waypoints, IIWA_LIMITS)
             for name, planner in (("new", plan_waypoints), ("old", old_waypoints.plan_waypoints)):
                 trajectory, seconds = _cpu(lambda planner=planner, w=waypoints: planner(w, IIWA_LIMITS))
@@ -89,7 +89,7 @@ def waypoint_rows(problems: int = 50, problems_10: int | None = None) -> list[Ro
         new, old = np.array(ratios["new"]), np.array(ratios["old"])
         rows += [
             (
-                f"{problems} x {count} waypoints, iiwa14: Swivel",
+                f"{size} x {count} waypoints, iiwa14: Swivel",
                 f"{np.median(cpu['new']) * 1e3:.2f} ms CPU",
                 "duration / time-optimal " + spread.format(np.median(new), new.max()),
                 f"{100 * np.mean(new <= 1.02):.0f}% within 1.02x; every sample within limits (1 kHz check)",
