@@ -247,3 +247,14 @@ def test_fk_says_which_joint_is_outside_in_the_users_units():
         "shoulder_plane",
         "shoulder_elevation",
     ]
+
+
+def test_plan_duration_stretches_and_a_too_short_one_says_the_minimum(tmp_path):
+    _, path = _plan_spec(tmp_path)
+    fastest = json.loads(swivel("plan", str(path), "--format", "json").stdout)
+    slow = json.loads(swivel("plan", str(path), "--format", "json", "--duration", "4.0").stdout)
+    assert slow["duration"] == pytest.approx(4.0, abs=1e-9)
+    assert slow["minimum_duration"] == pytest.approx(fastest["duration"])
+    result = swivel("plan", str(path), "--format", "json", "--duration", "0.5", check=False)
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and f"shorter than the minimum {fastest['duration']:.6g} s" in result.stderr

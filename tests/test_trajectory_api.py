@@ -110,3 +110,18 @@ def test_examples_in_docs_are_valid_specs():
         spec = json.loads(path.read_text())
         schema = JointTrajectoryRequest if spec.pop("type") == "joint" else CartesianTrajectoryRequest
         schema.model_validate(spec)
+
+
+def test_joint_duration_option_and_a_too_short_one_is_a_422_with_the_minimum(client):
+    body = _example(JointTrajectoryRequest)
+    fastest = client.post("/v1/trajectories/joint", json=body).json()
+    body["duration"] = 2 * fastest["duration"]
+    slow = client.post("/v1/trajectories/joint", json=body)
+    assert slow.status_code == 200, slow.text
+    out = slow.json()
+    assert out["duration"] == pytest.approx(2 * fastest["duration"], rel=1e-12)
+    assert out["samples"]["t"][-1] == pytest.approx(out["duration"])
+    assert out["minimum_duration"] == pytest.approx(fastest["duration"])
+    body["duration"] = 0.5 * fastest["duration"]
+    detail = assert_problem(client.post("/v1/trajectories/joint", json=body), 422, "validation")["detail"]
+    assert f"shorter than the minimum {fastest['duration']:.6g} s" in detail
