@@ -1,348 +1,73 @@
-"""The Cartesian planner before issue 16 (kept for the benchmark's comparison): 2-cm sub-sections.
+"""The Cartesian path timing before issue 16 (kept for the benchmark's comparison): 2-cm sub-sections.
 
-Cartesian paths: every sample an exact closed-form IK solution of a path point, with a phi policy.
-
-Planning in three steps. (1) A dense grid along the path (GRID_SPACING apart) is solved continuously (each
-point on the branch nearest the previous one, so a crossing of a wrist or shoulder gimbal is followed),
-phi chosen by the policy; the grid gives q(s) and its derivatives along the path parameter s and shows
-where the path is unreachable, blocked or crosses a singularity. (2) The path speed s(t) of each section
-is a jerk-limited motion in one dimension through sub-sections of SUBSECTION_LENGTH, each with bounds on
-sd, sdd, sddd chosen so that qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd
-stay inside the joint limits everywhere on it (conservative within a sub-section), joined without stopping
-by the multi-waypoint planner. (3) Each sample time is mapped to s, the hand pose there is solved exactly at
-the interpolated phi, on the branch nearest the grid's configuration.
-With ``linear`` interpolation each straight piece is a section (the hand stops at each given pose, a
-corner); with ``none`` the poses are one dense path travelled without stopping.
+The path speed s(t) of each section was a jerk-limited motion in one dimension through sub-sections of
+SUBSECTION_LENGTH, each with constant bounds on sd, sdd, sddd keeping every joint inside its limits anywhere on
+it (conservative within a sub-section), joined without stopping by the (old) multi-waypoint planner. The grid,
+the phi policy and the sampling are today's (swivel.trajectories.cartesian).
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from benchmarks.baseline.old_waypoints import plan_states
-from swivel.errors import InvalidInputError, PathError
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.closed_form import solve_at_phi
-from swivel.solvers.redundancy import Objective, resolve
+from swivel.trajectories.cartesian import (
+    CartesianLimits,
+    CartesianTrajectory,
+    PhiPolicy,
+    _Grid,
+    _sections,
+    _solve_grid,
+    hand_derivatives,
+    sample_path,
+)
 from swivel.trajectories.limits import KinematicLimits
-from swivel.trajectories.path import PosePath, pose_path
-from swivel.trajectories.samples import Samples, check_limits, sample_times
-from swivel.trajectories.sampling_kernel import follow_branches, nearest_branches
+from swivel.trajectories.path import pose_path
+from swivel.trajectories.path_timing import speed_bounds
 from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
 
-GRID_SPACING = 5e-4  # [m of path parameter] between grid points
-MIN_GRID_INTERVALS = 64
-MAX_GRID_POINTS = 200_000
-# [m] between the points where an optimised phi is computed, coarsest first: a coarser spline is smoother
-# (a faster path), a finer one follows the optimum (and the feasible set) more closely.
-PHI_SPACINGS = (5e-2, 2e-2, 5e-3)
-MIN_PHI_INTERVALS = 8
 SUBSECTION_LENGTH = 0.02  # [m of path parameter] each with its own path-speed bounds
 MAX_SUBSECTIONS = 64  # per section
-JUMP = 0.05  # [rad] a joint step between neighbouring grid points larger than this is a discontinuity
 DERIVATIVE_MARGIN = 1.01  # grid derivative bounds are inflated by this factor
 
-PhiPolicyKind = Literal["fixed", "interpolate", "closest_q", "max_margin"]
-Interpolation = Literal["linear", "none"]
-
-
-@dataclass(frozen=True)
-class PhiPolicy:
-    """How the swivel angle evolves along a Cartesian path.
-
-    Attributes:
-        kind: ``fixed`` (one phi), ``interpolate`` (one phi per given pose, linear in between),
-            ``closest_q`` (each point nearest in joint space to the previous one, starting from ``q0``),
-            ``max_margin`` (the largest limit margin at each point, on one branch).
-        phi: [rad] for ``fixed``.
-        phis: [rad] one per given pose for ``interpolate``.
-    """
-
-    kind: PhiPolicyKind = "closest_q"
-    phi: float | None = None
-    phis: tuple[float, ...] | None = None
-
-
-@dataclass(frozen=True)
-class CartesianLimits:
-    """Optional bounds on the hand's translational speed [m/s] and acceleration [m/s^2]."""
-
-    speed: float | None = None
-    acceleration: float | None = None
-
-
-@dataclass(frozen=True)
-class CartesianTrajectory:
-    """A time-parameterised Cartesian path.
-
-    Attributes:
-        samples: Joint samples (checked against the limits).
-        waypoint_times: Instant [s] at which each given pose is reached.
-        phi: Swivel angle [rad] per sample.
-        hand_poses: ``transform_hand_to_world`` per sample (the path point), (K, 4, 4).
-        branch: Index of the closed-form branch at the start (``BRANCHES`` order). The motion is continuous in
-            joint space; through a wrist or shoulder gimbal (theta6 or theta2 through 0) the branch label of
-            the configuration flips while its joint values do not jump.
-        length: Path length [m of path parameter].
-    """
-
-    samples: Samples
-    waypoint_times: FloatArray
-    phi: FloatArray
-    hand_poses: FloatArray
-    branch: int
-    length: float
-
-    @property
-    def duration(self) -> float:
-        return float(self.samples.t[-1])
-
-
-@dataclass(frozen=True)
-class _Grid:
-    s: FloatArray
-    section: np.ndarray  # section index per grid point
-    phi: FloatArray
-    q: FloatArray
-    dq: tuple[FloatArray, FloatArray, FloatArray]  # q', q'', q''' along s
-
-
-def _fail(path: PosePath, s: float, message: str) -> PathError:
-    fraction = path.pose_fraction(s)
-    pose = path.at(np.array([s]))[0]
-    return PathError(f"{message} at {100 * fraction:.1f}% of the path (s = {s:.4f} m)", fraction, pose.tolist())
-
-
-def _sections(path: PosePath, interpolation: Interpolation) -> list[tuple[float, float]]:
-    if interpolation == "linear":
-        return [(float(a), float(b)) for a, b in zip(path.knots[:-1], path.knots[1:], strict=True)]
-    return [(0.0, path.length)]
-
-
-def _grid_s(sections: list[tuple[float, float]]) -> tuple[FloatArray, np.ndarray]:
-    parts, labels = [], []
-    for index, (start, end) in enumerate(sections):
-        count = max(MIN_GRID_INTERVALS, int(np.ceil((end - start) / GRID_SPACING))) + 1
-        parts.append(np.linspace(start, end, count))
-        labels.append(np.full(count, index))
-    s = np.concatenate(parts)
-    if s.size > MAX_GRID_POINTS:
-        raise InvalidInputError(f"the path is too long: {s.size} grid points exceed {MAX_GRID_POINTS}")
-    return s, np.concatenate(labels)
-
-
-def _wrapped_distance(a: FloatArray, b: FloatArray) -> FloatArray:
-    return np.abs((a - b + np.pi) % (2 * np.pi) - np.pi)
-
-
-def _optimised_phi(
-    model: ArmModel,
-    path: PosePath,
-    s: FloatArray,
-    section: np.ndarray,
-    policy: PhiPolicy,
-    q0: FloatArray | None,
-    spacing: float,
-) -> tuple[int, FloatArray]:
-    """Branch and phi on the grid from the redundancy resolution on a coarser grid, joined by a cubic
-    spline per section: the optimiser's 1e-9 rad noise would dominate third derivatives on the fine grid."""
-    coarse_parts = []
-    for index in range(int(section.max()) + 1):
-        start, end = s[section == index][[0, -1]]
-        count = max(MIN_PHI_INTERVALS, int(np.ceil((end - start) / spacing))) + 1
-        coarse_parts.append((index, np.linspace(start, end, count)))
-    coarse = np.concatenate([part for _, part in coarse_parts])
-    objective = Objective("closest_q", q=tuple(q0)) if policy.kind == "closest_q" and q0 is not None else Objective()
-    resolution = resolve(model, path.at(coarse), objective, sequence=policy.kind == "closest_q")
-    reasons = {"unreachable": "the pose is out of reach", "infeasible": "the joint limits exclude every phi"}
-    for k, state in enumerate(resolution.status):
-        if state != "ok":
-            raise _fail(path, float(coarse[k]), reasons[state])
-    # Each point's optimum on the branch that continues the previous one (its label may flip at a gimbal);
-    # infeasible branches get infinite q, whose NaN distances are never the nearest.
-    chosen = np.empty(coarse.size, dtype=np.int64)
-    follow_branches(
-        np.where(np.isfinite(resolution.best_cost)[..., None], resolution.best_q, np.inf),
-        int(resolution.best_branch[0]),
-        chosen,
-    )
-    branch = int(chosen[0])
-    for k in range(coarse.size):
-        if not np.isfinite(resolution.best_cost[k, chosen[k]]):
-            raise _fail(path, float(coarse[k]), "the joint limits exclude every phi on the branch followed")
-    coarse_phi = np.unwrap(resolution.best_phi[np.arange(coarse.size), chosen])
-    phi = np.empty(s.size)
-    offset = 0
-    for index, part in coarse_parts:
-        rows = section == index
-        phi[rows] = CubicSpline(part, coarse_phi[offset : offset + part.size])(s[rows])
-        offset += part.size
-    return branch, phi
-
-
-def _branch_and_phi(
-    model: ArmModel,
-    path: PosePath,
-    s: FloatArray,
-    section: np.ndarray,
-    poses: FloatArray,
-    policy: PhiPolicy,
-    q0: FloatArray | None,
-    spacing: float,
-) -> tuple[int, FloatArray]:
-    if policy.kind == "fixed":
-        if policy.phi is None:
-            raise InvalidInputError("phi_policy fixed needs phi")
-        phi = np.full(s.size, float(policy.phi))
-    elif policy.kind == "interpolate":
-        if policy.phis is None or len(policy.phis) != path.poses.shape[0]:
-            raise InvalidInputError(f"phi_policy interpolate needs one phi per pose ({path.poses.shape[0]})")
-        phi = np.interp(s, path.knots, np.asarray(policy.phis, dtype=float))
-    else:
-        return _optimised_phi(model, path, s, section, policy, q0, spacing)
-    first = solve_at_phi(model, poses[:1], phi[:1])
-    if not first.reachable[0]:
-        raise _fail(path, 0.0, "the pose is out of reach")
-    candidates = np.flatnonzero(first.within_limits[0])
-    if candidates.size == 0:
-        raise _fail(path, 0.0, "no branch is within the joint limits at this phi")
-    if q0 is not None:
-        score = -_wrapped_distance(first.q[0, candidates], q0).sum(axis=1)
-    else:
-        half = np.where(np.isfinite(model.upper - model.lower), (model.upper - model.lower) / 2, np.inf)
-        q = first.q[0, candidates]
-        score = (np.minimum(q - model.lower, model.upper - q) / half).min(axis=1)
-    return int(candidates[int(np.argmax(score))]), phi
-
-
-def _solve_grid(
-    model: ArmModel, path: PosePath, sections: list[tuple[float, float]], policy: PhiPolicy, q0: FloatArray | None
-) -> tuple[int, _Grid]:
-    s, section = _grid_s(sections)
-    poses = path.at(s)
-    spacings = PHI_SPACINGS if policy.kind in ("closest_q", "max_margin") else PHI_SPACINGS[-1:]
-    for attempt, spacing in enumerate(spacings):
-        try:
-            branch, phi = _branch_and_phi(model, path, s, section, poses, policy, q0, spacing)
-            return branch, _follow(model, path, s, section, poses, branch, phi, len(sections))
-        except PathError:
-            if attempt == len(spacings) - 1:
-                raise
-    raise AssertionError("unreachable")  # the loop returns or raises
-
-
-def _follow(
-    model: ArmModel,
-    path: PosePath,
-    s: FloatArray,
-    section: np.ndarray,
-    poses: FloatArray,
-    branch: int,
-    phi: FloatArray,
-    section_count: int,
-) -> _Grid:
-    """The grid solved at ``phi`` from ``branch``, each point on the branch nearest the previous one, or
-    PathError where it cannot be followed."""
-    solution = solve_at_phi(model, poses, phi)
-    branches = np.empty(s.size, dtype=np.int64)
-    follow_branches(solution.q, branch, branches)
-    rows = np.arange(s.size)
-    for flags, message in (
-        (~solution.reachable, "the pose is out of reach"),
-        (solution.elbow_singular, "the arm is straight (the swivel angle is undefined: a singular crossing)"),
-        (~solution.within_limits[rows, branches], "the joint limits block the branch followed"),
-    ):
-        if flags.any():
-            raise _fail(path, float(s[int(np.argmax(flags))]), message)
-    q = np.unwrap(solution.q[rows, branches], axis=0)
-    step = np.abs(np.diff(q, axis=0)).max(axis=1)
-    step[section[1:] != section[:-1]] = 0.0  # section ends repeat the same pose
-    if np.any(step > JUMP):
-        raise _fail(path, float(s[int(np.argmax(step > JUMP))]), "the joints jump (a singular crossing)")
-    derivatives: list[FloatArray] = [np.zeros_like(q) for _ in range(3)]
-    for index in range(section_count):
-        rows = section == index
-        values = q[rows]
-        for order in range(3):
-            values = np.gradient(values, s[rows], axis=0)
-            derivatives[order][rows] = values
-    return _Grid(s, section, phi, q, (derivatives[0], derivatives[1], derivatives[2]))
-
-
-def _path_speed_bounds(
-    d1: FloatArray, d2: FloatArray, d3: FloatArray, velocity: FloatArray, acceleration: FloatArray, jerk: FloatArray
-) -> tuple[float, float, float]:
-    """Bounds (sd, sdd, sddd) such that every coordinate with derivative bounds d1, d2, d3 along s stays
-    within its velocity, acceleration and jerk: half of the acceleration and a quarter of the jerk are
-    kept for the curvature terms."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        speed = np.min(np.concatenate([velocity / d1, np.sqrt(0.5 * acceleration / d2), np.cbrt(0.25 * jerk / d3)]))
-        accel = np.min(np.concatenate([(acceleration - d2 * speed**2) / d1, 0.25 * jerk / (3 * d2 * speed)]))
-        jerk_s = np.min((jerk - d3 * speed**3 - 3 * d2 * speed * accel) / d1)
-    bounds = (float(speed), float(accel), float(jerk_s))
-    if not all(np.isfinite(b) and b > 0 for b in bounds):
-        raise InvalidInputError("the path does not move the arm: no finite path-speed bound")
-    return bounds
+__all__ = ["CartesianLimits", "plan_cartesian"]
 
 
 @dataclass(frozen=True)
 class _PathMotion:
-    """s(t): 1-D jerk-limited segments through sub-section knots, at rest at every section end."""
-
     segments: tuple[Segment, ...]
     starts: FloatArray  # start time of each segment [s], plus the end time
-    knots: FloatArray  # s at the start of each segment, plus the end
     section: np.ndarray  # section index per segment
 
     @property
     def duration(self) -> float:
         return float(self.starts[-1])
 
+    @property
+    def ends(self) -> FloatArray:
+        last = [np.flatnonzero(self.section == i)[-1] + 1 for i in range(int(self.section.max()) + 1)]
+        return np.concatenate([[0.0], self.starts[last]])
+
     def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
-        """Segment index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
         index = np.clip(np.searchsorted(self.starts, times, side="right") - 1, 0, len(self.segments) - 1)
         motion = np.zeros((times.size, 4))
         for i, segment in enumerate(self.segments):
             rows = index == i
             if rows.any():
                 motion[rows] = np.hstack(evaluate(segment, times[rows] - self.starts[i]))
-        return index, motion
+        return self.section[index], motion
 
     def times_at(self, s_targets: FloatArray) -> FloatArray:
-        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
         fine = np.linspace(0.0, self.duration, 50_001)
-        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
-        times = np.interp(s_targets, s_fine, fine)
-        for _ in range(3):  # Newton on s(t) = target
-            s, sd = self.at(times)[1][:, :2].T
-            times = np.clip(
-                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
-            )
-        return times
+        return np.interp(s_targets, np.maximum.accumulate(self.at(fine)[1][:, 0]), fine)
 
 
-def _sub_knots(start: float, end: float) -> FloatArray:
-    count = int(np.clip(np.ceil((end - start) / SUBSECTION_LENGTH), 1, MAX_SUBSECTIONS))
-    return np.linspace(start, end, count + 1)
-
-
-def _path_limits(
-    grid: _Grid,
-    rows: np.ndarray,
-    start: float,
-    end: float,
-    limits: KinematicLimits,
-    cartesian: CartesianLimits,
-    hand: FloatArray,
-) -> KinematicLimits:
-    """Limits on (s, sd, sdd, sddd) over [start, end] from the grid rows there."""
+def _path_limits(grid: _Grid, rows: np.ndarray, start: float, end: float, limits, cartesian, hand) -> KinematicLimits:  # type: ignore[no-untyped-def]
     d1, d2, d3 = (DERIVATIVE_MARGIN * np.abs(d[rows]).max(axis=0) for d in grid.dq)
     velocity, acceleration, jerk = limits.velocity, limits.acceleration, limits.jerk
     if cartesian.speed is not None or cartesian.acceleration is not None:
@@ -351,35 +76,21 @@ def _path_limits(
         velocity = np.append(velocity, cartesian.speed or np.inf)
         acceleration = np.append(acceleration, cartesian.acceleration or np.inf)
         jerk = np.append(jerk, np.inf)
-    speed, accel, jerk_s = _path_speed_bounds(d1, d2, d3, velocity, acceleration, jerk)
+    speed, accel, jerk_s = speed_bounds(d1, d2, d3, velocity, acceleration, jerk)
     return KinematicLimits(
-        lower=np.array([start]),
-        upper=np.array([end]),
-        velocity=np.array([speed]),
-        acceleration=np.array([accel]),
-        jerk=np.array([jerk_s]),
-        names=("path",),
+        np.array([start]), np.array([end]), np.array([speed]), np.array([accel]), np.array([jerk_s]), ("path",)
     )
 
 
-def _path_motion(
-    grid: _Grid,
-    sections: list[tuple[float, float]],
-    limits: KinematicLimits,
-    cartesian: CartesianLimits,
-    hand: FloatArray,
-) -> _PathMotion:
-    """Each section split into sub-sections with their own path-speed bounds, joined without stopping
-    (the multi-waypoint planner in one dimension), at rest at the section ends."""
+def _path_motion(grid: _Grid, sections, limits, cartesian, hand) -> _PathMotion:  # type: ignore[no-untyped-def]
     segments: list[Segment] = []
-    knots: list[float] = []
     owners: list[int] = []
     for index, (start, end) in enumerate(sections):
         on_section = grid.section == index
-        sub = _sub_knots(start, end)
+        count = int(np.clip(np.ceil((end - start) / SUBSECTION_LENGTH), 1, MAX_SUBSECTIONS))
+        sub = np.linspace(start, end, count + 1)
         planners = []
         for lo, hi in itertools.pairwise(sub):
-            # grid rows covering [lo, hi], one beyond each end: the bounds hold across the knots too
             inside = np.flatnonzero(on_section & (grid.s >= lo) & (grid.s <= hi))
             rows = np.zeros_like(on_section)
             rows[max(inside[0] - 1, int(np.flatnonzero(on_section)[0])) : inside[-1] + 2] = True
@@ -388,114 +99,27 @@ def _path_motion(
         zeros = np.zeros((sub.size, 1))
         plan = plan_states(planners, sub[:, None], zeros, zeros.copy())
         segments += plan.segments
-        knots += sub[:-1].tolist()
         owners += [index] * len(plan.segments)
     durations = np.array([segment.duration for segment in segments])
-    return _PathMotion(
-        segments=tuple(segments),
-        starts=np.concatenate([[0.0], np.cumsum(durations)]),
-        knots=np.array([*knots, sections[-1][1]]),
-        section=np.array(owners),
-    )
+    return _PathMotion(tuple(segments), np.concatenate([[0.0], np.cumsum(durations)]), np.array(owners))
 
 
 def plan_cartesian(
     model: ArmModel,
     poses: FloatArray,
     limits: KinematicLimits,
-    interpolation: Interpolation = "linear",
+    interpolation="linear",  # type: ignore[no-untyped-def]
     phi_policy: PhiPolicy | None = None,
     q0: object = None,
     cartesian_limits: CartesianLimits | None = None,
     sample_rate: float = 100.0,
-    progress: Callable[[float], None] | None = None,
 ) -> CartesianTrajectory:
-    """A jerk-limited motion of the hand along a path through ``poses``, every sample an exact IK solution.
-
-    Args:
-        model: An SRS arm (the closed form is used at every point).
-        poses: ``transform_hand_to_world`` of the path's poses, (M, 4, 4), M >= 2.
-        limits: Joint limits (position, velocity, acceleration, jerk).
-        interpolation: ``linear`` (straight pieces, stopping at each pose) or ``none`` (one dense path).
-        phi_policy: How phi evolves (default ``closest_q``).
-        q0: Reference configuration [rad] for the start (branch choice, ``closest_q``).
-        cartesian_limits: Optional hand speed [m/s] and acceleration [m/s^2] bounds.
-        sample_rate: Output rate [Hz].
-        progress: Called with the fraction done, for progress bars.
-
-    Raises:
-        PathError: The path cannot be followed (where and why in the message and attributes).
-        InvalidInputError: Malformed inputs.
-    """
-    policy = phi_policy or PhiPolicy()
+    """Today's plan_cartesian with the sub-section path timing of before."""
     cartesian = cartesian_limits or CartesianLimits()
-    report = progress or (lambda fraction: None)
-    reference = None
-    if q0 is not None:
-        reference = np.asarray(q0, dtype=float)
-        if reference.shape != (model.dof,) or not np.all(np.isfinite(reference)):
-            raise InvalidInputError(f"q0 must have {model.dof} finite values, got shape {reference.shape}")
+    reference = None if q0 is None else np.asarray(q0, dtype=float)
     path = pose_path(np.asarray(poses, dtype=float))
     sections = _sections(path, interpolation)
-    branch, grid = _solve_grid(model, path, sections, policy, reference)
-    report(0.4)
-    hand_grid = path.at(grid.s)[:, :3, 3]
-    hand_derivatives = []
-    if cartesian.speed is not None or cartesian.acceleration is not None:
-        p1 = np.zeros_like(hand_grid)
-        p2 = np.zeros_like(hand_grid)
-        for index in range(len(sections)):
-            rows = grid.section == index
-            p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
-            p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
-        hand_derivatives = [p1, p2]
-    motion = _path_motion(grid, sections, limits, cartesian, np.array(hand_derivatives))
-    report(0.5)
-    section_ends = np.concatenate(
-        [[0.0], [motion.starts[np.flatnonzero(motion.section == i)[-1] + 1] for i in range(len(sections))]]
-    )
-    if interpolation == "linear":
-        waypoint_times = section_ends
-    else:
-        waypoint_times = motion.times_at(path.knots)
-        waypoint_times[0], waypoint_times[-1] = 0.0, motion.duration
-    times = sample_times(motion.duration, np.union1d(waypoint_times, section_ends), sample_rate)
-    segment_of, values = motion.at(times)
-    section_of = motion.section[segment_of]
-    s, sd, sdd, sddd = values.T
-    s = np.clip(s, 0.0, path.length)
-    hand_poses = path.at(s)
-    # Interpolate along the section each sample belongs to (section ends repeat an s value on the grid).
-    phi = np.empty(times.size)
-    q_guess = np.empty((times.size, model.dof))
-    derivatives = [np.empty((times.size, model.dof)) for _ in range(3)]
-    for i in range(len(sections)):
-        rows, grid_rows = section_of == i, grid.section == i
-        phi[rows] = np.interp(s[rows], grid.s[grid_rows], grid.phi[grid_rows])
-        for target, values in zip([q_guess, *derivatives], [grid.q, *grid.dq], strict=True):
-            for joint in range(model.dof):
-                target[rows, joint] = np.interp(s[rows], grid.s[grid_rows], values[grid_rows, joint])
-    report(0.7)
-    solutions = solve_at_phi(model, hand_poses, phi).q
-    nearest = np.empty(times.size, dtype=np.int64)
-    nearest_branches(solutions, q_guess, nearest)
-    raw = solutions[np.arange(times.size), nearest]
-    q = raw + 2 * np.pi * np.round((q_guess - raw) / (2 * np.pi))  # the grid's unwrapped representation
-    d1, d2, d3 = derivatives
-    samples = Samples(
-        t=times,
-        q=q,
-        qd=d1 * sd[:, None],
-        qdd=d2 * sd[:, None] ** 2 + d1 * sdd[:, None],
-        qddd=d3 * sd[:, None] ** 3 + 3 * d2 * (sd * sdd)[:, None] + d1 * sddd[:, None],
-    )
-    check_limits(samples, limits)
-    report(1.0)
-    return CartesianTrajectory(
-        samples=samples,
-        waypoint_times=waypoint_times,
-        phi=(phi + np.pi) % (2 * np.pi) - np.pi,
-        hand_poses=hand_poses,
-        branch=branch,
-        length=path.length,
-    )
+    branch, grid = _solve_grid(model, path, sections, phi_policy or PhiPolicy(), reference)
+    p1, p2 = hand_derivatives(path, grid)
+    motion = _path_motion(grid, sections, limits, cartesian, np.array([p1, p2]))
+    return sample_path(model, path, grid, branch, motion, p1, interpolation, limits, sample_rate, lambda f: None)  # type: ignore[arg-type]

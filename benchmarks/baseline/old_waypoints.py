@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -25,35 +25,12 @@ from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import KinematicLimits, check_waypoints
 from swivel.trajectories.segments import PositionLimitError, Segment, SegmentPlanner
+from swivel.trajectories.waypoints import JointTrajectory, _state_array
 
 # Coordinate-descent step sizes, as fractions of each joint's velocity / acceleration limit.
 STEP_FRACTIONS = (0.4, 0.15, 0.05, 0.015)
 MAX_PASSES = 3
 SEARCH_TIME = 0.5  # [s] the search stops improving after this; the result is valid either way
-
-
-@dataclass(frozen=True)
-class JointTrajectory:
-    """A jerk-limited joint motion through waypoints.
-
-    Attributes:
-        segments: One per pair of consecutive waypoints.
-        waypoint_times: Time [s] at which each waypoint is reached, starting at 0.
-        waypoint_velocity, waypoint_acceleration: The state at each waypoint [rad/s], [rad/s^2], (M, dof).
-        limits: The limits it was planned (and checked) against.
-        stop_and_go_duration: Duration [s] of stopping at every waypoint, for comparison.
-    """
-
-    segments: tuple[Segment, ...]
-    waypoint_times: FloatArray
-    waypoint_velocity: FloatArray
-    waypoint_acceleration: FloatArray
-    limits: KinematicLimits
-    stop_and_go_duration: float = field(default=float("nan"))
-
-    @property
-    def duration(self) -> float:
-        return float(self.waypoint_times[-1])
 
 
 @dataclass(frozen=True)
@@ -68,18 +45,6 @@ class StatePlan:
     @property
     def waypoint_times(self) -> FloatArray:
         return np.concatenate([[0.0], np.cumsum([s.duration for s in self.segments])])
-
-
-def _state_array(value: object, dof: int, what: str, bound: FloatArray) -> FloatArray:
-    if value is None:
-        return np.zeros(dof)
-    array = np.asarray(value, dtype=float)
-    if array.shape != (dof,) or not np.all(np.isfinite(array)):
-        raise InvalidInputError(f"{what} must have {dof} finite values, got shape {array.shape}")
-    if np.any(np.abs(array) > bound):
-        joint = int(np.argmax(np.abs(array) > bound))
-        raise InvalidInputError(f"{what}[{joint}] = {array[joint]:.6g} exceeds its limit {bound[joint]:.6g}")
-    return array
 
 
 class _Search:

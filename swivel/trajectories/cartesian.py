@@ -337,16 +337,39 @@ def plan_cartesian(
     sections = _sections(path, interpolation)
     branch, grid = _solve_grid(model, path, sections, policy, reference)
     report(0.4)
-    hand_grid = path.at(grid.s)[:, :3, 3]
-    p1, p2 = np.zeros_like(hand_grid), np.zeros_like(hand_grid)
-    for index in range(len(sections)):
-        rows = grid.section == index
-        p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
-        p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
+    p1, p2 = hand_derivatives(path, grid)
     if deadline is not None:
         deadline.check()
     motion = _path_motion(grid, [p1, p2], limits, cartesian, deadline)
     report(0.5)
+    return sample_path(model, path, grid, branch, motion, p1, interpolation, limits, sample_rate, report)
+
+
+def hand_derivatives(path: PosePath, grid: _Grid) -> tuple[FloatArray, FloatArray]:
+    """The hand position's first and second derivatives along s on the grid, section by section."""
+    hand_grid = path.at(grid.s)[:, :3, 3]
+    p1, p2 = np.zeros_like(hand_grid), np.zeros_like(hand_grid)
+    for index in range(int(grid.section.max()) + 1):
+        rows = grid.section == index
+        p1[rows] = np.gradient(hand_grid[rows], grid.s[rows], axis=0)
+        p2[rows] = np.gradient(p1[rows], grid.s[rows], axis=0)
+    return p1, p2
+
+
+def sample_path(
+    model: ArmModel,
+    path: PosePath,
+    grid: _Grid,
+    branch: int,
+    motion: PathMotion,
+    p1: FloatArray,
+    interpolation: Interpolation,
+    limits: KinematicLimits,
+    sample_rate: float,
+    report: Callable[[float], None],
+) -> CartesianTrajectory:
+    """Step (3): the motion sampled at ``sample_rate``, every sample solved exactly, checked against the limits."""
+    sections = int(grid.section.max()) + 1
     section_ends = motion.ends
     if interpolation == "linear":
         waypoint_times = section_ends
@@ -362,7 +385,7 @@ def plan_cartesian(
     phi, speed_along = np.empty(times.size), np.empty(times.size)
     q_guess = np.empty((times.size, model.dof))
     derivatives = [np.empty((times.size, model.dof)) for _ in range(3)]
-    for i in range(len(sections)):
+    for i in range(sections):
         rows, grid_rows = section_of == i, grid.section == i
         phi[rows] = np.interp(s[rows], grid.s[grid_rows], grid.phi[grid_rows])
         speed_along[rows] = np.interp(s[rows], grid.s[grid_rows], np.linalg.norm(p1[grid_rows], axis=1))
