@@ -22,7 +22,7 @@ from swivel.trajectories.sampling_kernel import position_range_phases
 
 # Pattern-search steps, as fractions of each joint's velocity / acceleration limit.
 FIRST_STEP = 0.25
-MIN_STEP = 0.005
+MIN_STEP = 0.01
 GROW, SHRINK = 1.5, 0.3
 SEARCH_TIME = 0.5  # [s] the search stops improving after this; the result is valid either way
 NEAR_LIMITING = 0.97  # a joint within this fraction of a segment's duration may limit it after a move
