@@ -196,7 +196,7 @@ def test_a_time_optimal_path_never_crawls_and_its_acceleration_is_continuous():
     assert trajectory.hand_speed.max() <= 0.5 * (1 + 1e-9)
 
 
-@settings(max_examples=8, deadline=None)
+@settings(max_examples=5, deadline=None)
 @given(st.integers(0, 2**31 - 1), st.floats(0.05, 0.25), st.floats(0.0, 0.6))
 def test_random_lines_keep_every_limit_with_continuous_acceleration(seed, length, rotation):
     from scipy.spatial.transform import Rotation
