@@ -141,13 +141,13 @@ def _section_derivatives(model, poses, limits, q0, policy) -> list[PathDerivativ
     return out
 
 
-def cartesian_reference(model, poses, limits, q0, speed, policy) -> tuple[float, float]:  # type: ignore[no-untyped-def]
-    """(collocation with 4x the nodes, TOPP-RA v/a lower bound) durations [s] of a linear Cartesian path."""
-    colloc = topp = 0.0
-    for derivatives in _section_derivatives(model, poses, limits, q0, policy):
-        colloc += optimal_timing(derivatives, limits, speed, nodes=4 * NODES).duration
-        topp += _toppra_path(model, poses, limits, q0, policy)
-    return colloc, topp
+def cartesian_reference(model, poses, limits, q0, speed, policy, toppra: bool = False) -> float:  # type: ignore[no-untyped-def]
+    """Collocation with 4x the nodes (or, with ``toppra``, the TOPP-RA v/a lower bound) duration [s] of a
+    one-piece Cartesian line."""
+    if toppra:
+        return _toppra_path(model, poses, limits, q0, policy)
+    (derivatives,) = _section_derivatives(model, poses, limits, q0, policy)
+    return optimal_timing(derivatives, limits, speed, nodes=4 * NODES).duration
 
 
 def _toppra_path(model, poses, limits, q0, policy) -> float:  # type: ignore[no-untyped-def]
@@ -163,7 +163,8 @@ def _toppra_path(model, poses, limits, q0, policy) -> float:  # type: ignore[no-
     path = pose_path(poses)
     _, grid = cartesian._solve_grid(model, path, cartesian._sections(path, "linear"), policy, q0)
     s = grid.s - grid.s[0]
-    spline = toppra.SplineInterpolator(s[::4], grid.q[::4])
+    every = np.unique(np.append(np.arange(0, s.size, 4), s.size - 1))
+    spline = toppra.SplineInterpolator(s[every], grid.q[every])
     constraints = [
         toppra.constraint.JointVelocityConstraint(np.stack([-limits.velocity, limits.velocity], axis=1)),
         toppra.constraint.JointAccelerationConstraint(np.stack([-limits.acceleration, limits.acceleration], axis=1)),

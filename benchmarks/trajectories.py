@@ -215,8 +215,10 @@ def _cartesian_case(poses: np.ndarray, q0: np.ndarray, speed: float | None) -> d
         )
     )
     key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, 4 * NODES]
-    colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy())[0])
-    topp = cached([*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy())[1])
+    colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy()))
+    topp = cached(
+        [*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy(), toppra=True)
+    )
     return {"new": new.duration, "old": old.duration, "ref": colloc, "topp": topp, "cpu": new_cpu, "old_cpu": old_cpu}
 
 
