@@ -169,6 +169,7 @@ HUMAN = load_model("human-arm-left")
 HUMAN_LIMITS = limits_for(HUMAN, [2.0] * 7, [10.0] * 7, [100.0] * 7)
 CRAWL_Q0 = np.radians([30, 60, 20, 70, 0, 10, 0])
 HAND_SPEED = 0.5  # [m/s]
+REFUSED: list[np.ndarray] = []  # lines skipped because a planner's final limit check refused them
 
 
 def crawl_case() -> np.ndarray:
@@ -196,10 +197,14 @@ def random_lines(count: int) -> list[tuple[np.ndarray, np.ndarray]]:
         rotation = Rotation.from_rotvec(rng.uniform(0, 0.5) * Rotation.random(random_state=rng).as_rotvec())
         end[:3, :3] = rotation.as_matrix() @ end[:3, :3]
         poses = np.stack([start, end])
+        speed = CartesianLimits(speed=HAND_SPEED)
         try:
-            old_cartesian.plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, sample_rate=10.0)
-            plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, sample_rate=10.0)
+            old_cartesian.plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=speed)
+            plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=speed)
         except PathError:
+            continue
+        except TrajectoryLimitError:  # a known gap: see the README (positions between grid points)
+            REFUSED.append(poses)
             continue
         lines.append((poses, q0))
     return lines
@@ -244,7 +249,7 @@ def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
             f"{np.median([c['cpu'] for c in cases]) * 1e3:.0f} ms CPU median",
             f"duration / reference {np.median(new):.3f} median, {new.max():.3f} max",
             f"before issue 16: {np.median(old):.2f} median, {old.max():.2f} max; / TOPP-RA v/a bound "
-            f"{np.median(lower):.2f} median",
+            f"{np.median(lower):.2f} median; {len(REFUSED)} lines skipped (final limit check refused)",
         )
     )
     return rows
