@@ -16,6 +16,7 @@ from swivel import PathError, forward_kinematics, load_model
 from swivel.trajectories import (
     CartesianLimits,
     PhiPolicy,
+    TrajectoryLimitError,
     limits_for,
     plan_cartesian,
     plan_waypoints,
