@@ -147,7 +147,10 @@ def cartesian_reference(model, poses, limits, q0, speed, policy, toppra: bool = 
     if toppra:
         return _toppra_path(model, poses, limits, q0, policy)
     (derivatives,) = _section_derivatives(model, poses, limits, q0, policy)
-    return optimal_timing(derivatives, limits, speed, nodes=4 * NODES).duration
+    timing = optimal_timing(derivatives, limits, speed, nodes=4 * NODES, solver_time=600.0)
+    if timing.jerk.size != 4 * NODES:
+        raise RuntimeError("the reference collocation did not converge")
+    return timing.duration
 
 
 def _toppra_path(model, poses, limits, q0, policy) -> float:  # type: ignore[no-untyped-def]

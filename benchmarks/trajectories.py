@@ -220,7 +220,7 @@ def _cartesian_case(poses: np.ndarray, q0: np.ndarray, speed: float | None) -> d
             HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=old_cartesian.CartesianLimits(speed=speed)
         )
     )
-    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, 4 * NODES]
+    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, 4 * NODES, "converged"]
     colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy()))
     topp = cached(
         [*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy(), toppra=True)

@@ -169,6 +169,7 @@ def optimal_timing(
     hand_acceleration: float | None = None,
     nodes: int = NODES,
     deadline: Deadline | None = None,
+    solver_time: float = SOLVER_TIME,
 ) -> PathTiming:
     """The collocation's time-optimal s(t) (limits met at its nodes); the conservative motion if it fails.
 
@@ -213,8 +214,8 @@ def optimal_timing(
     opti.set_initial(sd, state0[:, 1])
     opti.set_initial(sdd, state0[:, 2])
     opti.set_initial(u, np.diff(state0[:, 2]) / h0)
-    budget = SOLVER_TIME if deadline is None else max(min(SOLVER_TIME, deadline.remaining()), 1e-3)
-    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 500}
+    budget = solver_time if deadline is None else max(min(solver_time, deadline.remaining()), 1e-3)
+    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 3000}
     opti.solver("ipopt", {"print_time": False, "expand": True}, options)
     try:
         solution = opti.solve()
