@@ -240,7 +240,12 @@ def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
             f"{crawl['topp']:.3f} s",
         )
     ]
-    cases = [_cartesian_case(poses, q0, HAND_SPEED) for poses, q0 in random_lines(lines)]
+    cases = []
+    for poses, q0 in random_lines(lines):
+        try:
+            cases.append(_cartesian_case(poses, q0, HAND_SPEED))
+        except (TrajectoryLimitError, RuntimeError):  # a planner refused it, or the reference did not converge
+            REFUSED.append(poses)
     new = np.array([c["new"] / c["ref"] for c in cases])
     old = np.array([c["old"] / c["ref"] for c in cases])
     lower = np.array([c["new"] / c["topp"] for c in cases])

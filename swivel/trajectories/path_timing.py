@@ -215,7 +215,7 @@ def optimal_timing(
     opti.set_initial(sdd, state0[:, 2])
     opti.set_initial(u, np.diff(state0[:, 2]) / h0)
     budget = solver_time if deadline is None else max(min(solver_time, deadline.remaining()), 1e-3)
-    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 3000}
+    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 500}
     opti.solver("ipopt", {"print_time": False, "expand": True}, options)
     try:
         solution = opti.solve()
