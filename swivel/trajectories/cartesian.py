@@ -33,6 +33,7 @@ from swivel.trajectories.path_timing import PathDerivatives, PathMotion, limit_e
 from swivel.trajectories.samples import Samples, check_limits, sample_times
 from swivel.trajectories.sampling_kernel import follow_branches, nearest_branches
 
+CHECK_MARGIN = 2e-4  # the dense check's time stretch margin: covers peaks between its 20,000 instants
 GRID_SPACING = 5e-4  # [m of path parameter] between grid points
 MIN_GRID_INTERVALS = 64
 MAX_GRID_POINTS = 200_000
@@ -290,7 +291,9 @@ def _path_motion(
             excess = limit_excess(derivatives, timing, limits, *bounds)
             if excess <= 1.0:
                 break
-            timing = timing.slowed(excess * (1 + 1e-9))
+            timing = timing.slowed(excess)
+        # between the checked instants a peak can lie a little higher (at most jerk x half a check step)
+        timing = timing.slowed(1 + CHECK_MARGIN)
         timings.append(timing)
     return PathMotion(tuple(timings))
 

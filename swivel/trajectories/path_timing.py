@@ -238,7 +238,7 @@ def limit_excess(
     limits: KinematicLimits,
     speed: float | None = None,
     hand_acceleration: float | None = None,
-    samples: int = 4000,
+    samples: int = 20_000,
 ) -> float:
     """The smallest time stretch (>= 1) that brings ``timing`` inside every limit on a dense time grid and at
     the instants it passes each grid point of ``path`` (between those the derivatives are interpolated)."""

@@ -165,6 +165,8 @@ def stretch(plan: StatePlan, limits: KinematicLimits, duration: float) -> StateP
         )
     if duration <= minimum:
         return plan
+    if minimum <= 0:
+        raise InvalidInputError("the waypoints do not move the arm: there is no motion to stretch to a duration")
     factor = duration / minimum
     velocity, acceleration = plan.velocity / factor, plan.acceleration / factor**2
     velocity[[0, -1]], acceleration[[0, -1]] = plan.velocity[[0, -1]], plan.acceleration[[0, -1]]
