@@ -286,7 +286,12 @@ def _path_motion(
         d1, d2, d3 = (d[rows] for d in grid.dq)
         derivatives = PathDerivatives(grid.s[rows], d1, d2, d3, hand[0][rows], hand[1][rows])
         bounds = (cartesian.speed, cartesian.acceleration)
-        timing = optimal_timing(derivatives, limits, *bounds, deadline=deadline)
+        try:
+            timing = optimal_timing(derivatives, limits, *bounds, deadline=deadline)
+        except (OverflowError, ZeroDivisionError) as error:  # bounds so small that s(t) leaves float range
+            raise InvalidInputError(
+                "the limits admit no motion along this path in a representable time (a bound is too small)"
+            ) from error
         for _ in range(3):  # the excess is measured on the stretched motion itself: once is (almost) always enough
             excess = limit_excess(derivatives, timing, limits, *bounds)
             if excess <= 1.0:

@@ -54,6 +54,8 @@ def sample_times(
     """
     if not (np.isfinite(sample_rate) and 0 < sample_rate <= MAX_SAMPLE_RATE):
         raise InvalidInputError(f"sample_rate must be in (0, {MAX_SAMPLE_RATE:g}] Hz, got {sample_rate!r}")
+    if not np.isfinite(duration * sample_rate):
+        raise InvalidInputError(f"the motion lasts {duration!r} s: the limits are too small for a sampled trajectory")
     count = int(np.floor(duration * sample_rate + 1e-9)) + 1
     if max_samples is not None and count + len(waypoint_times) > max_samples:
         raise TooLargeError("trajectory samples", sample_count(duration, len(waypoint_times), sample_rate), max_samples)
