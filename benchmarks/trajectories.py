@@ -11,7 +11,7 @@ import ruckig
 from scipy.spatial.transform import Rotation
 
 from benchmarks.baseline import old_cartesian, old_waypoints
-from benchmarks.time_optimal import cached, cartesian_reference, waypoint_reference
+from benchmarks.time_optimal import REFERENCE_NODES, cached, cartesian_reference, waypoint_reference
 from swivel import PathError, forward_kinematics, load_model
 from swivel.trajectories import (
     CartesianLimits,
@@ -22,7 +22,6 @@ from swivel.trajectories import (
     plan_waypoints,
     sample_joint_trajectory,
 )
-from swivel.trajectories.path_timing import NODES
 
 SEED = 20261214
 IIWA = load_model("kuka-iiwa14")
@@ -166,7 +165,10 @@ def point_to_point_rows(problems: int = 2000) -> list[Row]:
     return rows
 
 
-HUMAN = load_model("human-arm-left")
+# Issue 16's crawl case was measured on the built-in human arm before issue 13 changed its conventions and
+# limits: the seed chain with those limits reproduces it (its postures are in that convention).
+OLD_HUMAN_LIMITS_DEG = [(-40, 130), (0, 180), (-90, 160), (0, 150), (-80, 80), (-70, 80), (-30, 30)]
+HUMAN = load_model({"id": "human-arm-seed", "limits": np.radians(OLD_HUMAN_LIMITS_DEG).tolist()})
 HUMAN_LIMITS = limits_for(HUMAN, [2.0] * 7, [10.0] * 7, [100.0] * 7)
 CRAWL_Q0 = np.radians([30, 60, 20, 70, 0, 10, 0])
 HAND_SPEED = 0.5  # [m/s]
@@ -220,7 +222,7 @@ def _cartesian_case(poses: np.ndarray, q0: np.ndarray, speed: float | None) -> d
             HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=old_cartesian.CartesianLimits(speed=speed)
         )
     )
-    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, 4 * NODES, "converged"]
+    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, REFERENCE_NODES, "converged"]
     colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy()))
     topp = cached(
         [*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy(), toppra=True)
@@ -263,8 +265,7 @@ def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
 
 def cartesian_rows() -> list[Row]:
     # The seed chain with the built-in arm's limits before issue 13 (these postures are in its convention).
-    old_limits_deg = [(-40, 130), (0, 180), (-90, 160), (0, 150), (-80, 80), (-70, 80), (-30, 30)]
-    arm = load_model({"id": "human-arm-seed", "limits": np.radians(old_limits_deg).tolist()})
+    arm = HUMAN
     limits = limits_for(arm, [3.0] * 7, [20.0] * 7, [200.0] * 7)
     # Two postures whose hand positions are 1.11 m apart; the line is cut to 1 m from the first.
     q_start = np.array([1.11, 0.869, -1.266, 0.875, -0.671, -0.346, -0.031])

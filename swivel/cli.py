@@ -366,82 +366,6 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
-def _plan_request(spec: Any) -> tuple[str, Any]:
-    """The spec file's trajectory type and its validated request body (the HTTP schemas)."""
-    from pydantic import ValidationError
-
-    from swivel.api import trajectory_schemas as ts
-
-    if not isinstance(spec, dict) or spec.get("type") not in ("joint", "cartesian"):
-        raise CLIError('the spec must be a JSON object with "type": "joint" or "cartesian"')
-    body = {k: v for k, v in spec.items() if k != "type"}
-    schema = ts.JointTrajectoryRequest if spec["type"] == "joint" else ts.CartesianTrajectoryRequest
-    try:
-        return spec["type"], schema.model_validate(body)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(part) for part in first["loc"]) or "spec"
-        raise CLIError(f"invalid spec: {where}: {first['msg']} ({exc.error_count()} error(s))") from exc
-
-
-def cmd_plan(args: argparse.Namespace) -> int:
-    from swivel.api.trajectory_routes import plan_cartesian_request, plan_joint_request
-    from swivel.plots import trajectory_plot
-    from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
-
-    spec = _read_json(args.spec, "spec")
-    if args.duration is not None:
-        if not isinstance(spec, dict) or spec.get("type") != "joint":
-            raise CLIError('--duration applies to joint plans (a spec with "type": "joint")')
-        spec = {**spec, "duration": args.duration}
-    kind, request = _plan_request(spec)
-    out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
-    if out_format not in (*FORMATS, "trc"):
-        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
-    if args.coordinates != "model" and (out_format not in ("csv", "mot") or args.derivatives):
-        raise CLIError("--coordinates mobl-arms applies to --format csv or mot, without --derivatives")
-    image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
-    if image_format is not None and image_format not in PLOT_MEDIA_TYPES:
-        raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
-    show_progress = sys.stderr.isatty() and not args.quiet
-    bar = None
-    if show_progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=100, desc=f"planning {kind}", unit="%", file=sys.stderr, leave=False)
-
-    def progress(fraction: float) -> None:
-        if bar is not None:
-            bar.update(round(100 * fraction) - bar.n)
-
-    planned = plan_joint_request(request) if kind == "joint" else plan_cartesian_request(request, progress)
-    progress(1.0)
-    if bar is not None:
-        bar.close()
-    from swivel.anatomy_cli import plan_columns, plan_trc
-
-    response, names = planned.response, planned.model.joint_names
-    columns, values = plan_columns(planned.model, planned.samples, args.coordinates)
-    if out_format == "csv":
-        text = to_csv(columns, values, degrees=args.degrees, derivatives=args.derivatives)
-    elif out_format == "mot":
-        text = to_mot(columns, values, title=planned.model.name)
-    elif out_format == "trc":
-        text = plan_trc(planned.model, planned.samples, Path(args.output or "motion.trc").name)
-    else:
-        text = to_json(response.model_dump(exclude_none=True))
-    _write(args.output, text.encode())
-    if image_format is not None:
-        plot = trajectory_plot(names, planned.samples, planned.limits, image_format, planned.phi, planned.hand_speed)
-        _write(args.plot, plot)
-    if args.output:
-        print(
-            f"{kind} trajectory: {response.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
-            file=sys.stderr,
-        )
-    return 0
-
-
 def cmd_view(args: argparse.Namespace) -> int:
     from swivel.viewer.launch import view
 
@@ -559,32 +483,6 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--plot", help="write the plot to this .png or .svg file")
     sweep.set_defaults(func=cmd_sweep)
 
-    plan = sub.add_parser(
-        "plan", help='plan a trajectory from a JSON spec (an endpoint\'s body plus "type": joint|cartesian)'
-    )
-    plan.add_argument("spec", help="spec file (or inline JSON)")
-    plan.add_argument(
-        "--format", choices=("csv", "json", "mot", "trc"), help="output format (default: from -o, else json)"
-    )
-    plan.add_argument(
-        "--coordinates",
-        choices=("model", "mobl-arms"),
-        default="model",
-        help="csv/mot columns: the model's joints (default) or the MoBL-ARMS coordinates of each sample",
-    )
-    plan.add_argument("-o", "--output", help="output file (default stdout)")
-    plan.add_argument(
-        "--plot",
-        help="also write q, qd, qdd against time with the limits (Cartesian: and hand speed, phi) to a .png or .svg",
-    )
-    plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")
-    plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
-    plan.add_argument(
-        "--duration", type=float, help="joint plans: total time [s], at least the minimum (the plan is stretched)"
-    )
-    plan.add_argument("--quiet", action="store_true", help="no progress bar")
-    plan.set_defaults(func=cmd_plan)
-
     view = sub.add_parser("view", help="open the 3D viewer in a browser (starts a local server if none runs)")
     view.add_argument(
         "model", nargs="?", default="human-arm-left", help="built-in id, a JSON model file, or inline JSON"
@@ -593,6 +491,10 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--port", type=int, default=8000)
     view.add_argument("--no-browser", action="store_true", help="print the address only")
     view.set_defaults(func=cmd_view)
+
+    from swivel.plan_cli import add_plan_parser  # here: it imports this module
+
+    add_plan_parser(sub)
 
     from swivel.maps_cli import add_map_parser  # here: it imports this module
 

@@ -94,7 +94,7 @@ def test_a_cartesian_path_of_550_alternating_poses_is_a_413_before_any_work(clie
         "limits": {"acceleration": [5] * 7, "jerk": [50] * 7},
     }
     response, elapsed, growth = bounded(client, server, "POST", "/v1/trajectories/cartesian", json=body)
-    assert "SWIVEL_MAX_PATH_SUBSECTIONS" in assert_problem(response, 413, "too-large")["detail"]
+    assert "SWIVEL_MAX_PATH_GRID_POINTS" in assert_problem(response, 413, "too-large")["detail"]
     assert elapsed < 2 and growth < 200 * MIB  # was ~28 s of CPU
 
 

@@ -16,18 +16,13 @@ import numpy as np
 from benchmarks.baseline.old_waypoints import plan_states
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
-from swivel.trajectories.cartesian import (
-    CartesianLimits,
-    CartesianTrajectory,
-    PhiPolicy,
-    _Grid,
-    _sections,
-    _solve_grid,
-    hand_derivatives,
-    sample_path,
-)
+from swivel.trajectories.cartesian import CartesianLimits, CartesianTrajectory, PhiPolicy, _sample_times, sample_path
 from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.path import pose_path
+from swivel.trajectories.path_grid import PathGrid as _Grid
+from swivel.trajectories.path_grid import hand_derivatives
+from swivel.trajectories.path_grid import sections as _sections
+from swivel.trajectories.path_grid import solve_grid as _solve_grid
 from swivel.trajectories.path_timing import speed_bounds
 from swivel.trajectories.segments import Segment, SegmentPlanner, evaluate
 
@@ -122,4 +117,5 @@ def plan_cartesian(
     branch, grid = _solve_grid(model, path, sections, phi_policy or PhiPolicy(), reference)
     p1, p2 = hand_derivatives(path, grid)
     motion = _path_motion(grid, sections, limits, cartesian, np.array([p1, p2]))
-    return sample_path(model, path, grid, branch, motion, p1, interpolation, limits, sample_rate, lambda f: None)  # type: ignore[arg-type]
+    times, waypoint_times = _sample_times(path, motion, interpolation, sample_rate, None)  # type: ignore[arg-type]
+    return sample_path(model, path, grid, branch, motion, p1, times, waypoint_times, limits, lambda f: None)  # type: ignore[arg-type]

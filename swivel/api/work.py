@@ -50,13 +50,13 @@ class Budget:
     Attributes:
         answer_values: Numbers in one trajectory or sweep answer (samples x fields).
         sweep_points: Swivel angles of one sweep.
-        path_subsections: 2 cm sub-sections of one Cartesian path.
+        path_grid_points: Grid points (0.5 mm apart) of one Cartesian path, whose IK and timing grow with them.
         numeric_iterations: Numeric IK starts x iterations per start.
     """
 
     answer_values: int = 2_000_000
     sweep_points: int = 20_000
-    path_subsections: int = 2_000
+    path_grid_points: int = 80_000
     numeric_iterations: int = 64 * 150
 
     @staticmethod
@@ -72,7 +72,7 @@ def budget_of(settings: object) -> Budget:
     return Budget(
         **{
             name: int(getattr(settings, f"max_{name}", getattr(defaults, name)))
-            for name in ("answer_values", "sweep_points", "path_subsections", "numeric_iterations")
+            for name in ("answer_values", "sweep_points", "path_grid_points", "numeric_iterations")
         }
     )
 

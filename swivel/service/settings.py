@@ -44,8 +44,8 @@ class Settings(BaseSettings):
         2_000_000, ge=1000, description="numbers in one trajectory or sweep answer (samples x fields)"
     )
     max_sweep_points: int = Field(20_000, ge=10, description="swivel angles of one sweep (2 pi / step)")
-    max_path_subsections: int = Field(
-        2_000, ge=1, description="2 cm sub-sections of one Cartesian path (and sections: one per pose pair)"
+    max_path_grid_points: int = Field(
+        80_000, ge=65, description="grid points of one Cartesian path (0.5 mm apart, at least 65 per pose pair)"
     )
     max_numeric_iterations: int = Field(64 * 150, ge=1, description="numeric IK: starts x iterations per start at most")
     # Bulkheads (swivel.service.bulkhead): concurrent requests per kind of expensive work, and waiting ones.

@@ -1,33 +1,33 @@
-"""Time-optimal jerk-limited timing s(t) of a joint path q(s), by direct collocation (CasADi + IPOPT).
+"""Near time-optimal jerk-limited timing s(t) of a joint path q(s): sequential linear programmes (HiGHS).
 
-Along the path qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd. The path
-parameter s [m] moves with piecewise-constant jerk u_k over NODES intervals whose end points are fixed in s
-(so q', q'', q''' are known numbers there) and whose durations h_k are free; the node states (sd, sdd)
-obey the exact constant-jerk integration; every joint's velocity, acceleration and jerk (with the jerk on
-both sides of a node) and the hand speed and acceleration are bounded at every node; minimise sum h_k.
-The limits then hold at the nodes; in between, the caller measures the motion densely and stretches it in
-time by the smallest factor that brings it inside (time scaling divides every joint's velocity by k, its
-acceleration by k^2, its jerk by k^3), so the result never leaves the limits. A conservative 1-D ruckig motion
-with constant bounds (the earlier method, one section at a time) is the start of the solve and the fallback
-should IPOPT fail.
+Along the path qd = q' sd, qdd = q'' sd^2 + q' sdd and qddd = q''' sd^3 + 3 q'' sd sdd + q' sddd. In the
+squared path speed x = sd^2 and a = sdd (dx/ds = 2 a) the velocity and acceleration bounds are linear
+(TOPP-RA's observation), and the jerk is linear once sd is fixed: the profile on NODES intervals equally
+spaced in s is the largest one (max sum x) of a few LPs, the jerk bounds of each taken with sd from the one
+before. s(t) has constant jerk between the nodes. The limits hold at the nodes; in between, the caller
+measures the motion densely and stretches it in time by the smallest factor that brings it inside (time
+scaling divides every joint's velocity by k, its acceleration by k^2, its jerk by k^3), so the result never
+leaves the limits. A conservative 1-D ruckig motion with constant bounds is the fallback should an LP fail.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
-import casadi as ca
 import numpy as np
+from scipy import sparse
+from scipy.optimize import linprog
 
-from swivel.deadline import Deadline
+from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.segments import SegmentPlanner
 
-NODES = 120  # collocation intervals per section
-SOLVER_TIME = 5.0  # [s] IPOPT's CPU budget per section (less when a deadline is nearer)
+NODES = 100  # LP intervals per section
+JERK_SWEEPS = 3  # LPs with the jerk bounds after the velocity-and-acceleration one
+TRUST = 0.1  # a jerk sweep may raise sd by this fraction over the sweep before
+LP_TIME = 5.0  # [s] HiGHS's budget per LP (less when a deadline is nearer)
 
 
 @dataclass(frozen=True)
@@ -100,12 +100,12 @@ def _integrate(h: FloatArray, u: FloatArray) -> FloatArray:
 
 def _land_exactly(h: FloatArray, u: FloatArray, length: float) -> FloatArray:
     """The smallest change of u that makes the motion end exactly at rest at ``length`` (the end state is
-    linear in u for fixed h)."""
-    effect = np.zeros((3, h.size))
-    for k in range(h.size):
-        unit = np.zeros(h.size)
-        unit[k] = 1.0
-        effect[:, k] = _integrate(h, unit)[-1]
+    linear in u for fixed h: a unit jerk over interval k adds (h^3/6, h^2/2, h) there, carried over the time
+    T after it as s += sd T + sdd T^2 / 2, sd += sdd T)."""
+    after = np.concatenate([np.cumsum(h[::-1])[::-1][1:], [0.0]])
+    effect = np.stack(
+        [h**3 / 6 + h**2 / 2 * after + h * after**2 / 2, h**2 / 2 + h * after, h],
+    )
     miss = np.array([length, 0.0, 0.0]) - _integrate(h, u)[-1]
     return np.asarray(u + effect.T @ np.linalg.lstsq(effect @ effect.T, miss, rcond=None)[0], dtype=float)
 
@@ -153,13 +153,185 @@ def conservative_timing(path: PathDerivatives, limits: KinematicLimits, speed: f
     return PathTiming(starts, state, segment.jerk[0][keep])
 
 
-def _resampled(timing: PathTiming, s_nodes: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Durations between the instants ``timing`` passes ``s_nodes`` and its states there (start values)."""
-    fine = np.linspace(0.0, timing.duration, 20 * s_nodes.size)
-    values = timing.at(fine)
-    times = np.interp(s_nodes, np.maximum.accumulate(values[:, 0]), fine)
-    times[0], times[-1] = 0.0, timing.duration
-    return np.diff(times), timing.at(times)
+def _node_profile(
+    path: PathDerivatives,
+    limits: KinematicLimits,
+    speed: float | None,
+    hand_acceleration: float | None,
+    nodes: int,
+    deadline: Deadline | None,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Node positions s_k, squared path speeds x_k = sd^2 and path accelerations a_k = sdd of the largest
+    profile (max sum x) inside every joint's velocity, acceleration and jerk bound and the hand's bounds.
+
+    A linear programme in (x, a) on nodes equally spaced in s: x_{k+1} - x_k = ds (a_k + a_{k+1}) (exact
+    for a linear in s; the first and last intervals use the constant-jerk-from-rest relation x = 1.5 s a);
+    velocity and hand speed bound x; the acceleration q'' x + q' a is linear; the jerk
+    sd (q''' x + 3 q'' a + q' da/ds) is linear once sd is fixed, so the jerk sweeps take sd from the profile
+    before (first the velocity-and-acceleration optimum, which lies above the jerk-limited one).
+    """
+    s_nodes = np.linspace(path.s[0], path.s[-1], nodes + 1)
+    step = float(s_nodes[1] - s_nodes[0])
+    middle = (s_nodes[1:] + s_nodes[:-1]) / 2
+    d1, d2, _, p1, p2 = path.at(s_nodes)
+    m1, m2, m3, _, _ = path.at(middle)
+    count, dof, width = nodes + 1, limits.dof, 2 * (nodes + 1)
+    with np.errstate(divide="ignore"):
+        top = np.min((limits.velocity / _envelope(path.s, np.abs(path.d1), s_nodes)) ** 2, axis=1)
+        if speed is not None:
+            top = np.minimum(top, (speed / np.linalg.norm(p1, axis=1)) ** 2)
+    top = np.minimum(top, 1e12)
+    top[[0, -1]] = 0.0
+    x_of, a_of = np.arange(count), count + np.arange(count)  # variable columns
+    own, other = np.full(nodes, step), np.full(nodes, step)
+    own[0], other[0] = 0.0, 1.5 * step  # x_1 = 1.5 ds a_1 from rest
+    own[-1], other[-1] = 1.5 * step, 0.0  # x_{N-1} = -1.5 ds a_{N-1} to rest
+    rows = np.arange(nodes)
+    equality = sparse.csr_matrix(
+        (
+            np.concatenate([np.ones(nodes), -np.ones(nodes), -own, -other]),
+            (np.tile(rows, 4), np.concatenate([x_of[1:], x_of[:-1], a_of[:-1], a_of[1:]])),
+        ),
+        shape=(nodes, width),
+    )
+    node = np.repeat(np.arange(count), dof)
+    acc = sparse.csr_matrix(
+        (
+            np.concatenate([d2.ravel(), d1.ravel()]),
+            (np.tile(np.arange(count * dof), 2), np.concatenate([x_of[node], a_of[node]])),
+        ),
+        shape=(count * dof, width),
+    )
+    acc_bound = np.tile(limits.acceleration, count)
+    blocks, bounds = [acc, -acc], [acc_bound, acc_bound]
+    if hand_acceleration is not None:
+        hand = _hand_rows(p1, p2, x_of, a_of, width)
+        blocks.append(hand)
+        bounds.append(np.full(hand.shape[0], hand_acceleration))
+    objective = np.concatenate([-np.ones(count), np.zeros(count)])
+    jerk = _jerk_rows(m1, m2, m3, x_of, a_of, step, width)
+    cap = top  # upper bound of x in this LP: the jerk bounds take sd at this cap, so they are never optimistic
+    solution, x = np.zeros(width), None
+    for sweep in range(1 + JERK_SWEEPS):
+        check(deadline)
+        sweep_blocks, sweep_bounds = list(blocks), list(bounds)
+        if x is not None:  # trust region around the profile before: sd at most (1 + TRUST) times its sd
+            cap = np.minimum(top, np.maximum(x * (1.0 if sweep == 1 else (1 + TRUST) ** 2), x + 1e-6 * x.max()))
+            cap[[0, -1]] = 0.0
+            middle_speed = np.sqrt(np.maximum((cap[:-1] + cap[1:]) / 2, 1e-12))
+            jerk_bound = (limits.jerk[None, :] / middle_speed[:, None]).ravel()
+            sweep_blocks += [jerk, -jerk]
+            sweep_bounds += [jerk_bound, jerk_bound]
+            # time is the sum of ds / sd: its gradient in x, -x^(-3/2) / 2, weighs the slow places most
+            weight = np.maximum(x, 1e-3 * x.max()) ** -1.5
+            objective = np.concatenate([-weight / weight.max(), np.zeros(count)])
+        variable_bounds = [(0.0, float(c)) for c in cap] + [(None, None)] * count
+        variable_bounds[a_of[0]] = variable_bounds[a_of[-1]] = (0.0, 0.0)
+        result = linprog(
+            objective,
+            A_ub=sparse.vstack(sweep_blocks, format="csr"),
+            b_ub=np.concatenate(sweep_bounds),
+            A_eq=equality,
+            b_eq=np.zeros(nodes),
+            bounds=variable_bounds,
+            method="highs",
+            options={"time_limit": _time_limit(deadline)},
+        )
+        if result.status != 0:
+            check(deadline)
+            if sweep >= 2:  # the trust region left the jerk-feasible set: keep the last profile
+                break
+            raise _NoProfile(str(result.message))
+        solution = result.x
+        x = np.maximum(solution[:count], 0.0)
+    assert x is not None
+    return s_nodes, x, solution[count:]
+
+
+def _envelope(s: FloatArray, values: FloatArray, s_nodes: FloatArray) -> FloatArray:
+    """Per node, the largest of ``values`` (G, n) on the grid between its two neighbouring nodes (a sharp turn
+    of the joint path, next to a wrist gimbal, peaks between nodes)."""
+    edges = np.searchsorted(s, s_nodes)
+    low = edges[np.maximum(np.arange(edges.size) - 1, 0)]
+    high = np.maximum(edges[np.minimum(np.arange(edges.size) + 1, edges.size - 1)], low + 1)
+    return np.array([values[lo : hi + 1].max(axis=0) for lo, hi in zip(low, high, strict=True)])
+
+
+class _NoProfile(Exception):
+    """The LP found no profile (numerical trouble): the caller falls back to the conservative motion."""
+
+
+def _time_limit(deadline: Deadline | None) -> float:
+    return LP_TIME if deadline is None else max(1e-3, min(LP_TIME, deadline.remaining()))
+
+
+def _jerk_rows(
+    m1: FloatArray, m2: FloatArray, m3: FloatArray, x_of: np.ndarray, a_of: np.ndarray, step: float, width: int
+) -> sparse.csr_matrix:
+    """q''' x_m + 3 q'' a_m + q' (a_{k+1} - a_k) / ds per interval k and joint (x_m, a_m: the mean of its ends)."""
+    nodes, dof = m1.shape
+    k = np.repeat(np.arange(nodes), dof)
+    d1, d2, d3 = m1.ravel(), m2.ravel(), m3.ravel()
+    values = [d3 / 2, d3 / 2, 1.5 * d2 - d1 / step, 1.5 * d2 + d1 / step]
+    columns = [x_of[k], x_of[k + 1], a_of[k], a_of[k + 1]]
+    return sparse.csr_matrix(
+        (np.concatenate(values), (np.tile(np.arange(nodes * dof), 4), np.concatenate(columns))),
+        shape=(nodes * dof, width),
+    )
+
+
+def _hand_rows(p1: FloatArray, p2: FloatArray, x_of: np.ndarray, a_of: np.ndarray, width: int) -> sparse.csr_matrix:
+    """e . (p'' x + p' a) for 26 directions e at each node: a polyhedron around the hand-acceleration ball
+    (its corners reach 1.1x the bound; the dense check stretches what passes it)."""
+    grid = np.array([[i, j, k] for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1) if (i, j, k) != (0, 0, 0)])
+    directions = grid / np.linalg.norm(grid, axis=1, keepdims=True)
+    count = p1.shape[0]
+    node = np.repeat(np.arange(count), len(directions))
+    return sparse.csr_matrix(
+        (
+            np.concatenate([(p2 @ directions.T).ravel(), (p1 @ directions.T).ravel()]),
+            (np.tile(np.arange(node.size), 2), np.concatenate([x_of[node], a_of[node]])),
+        ),
+        shape=(node.size, width),
+    )
+
+
+def _constant_jerk_steps(step: FloatArray, x: FloatArray, acceleration: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Durations and jerks of constant-jerk intervals from rest through the nodes: each h from
+    ds = h sd + h^2 (2 sdd + a_{k+1}) / 6 (the profile's s and sdd met at its end, from the integrated sd)."""
+    h, jerk = np.empty(step.size), np.empty(step.size)
+    speed, start_acc = 0.0, 0.0
+    for k in range(step.size):
+        end_acc = float(acceleration[k + 1])
+        c1, c2 = speed, (2 * start_acc + end_acc) / 6
+        root = float("nan")
+        disc = c1 * c1 + 4 * c2 * float(step[k])
+        if disc >= 0 and c1 + np.sqrt(disc) > 0:
+            root = 2 * float(step[k]) / (c1 + np.sqrt(disc))  # the positive root, stably
+        if not root > 0:  # the profile's own mean speed over the interval
+            root = 2 * float(step[k]) / max(float(np.sqrt(x[k]) + np.sqrt(x[k + 1])), 1e-300)
+        h[k], jerk[k] = root, (end_acc - start_acc) / root
+        speed += root * (start_acc + end_acc) / 2
+        start_acc = end_acc
+    return h, jerk
+
+
+def _timing_from_profile(s_nodes: FloatArray, x: FloatArray, acceleration: FloatArray) -> PathTiming:
+    """Constant jerk between the nodes, built from rest forwards up to the fastest node and from rest
+    backwards (the time-reversed motion) after it, so that the small drift of the integrated sd against the
+    profile's meets in the cruise, not at a rest end; then landed exactly at rest."""
+    step = np.diff(s_nodes)
+    middle = int(np.clip(np.argmax(x), 1, step.size - 1))
+    h_in, jerk_in = _constant_jerk_steps(step[:middle], x[: middle + 1], acceleration[: middle + 1])
+    h_out, jerk_out = _constant_jerk_steps(step[middle:][::-1], x[middle:][::-1], -acceleration[middle:][::-1])
+    h = np.concatenate([h_in, h_out[::-1]])
+    jerk = np.concatenate([jerk_in, jerk_out[::-1]])
+    if not (np.all(np.isfinite(h) & (h > 0)) and np.all(np.isfinite(jerk))):
+        raise _NoProfile("the profile does not move")
+    jerk = _land_exactly(h, jerk, float(s_nodes[-1] - s_nodes[0]))
+    state = _integrate(h, jerk)
+    state[:, 0] += s_nodes[0]
+    return PathTiming(np.concatenate([[0.0], np.cumsum(h)]), state, jerk)
 
 
 def optimal_timing(
@@ -169,104 +341,18 @@ def optimal_timing(
     hand_acceleration: float | None = None,
     nodes: int = NODES,
     deadline: Deadline | None = None,
-    solver_time: float = SOLVER_TIME,
 ) -> PathTiming:
-    """The collocation's time-optimal s(t) (limits met at its nodes); the conservative motion if it fails.
+    """The near time-optimal jerk-limited s(t) of the sequential LPs (limits met at their nodes: the caller
+    checks densely and stretches), or the conservative motion if the LPs find none.
 
     Raises:
         DeadlineExceeded: ``deadline`` expired.
     """
-    if deadline is not None:
-        deadline.check()
-    start = conservative_timing(path, limits, speed)
-    s_nodes = np.linspace(path.s[0], path.s[-1], nodes + 1)
-    length = float(s_nodes[-1] - s_nodes[0])
-    h0, state0 = _resampled(start, s_nodes - s_nodes[0])
-    h0 = np.maximum(h0, 1e-6)
-    d1, d2, d3, p1, p2 = path.at(s_nodes)
-    opti = ca.Opti()
-    h, sd, sdd, u = opti.variable(nodes), opti.variable(nodes + 1), opti.variable(nodes + 1), opti.variable(nodes)
-    step = np.diff(s_nodes)
-    opti.subject_to(h * sd[:-1] + h**2 / 2 * sdd[:-1] + h**3 / 6 * u == ca.DM(step))
-    opti.subject_to(sd[1:] == sd[:-1] + h * sdd[:-1] + h**2 / 2 * u)
-    opti.subject_to(sdd[1:] == sdd[:-1] + h * u)
-    for x in (sd, sdd):
-        opti.subject_to(x[0] == 0)
-        opti.subject_to(x[nodes] == 0)
-    with np.errstate(divide="ignore"):
-        top = np.min(limits.velocity / np.abs(d1), axis=1)
-        if speed is not None:
-            top = np.minimum(top, speed / np.linalg.norm(p1, axis=1))
-    opti.subject_to(opti.bounded(0, sd, np.minimum(top, 1e6)))
-    opti.subject_to(h >= 1e-6)
-    u_before, u_after = ca.vertcat(0, u), ca.vertcat(u, 0)
-    for j in range(limits.dof):
-        acc = d2[:, j] * sd**2 + d1[:, j] * sdd
-        opti.subject_to(opti.bounded(-limits.acceleration[j], acc, limits.acceleration[j]))
-        curvature = d3[:, j] * sd**3 + 3 * d2[:, j] * sd * sdd
-        for jerk_s in (u_before, u_after):
-            opti.subject_to(opti.bounded(-limits.jerk[j], curvature + d1[:, j] * jerk_s, limits.jerk[j]))
-    if hand_acceleration is not None:
-        hand = [ca.DM(p2[:, i]) * sd**2 + ca.DM(p1[:, i]) * sdd for i in range(3)]
-        opti.subject_to(hand[0] ** 2 + hand[1] ** 2 + hand[2] ** 2 <= hand_acceleration**2)
-    opti.minimize(ca.sum1(h))
-    opti.set_initial(h, h0)
-    opti.set_initial(sd, state0[:, 1])
-    opti.set_initial(sdd, state0[:, 2])
-    opti.set_initial(u, np.diff(state0[:, 2]) / h0)
-    budget = solver_time if deadline is None else max(min(solver_time, deadline.remaining()), 1e-3)
-    options: dict[str, Any] = {"print_level": 0, "sb": "yes", "max_cpu_time": budget, "tol": 1e-8, "max_iter": 500}
-    opti.solver("ipopt", {"print_time": False, "expand": True}, options)
+    check(deadline)
     try:
-        solution = opti.solve()
-        durations, jerk = np.asarray(solution.value(h)).ravel(), np.asarray(solution.value(u)).ravel()
-    except RuntimeError:
-        if deadline is not None:
-            deadline.check()
-        return start
-    if not (np.all(np.isfinite(durations)) and np.all(durations > 0)):
-        return start
-    jerk = _land_exactly(durations, jerk, length)
-    state = _integrate(durations, jerk)
-    state[:, 0] += s_nodes[0]
-    return PathTiming(np.concatenate([[0.0], np.cumsum(durations)]), state, jerk)
-
-
-def limit_excess(
-    path: PathDerivatives,
-    timing: PathTiming,
-    limits: KinematicLimits,
-    speed: float | None = None,
-    hand_acceleration: float | None = None,
-    samples: int = 20_000,
-) -> float:
-    """The smallest time stretch (>= 1) that brings ``timing`` inside every limit on a dense time grid and at
-    the instants it passes each grid point of ``path`` (between those the derivatives are interpolated)."""
-    times = np.union1d(np.linspace(0.0, timing.duration, samples), timing.starts * timing.stretch)
-    passing = np.maximum.accumulate(timing.at(times)[:, 0])  # and the instants s passes each grid point
-    times = np.union1d(times, np.interp(path.s, passing, times))
-    s, sd, sdd, sddd = timing.at(times).T
-    d1, d2, d3, p1, p2 = path.at(np.clip(s, path.s[0], path.s[-1]))
-    sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
-    ratios = [
-        np.abs(d1 * sd).max(axis=0) / limits.velocity,
-        np.sqrt(np.abs(d2 * sd**2 + d1 * sdd).max(axis=0) / limits.acceleration),
-        np.cbrt(np.abs(d3 * sd**3 + 3 * d2 * sd * sdd + d1 * sddd).max(axis=0) / limits.jerk),
-    ]
-    # The samples' qdd interpolates q'' and q' linearly between grid points: its time derivative uses their
-    # slopes in the cell (on both sides of a grid point), which differ from q''' where the path turns
-    # sharply (next to a wrist gimbal); bound that jerk too.
-    width = np.diff(path.s)[:, None]
-    slope1, slope2 = np.diff(path.d1, axis=0) / width, np.diff(path.d2, axis=0) / width
-    for side in ("left", "right"):
-        cell = np.clip(np.searchsorted(path.s, s, side=side) - 1, 0, width.size - 1)
-        jerk = slope2[cell] * sd**3 + (2 * d2 + slope1[cell]) * sd * sdd + d1 * sddd
-        ratios.append(np.cbrt(np.abs(jerk).max(axis=0) / limits.jerk))
-    if speed is not None:
-        ratios.append(np.array([np.linalg.norm(p1 * sd, axis=1).max() / speed]))
-    if hand_acceleration is not None:
-        ratios.append(np.sqrt([np.linalg.norm(p2 * sd**2 + p1 * sdd, axis=1).max() / hand_acceleration]))
-    return max(1.0, float(np.max(np.concatenate(ratios))))
+        return _timing_from_profile(*_node_profile(path, limits, speed, hand_acceleration, nodes, deadline))
+    except _NoProfile:
+        return conservative_timing(path, limits, speed)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,133 @@
+"""``swivel plan``: a trajectory from a JSON spec (an endpoint's body plus ``"type": "joint" | "cartesian"``),
+written as CSV, JSON, OpenSim .mot or .trc, with an optional plot. It calls the use case :mod:`swivel.plan`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from swivel.cli import CLIError, _read_json, _write
+from swivel.plan import CartesianPlanInput, JointPlanInput, Plan, plan_joint, plan_path
+from swivel.solvers.sweep import PLOT_MEDIA_TYPES
+
+
+def add_plan_parser(sub: Any) -> None:
+    """The ``plan`` subcommand on the ``swivel`` parser's subparsers."""
+    plan = sub.add_parser(
+        "plan", help='plan a trajectory from a JSON spec (an endpoint\'s body plus "type": joint|cartesian)'
+    )
+    plan.add_argument("spec", help="spec file (or inline JSON)")
+    plan.add_argument(
+        "--format", choices=("csv", "json", "mot", "trc"), help="output format (default: from -o, else json)"
+    )
+    plan.add_argument(
+        "--coordinates",
+        choices=("model", "mobl-arms"),
+        default="model",
+        help="csv/mot columns: the model's joints (default) or the MoBL-ARMS coordinates of each sample",
+    )
+    plan.add_argument("-o", "--output", help="output file (default stdout)")
+    plan.add_argument(
+        "--plot",
+        help="also write q, qd, qdd against time with the limits (Cartesian: and hand speed, phi) to a .png or .svg",
+    )
+    plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")
+    plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
+    plan.add_argument(
+        "--duration", type=float, help="joint plans: total time [s], at least the minimum (the plan is stretched)"
+    )
+    plan.add_argument("--quiet", action="store_true", help="no progress bar")
+    plan.set_defaults(func=cmd_plan)
+
+
+def _plan_input(spec: Any) -> tuple[str, JointPlanInput | CartesianPlanInput]:
+    """The spec file's trajectory type and the use case's input (the spec is an endpoint's body: validated by
+    that endpoint's schema and translated as the route translates it)."""
+    from pydantic import ValidationError
+
+    from swivel.api import trajectory_routes as routes
+    from swivel.api import trajectory_schemas as ts
+
+    if not isinstance(spec, dict) or spec.get("type") not in ("joint", "cartesian"):
+        raise CLIError('the spec must be a JSON object with "type": "joint" or "cartesian"')
+    body = {k: v for k, v in spec.items() if k != "type"}
+    schema = ts.JointTrajectoryRequest if spec["type"] == "joint" else ts.CartesianTrajectoryRequest
+    try:
+        request = schema.model_validate(body)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(part) for part in first["loc"]) or "spec"
+        raise CLIError(f"invalid spec: {where}: {first['msg']} ({exc.error_count()} error(s))") from exc
+    if isinstance(request, ts.JointTrajectoryRequest):
+        return "joint", routes.joint_input(request)
+    return "cartesian", routes.cartesian_input(request)
+
+
+def _answer(plan: Plan) -> Any:
+    """The JSON answer of the endpoint, as the service gives it."""
+    from swivel.api.trajectory_routes import answer
+
+    return answer(plan).model_dump(exclude_none=True)
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    from swivel.plots import trajectory_plot
+    from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
+
+    spec = _read_json(args.spec, "spec")
+    if args.duration is not None:
+        if not isinstance(spec, dict) or spec.get("type") != "joint":
+            raise CLIError('--duration applies to joint plans (a spec with "type": "joint")')
+        spec = {**spec, "duration": args.duration}
+    kind, plan_input = _plan_input(spec)
+    out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
+    if out_format not in (*FORMATS, "trc"):
+        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
+    if args.coordinates != "model" and (out_format not in ("csv", "mot") or args.derivatives):
+        raise CLIError("--coordinates mobl-arms applies to --format csv or mot, without --derivatives")
+    image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
+    if image_format is not None and image_format not in PLOT_MEDIA_TYPES:
+        raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
+    show_progress = sys.stderr.isatty() and not args.quiet
+    bar = None
+    if show_progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=100, desc=f"planning {kind}", unit="%", file=sys.stderr, leave=False)
+
+    def progress(fraction: float) -> None:
+        if bar is not None:
+            bar.update(round(100 * fraction) - bar.n)
+
+    if isinstance(plan_input, JointPlanInput):
+        planned = plan_joint(plan_input)
+    else:
+        planned = plan_path(plan_input, progress=progress)
+    progress(1.0)
+    if bar is not None:
+        bar.close()
+    from swivel.anatomy_cli import plan_columns, plan_trc
+
+    names = planned.model.joint_names
+    columns, values = plan_columns(planned.model, planned.samples, args.coordinates)
+    if out_format == "csv":
+        text = to_csv(columns, values, degrees=args.degrees, derivatives=args.derivatives)
+    elif out_format == "mot":
+        text = to_mot(columns, values, title=planned.model.name)
+    elif out_format == "trc":
+        text = plan_trc(planned.model, planned.samples, Path(args.output or "motion.trc").name)
+    else:
+        text = to_json(_answer(planned))
+    _write(args.output, text.encode())
+    if image_format is not None:
+        plot = trajectory_plot(names, planned.samples, planned.limits, image_format, planned.phi, planned.hand_speed)
+        _write(args.plot, plot)
+    if args.output:
+        print(
+            f"{kind} trajectory: {planned.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
+            file=sys.stderr,
+        )
+    return 0
