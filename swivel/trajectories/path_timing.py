@@ -210,6 +210,11 @@ def _node_profile(
         bounds.append(np.full(hand.shape[0], hand_acceleration))
     objective = np.concatenate([-np.ones(count), np.zeros(count)])
     jerk = _jerk_rows(m1, m2, m3, x_of, a_of, step, width)
+    # From rest with constant jerk j over ds: sdd reaches a = (6 ds j^2)^(1/3); the joints' jerk there is q' j
+    # (sd is still 0), so the first and last intervals bound a exactly (a secant of a(s) would take half of j).
+    with np.errstate(divide="ignore"):
+        rest_jerk = [float(np.min(limits.jerk / np.abs(m1[k]))) for k in (0, -1)]
+    rest_acceleration = [min(1e12, (6 * step * j**2) ** (1 / 3)) for j in rest_jerk]
     cap = top  # upper bound of x in this LP: the jerk bounds take sd at this cap, so they are never optimistic
     solution, x = np.zeros(width), None
     for sweep in range(1 + JERK_SWEEPS):
@@ -219,7 +224,9 @@ def _node_profile(
             cap = np.minimum(top, np.maximum(x * (1.0 if sweep == 1 else (1 + TRUST) ** 2), x + 1e-6 * x.max()))
             cap[[0, -1]] = 0.0
             middle_speed = np.sqrt(np.maximum((cap[:-1] + cap[1:]) / 2, 1e-12))
-            jerk_bound = (limits.jerk[None, :] / middle_speed[:, None]).ravel()
+            jerk_bound = limits.jerk[None, :] / middle_speed[:, None]
+            jerk_bound[[0, -1]] = 1e30  # the rest intervals: bounded exactly below
+            jerk_bound = jerk_bound.ravel()
             sweep_blocks += [jerk, -jerk]
             sweep_bounds += [jerk_bound, jerk_bound]
             # time is the sum of ds / sd: its gradient in x, -x^(-3/2) / 2, weighs the slow places most
@@ -227,6 +234,9 @@ def _node_profile(
             objective = np.concatenate([-weight / weight.max(), np.zeros(count)])
         variable_bounds = [(0.0, float(c)) for c in cap] + [(None, None)] * count
         variable_bounds[a_of[0]] = variable_bounds[a_of[-1]] = (0.0, 0.0)
+        if x is not None:
+            variable_bounds[a_of[1]] = (None, rest_acceleration[0])
+            variable_bounds[a_of[-2]] = (-rest_acceleration[1], None)
         result = linprog(
             objective,
             A_ub=sparse.vstack(sweep_blocks, format="csr"),
