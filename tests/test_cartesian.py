@@ -192,8 +192,7 @@ def test_a_time_optimal_path_never_crawls_and_its_acceleration_is_continuous():
         ],
         axis=0,
     )
-    # (the LP timing's first and last intervals use about 40% of the jerk: the start and stop are not bang-bang)
-    assert np.all(usage >= 0.35)
+    assert np.all(usage >= 0.5)
     assert trajectory.hand_speed.max() <= 0.5 * (1 + 1e-9)
 
 

@@ -87,7 +87,7 @@ def _path_motion(
     cartesian: CartesianLimits,
     deadline: Deadline | None,
 ) -> PathMotion:
-    """Each section's time-optimal s(t) (collocation), stretched until it is inside every limit."""
+    """Each section's near time-optimal s(t) (sequential LPs), stretched until it is inside every limit."""
     timings = []
     for index in range(int(grid.section.max()) + 1):
         rows = grid.section == index
@@ -100,13 +100,10 @@ def _path_motion(
             raise InvalidInputError(
                 "the limits admit no motion along this path in a representable time (a bound is too small)"
             ) from error
-        for _ in range(3):  # the excess is measured on the stretched motion itself: once is (almost) always enough
-            excess = limit_excess(derivatives, timing, limits, *bounds)
-            if excess <= 1.0:
-                break
-            timing = timing.slowed(excess)
-        # between the checked instants a peak can lie a little higher (at most jerk x half a check step)
-        timing = timing.slowed(1 + CHECK_MARGIN)
+        # Time scaling by k divides each excess (velocity, sqrt of acceleration, cbrt of jerk) by k exactly, at
+        # instants scaled with it: one check gives the stretch. Between the checked instants a peak can lie a
+        # little higher (at most jerk x half a check step): CHECK_MARGIN more.
+        timing = timing.slowed(limit_excess(derivatives, timing, limits, *bounds) * (1 + CHECK_MARGIN))
         timings.append(timing)
     return PathMotion(tuple(timings))
 

@@ -25,7 +25,7 @@ from swivel.trajectories.limits import KinematicLimits
 from swivel.trajectories.segments import SegmentPlanner
 
 NODES = 100  # LP intervals per section
-JERK_SWEEPS = 3  # LPs with the jerk bounds after the velocity-and-acceleration one
+JERK_SWEEPS = 2  # LPs with the jerk bounds after the velocity-and-acceleration one (a third gains < 0.5%)
 TRUST = 0.1  # a jerk sweep may raise sd by this fraction over the sweep before
 LP_TIME = 5.0  # [s] HiGHS's budget per LP (less when a deadline is nearer)
 
