@@ -34,7 +34,7 @@ from swivel.trajectories.path_grid import (
     sections,
     solve_grid,
 )
-from swivel.trajectories.path_timing import PathDerivatives, PathMotion, optimal_timing
+from swivel.trajectories.path_timing import PathDerivatives, PathTiming, optimal_timing
 from swivel.trajectories.samples import Samples, check_limits, sample_times
 from swivel.trajectories.sampling_kernel import nearest_branches
 
@@ -78,6 +78,45 @@ class CartesianTrajectory:
     @property
     def duration(self) -> float:
         return float(self.samples.t[-1])
+
+
+@dataclass(frozen=True)
+class PathMotion:
+    """s(t) section after section, each from rest to rest (:mod:`swivel.trajectories.path_timing`)."""
+
+    timings: tuple[PathTiming, ...]
+
+    @property
+    def ends(self) -> FloatArray:
+        """Start time of each section [s], plus the end time."""
+        return np.concatenate([[0.0], np.cumsum([t.duration for t in self.timings])])
+
+    @property
+    def duration(self) -> float:
+        return float(self.ends[-1])
+
+    def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
+        """Section index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
+        ends = self.ends
+        index = np.clip(np.searchsorted(ends, times, side="right") - 1, 0, len(self.timings) - 1)
+        motion = np.zeros((times.size, 4))
+        for i, timing in enumerate(self.timings):
+            rows = index == i
+            if rows.any():
+                motion[rows] = timing.at(times[rows] - ends[i])
+        return index, motion
+
+    def times_at(self, s_targets: FloatArray) -> FloatArray:
+        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
+        fine = np.linspace(0.0, self.duration, 50_001)
+        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
+        times = np.interp(s_targets, s_fine, fine)
+        for _ in range(3):  # Newton on s(t) = target
+            s, sd = self.at(times)[1][:, :2].T
+            times = np.clip(
+                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
+            )
+        return times
 
 
 def _path_motion(

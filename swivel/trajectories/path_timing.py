@@ -175,7 +175,7 @@ def _node_profile(
     middle = (s_nodes[1:] + s_nodes[:-1]) / 2
     d1, d2, _, p1, p2 = path.at(s_nodes)
     m1, m2, m3, _, _ = path.at(middle)
-    count, dof, width = nodes + 1, limits.dof, 2 * (nodes + 1)
+    count, width = nodes + 1, 2 * (nodes + 1)
     with np.errstate(divide="ignore"):
         top = np.min((limits.velocity / _envelope(path.s, np.abs(path.d1), s_nodes)) ** 2, axis=1)
         if speed is not None:
@@ -183,31 +183,7 @@ def _node_profile(
     top = np.minimum(top, 1e12)
     top[[0, -1]] = 0.0
     x_of, a_of = np.arange(count), count + np.arange(count)  # variable columns
-    own, other = np.full(nodes, step), np.full(nodes, step)
-    own[0], other[0] = 0.0, 1.5 * step  # x_1 = 1.5 ds a_1 from rest
-    own[-1], other[-1] = 1.5 * step, 0.0  # x_{N-1} = -1.5 ds a_{N-1} to rest
-    rows = np.arange(nodes)
-    equality = sparse.csr_matrix(
-        (
-            np.concatenate([np.ones(nodes), -np.ones(nodes), -own, -other]),
-            (np.tile(rows, 4), np.concatenate([x_of[1:], x_of[:-1], a_of[:-1], a_of[1:]])),
-        ),
-        shape=(nodes, width),
-    )
-    node = np.repeat(np.arange(count), dof)
-    acc = sparse.csr_matrix(
-        (
-            np.concatenate([d2.ravel(), d1.ravel()]),
-            (np.tile(np.arange(count * dof), 2), np.concatenate([x_of[node], a_of[node]])),
-        ),
-        shape=(count * dof, width),
-    )
-    acc_bound = np.tile(limits.acceleration, count)
-    blocks, bounds = [acc, -acc], [acc_bound, acc_bound]
-    if hand_acceleration is not None:
-        hand = _hand_rows(p1, p2, x_of, a_of, width)
-        blocks.append(hand)
-        bounds.append(np.full(hand.shape[0], hand_acceleration))
+    equality, blocks, bounds = _static_rows(d1, d2, p1, p2, limits, hand_acceleration, step, x_of, a_of)
     objective = np.concatenate([-np.ones(count), np.zeros(count)])
     jerk = _jerk_rows(m1, m2, m3, x_of, a_of, step, width)
     # From rest with constant jerk j over ds: sdd reaches a = (6 ds j^2)^(1/3); the joints' jerk there is q' j
@@ -256,6 +232,48 @@ def _node_profile(
         x = np.maximum(solution[:count], 0.0)
     assert x is not None
     return s_nodes, x, solution[count:]
+
+
+def _static_rows(
+    d1: FloatArray,
+    d2: FloatArray,
+    p1: FloatArray,
+    p2: FloatArray,
+    limits: KinematicLimits,
+    hand_acceleration: float | None,
+    step: float,
+    x_of: np.ndarray,
+    a_of: np.ndarray,
+) -> tuple[sparse.csr_matrix, list[sparse.csr_matrix], list[FloatArray]]:
+    """The x-a relation per interval (equalities) and the joints' (and hand's) acceleration rows at the nodes."""
+    count, dof = d1.shape
+    nodes, width = count - 1, 2 * count
+    own, other = np.full(nodes, step), np.full(nodes, step)
+    own[0], other[0] = 0.0, 1.5 * step  # x_1 = 1.5 ds a_1 from rest
+    own[-1], other[-1] = 1.5 * step, 0.0  # x_{N-1} = -1.5 ds a_{N-1} to rest
+    rows = np.arange(nodes)
+    equality = sparse.csr_matrix(
+        (
+            np.concatenate([np.ones(nodes), -np.ones(nodes), -own, -other]),
+            (np.tile(rows, 4), np.concatenate([x_of[1:], x_of[:-1], a_of[:-1], a_of[1:]])),
+        ),
+        shape=(nodes, width),
+    )
+    node = np.repeat(np.arange(count), dof)
+    acc = sparse.csr_matrix(
+        (
+            np.concatenate([d2.ravel(), d1.ravel()]),
+            (np.tile(np.arange(count * dof), 2), np.concatenate([x_of[node], a_of[node]])),
+        ),
+        shape=(count * dof, width),
+    )
+    acc_bound = np.tile(limits.acceleration, count)
+    blocks, bounds = [acc, -acc], [acc_bound, acc_bound]
+    if hand_acceleration is not None:
+        hand = _hand_rows(p1, p2, x_of, a_of, width)
+        blocks.append(hand)
+        bounds.append(np.full(hand.shape[0], hand_acceleration))
+    return equality, blocks, bounds
 
 
 def _envelope(s: FloatArray, values: FloatArray, s_nodes: FloatArray) -> FloatArray:
@@ -363,42 +381,3 @@ def optimal_timing(
         return _timing_from_profile(*_node_profile(path, limits, speed, hand_acceleration, nodes, deadline))
     except _NoProfile:
         return conservative_timing(path, limits, speed)
-
-
-@dataclass(frozen=True)
-class PathMotion:
-    """s(t) section after section, each from rest to rest (:mod:`swivel.trajectories.path_timing`)."""
-
-    timings: tuple[PathTiming, ...]
-
-    @property
-    def ends(self) -> FloatArray:
-        """Start time of each section [s], plus the end time."""
-        return np.concatenate([[0.0], np.cumsum([t.duration for t in self.timings])])
-
-    @property
-    def duration(self) -> float:
-        return float(self.ends[-1])
-
-    def at(self, times: FloatArray) -> tuple[np.ndarray, FloatArray]:
-        """Section index and (s, sd, sdd, sddd) as a (K, 4) array at ``times``."""
-        ends = self.ends
-        index = np.clip(np.searchsorted(ends, times, side="right") - 1, 0, len(self.timings) - 1)
-        motion = np.zeros((times.size, 4))
-        for i, timing in enumerate(self.timings):
-            rows = index == i
-            if rows.any():
-                motion[rows] = timing.at(times[rows] - ends[i])
-        return index, motion
-
-    def times_at(self, s_targets: FloatArray) -> FloatArray:
-        """Instants [s] at which the (monotone) motion passes ``s_targets``."""
-        fine = np.linspace(0.0, self.duration, 50_001)
-        s_fine = np.maximum.accumulate(self.at(fine)[1][:, 0])
-        times = np.interp(s_targets, s_fine, fine)
-        for _ in range(3):  # Newton on s(t) = target
-            s, sd = self.at(times)[1][:, :2].T
-            times = np.clip(
-                times - np.where(sd > 1e-12, (s - s_targets) / np.maximum(sd, 1e-12), 0.0), 0, self.duration
-            )
-        return times
