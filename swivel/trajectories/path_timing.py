@@ -230,6 +230,8 @@ def _node_profile(
             raise _NoProfile(str(result.message))
         solution = result.x
         x = np.maximum(solution[:count], 0.0)
+        if not x.max() > 0:  # e.g. a hand acceleration bound of 5e-324 m/s^2
+            raise InvalidInputError("the limits admit no motion along this path (a bound is too small)")
     assert x is not None
     return s_nodes, x, solution[count:]
 
