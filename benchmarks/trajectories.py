@@ -8,14 +8,24 @@ import time
 
 import numpy as np
 import ruckig
+from scipy.spatial.transform import Rotation
 
-from swivel import forward_kinematics, load_model
-from swivel.trajectories import PhiPolicy, limits_for, plan_cartesian, plan_waypoints, sample_joint_trajectory
+from benchmarks.baseline import old_cartesian, old_waypoints
+from benchmarks.time_optimal import REFERENCE_NODES, cached, cartesian_reference, waypoint_reference
+from swivel import PathError, forward_kinematics, load_model
+from swivel.trajectories import (
+    CartesianLimits,
+    PhiPolicy,
+    TrajectoryLimitError,
+    limits_for,
+    plan_cartesian,
+    plan_waypoints,
+    sample_joint_trajectory,
+)
 
 SEED = 20261214
 IIWA = load_model("kuka-iiwa14")
 IIWA_LIMITS = limits_for(IIWA, np.radians([85, 85, 100, 75, 130, 135, 135]), [5.0] * 7, [50.0] * 7)
-LONG_SEARCH = tuple(0.4 * 0.7**k for k in range(16))
 
 Row = tuple[str, str, str, str]
 
@@ -49,49 +59,68 @@ def _toppra_duration(waypoints: np.ndarray) -> tuple[float, bool, float]:
     return float(trajectory.duration), inside, float(jerk.max())
 
 
-def waypoint_rows(problems: int = 50) -> list[Row]:
-    rng = np.random.default_rng(SEED)
-    ours, longer, topp, compute, topp_inside, topp_jerk = [], [], [], [], [], []
-    for _ in range(problems):
-        waypoints = rng.uniform(IIWA.lower, IIWA.upper, size=(5, 7))
-        start = time.perf_counter()
-        trajectory = plan_waypoints(waypoints, IIWA_LIMITS)
-        compute.append(time.perf_counter() - start)
-        sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
-        stop = trajectory.stop_and_go_duration
-        ours.append(trajectory.duration / stop)
-        longer.append(
-            plan_waypoints(
-                waypoints, IIWA_LIMITS, search_steps=LONG_SEARCH, search_passes=12, search_time=60.0
-            ).duration
-            / stop
-        )
-        duration, inside, jerk = _toppra_duration(waypoints)
-        topp.append(duration / stop)
-        topp_inside.append(inside)
-        topp_jerk.append(jerk)
-    ours_a, longer_a, topp_a = np.array(ours), np.array(longer), np.array(topp)
-    spread = "median {:.3f} ({:.3f} .. {:.3f})"
+def waypoint_problems(count: int, problems: int) -> list[np.ndarray]:
+    """``problems`` random sets of ``count`` iiwa14 waypoints inside the limits (fixed seed per count)."""
+    rng = np.random.default_rng(SEED + count)
+    return [rng.uniform(IIWA.lower, IIWA.upper, size=(count, 7)) for _ in range(problems)]
+
+
+def _cpu(call):  # type: ignore[no-untyped-def]
+    start = time.process_time()
+    result = call()
+    return result, time.process_time() - start
+
+
+def waypoint_rows(problems: int = 50, problems_10: int | None = None) -> list[Row]:
+    """Swivel's planner and the one before issue 16, each against the collocation reference, on ``problems``
+    5-waypoint and ``problems_10`` (default the same) 10-waypoint problems."""
+    rows: list[Row] = []
+    spread = "{:.4f} median, {:.4f} max"
+    for count, size in ((5, problems), (10, problems if problems_10 is None else problems_10)):
+        ratios: dict[str, list[float]] = {"new": [], "old": []}
+        cpu: dict[str, list[float]] = {"new": [], "old": []}
+        for waypoints in waypoint_problems(count, size):
+            reference = waypoint_reference(waypoints, IIWA_LIMITS)
+            for name, planner in (("new", plan_waypoints), ("old", old_waypoints.plan_waypoints)):
+                trajectory, seconds = _cpu(lambda planner=planner, w=waypoints: planner(w, IIWA_LIMITS))
+                sample_joint_trajectory(trajectory, 1000.0)  # raises if any sample leaves a limit
+                ratios[name].append(trajectory.duration / reference)
+                cpu[name].append(seconds)
+        new, old = np.array(ratios["new"]), np.array(ratios["old"])
+        rows += [
+            (
+                f"{size} x {count} waypoints, iiwa14: Swivel",
+                f"{np.median(cpu['new']) * 1e3:.2f} ms CPU",
+                "duration / time-optimal " + spread.format(np.median(new), new.max()),
+                f"{100 * np.mean(new <= 1.02):.0f}% within 1.02x; every sample within limits (1 kHz check)",
+            ),
+            (
+                "  before issue 16 (7-DOF coordinate descent)",
+                f"{np.median(cpu['old']) * 1e3:.2f} ms CPU",
+                spread.format(np.median(old), old.max()),
+                f"speed-up {np.median(cpu['old']) / np.median(cpu['new']):.1f}x (median CPU)",
+            ),
+        ]
+    return rows
+
+
+def toppra_rows(problems: int = 50) -> list[Row]:
+    """TOPP-RA on a cubic spline through the same 5-waypoint problems (velocity and acceleration only)."""
+    topp, inside, jerk = [], [], []
+    for waypoints in waypoint_problems(5, problems):
+        duration, within, peak = _toppra_duration(waypoints)
+        topp.append(duration / waypoint_reference(waypoints, IIWA_LIMITS))
+        inside.append(within)
+        jerk.append(peak)
+    ratio = np.array(topp)
     return [
         (
-            f"{problems} x 5 waypoints, iiwa14: Swivel",
-            f"{np.median(compute) * 1e3:.1f} ms",
-            spread.format(np.median(ours_a), ours_a.min(), ours_a.max()) + " x stop-and-go",
-            "every sample within limits (1 kHz check)",
-        ),
-        (
-            "  long search (16 step sizes, 12 passes)",
+            "  TOPP-RA, cubic spline (v, a only), 5 waypoints",
             "",
-            spread.format(np.median(longer_a), longer_a.min(), longer_a.max()),
-            f"Swivel within {100 * (np.median(ours_a / longer_a) - 1):.2f}% (median)",
-        ),
-        (
-            "  TOPP-RA, cubic spline (v, a only)",
-            "",
-            spread.format(np.median(topp_a), topp_a.min(), topp_a.max()),
-            f"{100 * (1 - np.mean(topp_inside)):.0f}% leave position limits, jerk up to "
-            f"{np.median(topp_jerk):.0f}x limit (median)",
-        ),
+            f"duration / time-optimal {np.median(ratio):.3f} median ({ratio.min():.3f} .. {ratio.max():.3f})",
+            f"{100 * (1 - np.mean(inside)):.0f}% leave position limits, jerk up to "
+            f"{np.median(jerk):.0f}x limit (median)",
+        )
     ]
 
 
@@ -136,10 +165,107 @@ def point_to_point_rows(problems: int = 2000) -> list[Row]:
     return rows
 
 
+# Issue 16's crawl case was measured on the built-in human arm before issue 13 changed its conventions and
+# limits: the seed chain with those limits reproduces it (its postures are in that convention).
+OLD_HUMAN_LIMITS_DEG = [(-40, 130), (0, 180), (-90, 160), (0, 150), (-80, 80), (-70, 80), (-30, 30)]
+HUMAN = load_model({"id": "human-arm-seed", "limits": np.radians(OLD_HUMAN_LIMITS_DEG).tolist()})
+HUMAN_LIMITS = limits_for(HUMAN, [2.0] * 7, [10.0] * 7, [100.0] * 7)
+CRAWL_Q0 = np.radians([30, 60, 20, 70, 0, 10, 0])
+HAND_SPEED = 0.5  # [m/s]
+REFUSED: list[np.ndarray] = []  # lines skipped because a planner's final limit check refused them
+
+
+def crawl_case() -> np.ndarray:
+    """Issue 16's crawl case on the human arm: a 0.22 m line with 34 degrees of re-orientation."""
+    start = forward_kinematics(HUMAN, CRAWL_Q0).pose[0]
+    end = start.copy()
+    end[:3, 3] += 0.22 * np.array([0.0, 0.2, -0.09]) / np.linalg.norm([0.0, 0.2, -0.09])
+    end[:3, :3] = Rotation.from_rotvec(np.radians(34) * np.array([0.0, 0.0, 1.0])).as_matrix() @ end[:3, :3]
+    return np.stack([start, end])
+
+
+def random_lines(count: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``count`` followable lines (0.1-0.25 m, up to 0.5 rad of re-orientation) from random human-arm postures."""
+    rng = np.random.default_rng(SEED + 2)
+    span = HUMAN.upper - HUMAN.lower
+    lines: list[tuple[np.ndarray, np.ndarray]] = []
+    for _ in range(20 * count):
+        if len(lines) == count:
+            break
+        q0 = rng.uniform(HUMAN.lower + 0.15 * span, HUMAN.upper - 0.15 * span)
+        start = forward_kinematics(HUMAN, q0).pose[0]
+        end = start.copy()
+        direction = rng.normal(size=3)
+        end[:3, 3] += rng.uniform(0.1, 0.25) * direction / np.linalg.norm(direction)
+        rotation = Rotation.from_rotvec(rng.uniform(0, 0.5) * Rotation.random(random_state=rng).as_rotvec())
+        end[:3, :3] = rotation.as_matrix() @ end[:3, :3]
+        poses = np.stack([start, end])
+        speed = CartesianLimits(speed=HAND_SPEED)
+        try:
+            old_cartesian.plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=speed)
+            plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=speed)
+        except PathError:
+            continue
+        except TrajectoryLimitError:  # a known gap: see the README (positions between grid points)
+            REFUSED.append(poses)
+            continue
+        lines.append((poses, q0))
+    return lines
+
+
+def _cartesian_case(poses: np.ndarray, q0: np.ndarray, speed: float | None) -> dict[str, float]:
+    new, new_cpu = _cpu(
+        lambda: plan_cartesian(HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=CartesianLimits(speed=speed))
+    )
+    old, old_cpu = _cpu(
+        lambda: old_cartesian.plan_cartesian(
+            HUMAN, poses, HUMAN_LIMITS, q0=q0, cartesian_limits=old_cartesian.CartesianLimits(speed=speed)
+        )
+    )
+    key = ["cartesian", np.round(poses, 12).tolist(), q0.tolist(), speed, REFERENCE_NODES, "converged"]
+    colloc = cached(key, lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy()))
+    topp = cached(
+        [*key, "toppra"], lambda: cartesian_reference(HUMAN, poses, HUMAN_LIMITS, q0, speed, PhiPolicy(), toppra=True)
+    )
+    return {"new": new.duration, "old": old.duration, "ref": colloc, "topp": topp, "cpu": new_cpu, "old_cpu": old_cpu}
+
+
+def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
+    """The crawl case and random lines: duration / the reference, new planner and the one before issue 16."""
+    crawl = _cartesian_case(crawl_case(), CRAWL_Q0, HAND_SPEED)
+    rows: list[Row] = [
+        (
+            "Cartesian crawl case (0.22 m, 34 deg; 2 rad/s, 10, 100; 0.5 m/s)",
+            f"{crawl['cpu'] * 1e3:.0f} ms CPU (before: {crawl['old_cpu'] * 1e3:.0f})",
+            f"{crawl['new']:.3f} s = {crawl['new'] / crawl['ref']:.3f}x reference {crawl['ref']:.3f} s",
+            f"before issue 16: {crawl['old']:.3f} s = {crawl['old'] / crawl['ref']:.2f}x; TOPP-RA v/a bound "
+            f"{crawl['topp']:.3f} s",
+        )
+    ]
+    cases = []
+    for poses, q0 in random_lines(lines):
+        try:
+            cases.append(_cartesian_case(poses, q0, HAND_SPEED))
+        except (TrajectoryLimitError, RuntimeError):  # a planner refused it, or the reference did not converge
+            REFUSED.append(poses)
+    new = np.array([c["new"] / c["ref"] for c in cases])
+    old = np.array([c["old"] / c["ref"] for c in cases])
+    lower = np.array([c["new"] / c["topp"] for c in cases])
+    rows.append(
+        (
+            f"{len(cases)} random lines, human arm, same limits",
+            f"{np.median([c['cpu'] for c in cases]) * 1e3:.0f} ms CPU median",
+            f"duration / reference {np.median(new):.3f} median, {new.max():.3f} max",
+            f"before issue 16: {np.median(old):.2f} median, {old.max():.2f} max; / TOPP-RA v/a bound "
+            f"{np.median(lower):.2f} median; {len(REFUSED)} lines skipped (final limit check refused)",
+        )
+    )
+    return rows
+
+
 def cartesian_rows() -> list[Row]:
     # The seed chain with the built-in arm's limits before issue 13 (these postures are in its convention).
-    old_limits_deg = [(-40, 130), (0, 180), (-90, 160), (0, 150), (-80, 80), (-70, 80), (-30, 30)]
-    arm = load_model({"id": "human-arm-seed", "limits": np.radians(old_limits_deg).tolist()})
+    arm = HUMAN
     limits = limits_for(arm, [3.0] * 7, [20.0] * 7, [200.0] * 7)
     # Two postures whose hand positions are 1.11 m apart; the line is cut to 1 m from the first.
     q_start = np.array([1.11, 0.869, -1.266, 0.875, -0.671, -0.346, -0.031])

@@ -13,14 +13,11 @@ import importlib
 import json
 import sys
 from collections.abc import Callable, Sequence
-from pathlib import Path
 from typing import Any
 
 from swivel.cli_io import CLIError, NoSolution, model_from_spec, table
 from swivel.cli_io import read_json as _read_json
-from swivel.cli_io import write as _write
 from swivel.errors import SwivelError
-from swivel.plots import PLOT_MEDIA_TYPES
 
 __all__ = ["CLIError", "NoSolution", "build_parser", "main"]
 
@@ -68,76 +65,6 @@ def cmd_models(args: argparse.Namespace) -> int:
         return 0
     rows = [[m.id or "", m.name, str(m.dof), "yes" if m.srs else "no"] for m in models]
     print(table(["id", "name", "dof", "closed form"], rows))
-    return 0
-
-
-def _plan_request(spec: Any) -> tuple[str, Any]:
-    """The spec file's trajectory type and its validated request body (the HTTP schemas)."""
-    from pydantic import ValidationError
-
-    from swivel.api import trajectory_schemas as ts
-
-    if not isinstance(spec, dict) or spec.get("type") not in ("joint", "cartesian"):
-        raise CLIError('the spec must be a JSON object with "type": "joint" or "cartesian"')
-    body = {k: v for k, v in spec.items() if k != "type"}
-    schema = ts.JointTrajectoryRequest if spec["type"] == "joint" else ts.CartesianTrajectoryRequest
-    try:
-        return spec["type"], schema.model_validate(body)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(part) for part in first["loc"]) or "spec"
-        raise CLIError(f"invalid spec: {where}: {first['msg']} ({exc.error_count()} error(s))") from exc
-
-
-def cmd_plan(args: argparse.Namespace) -> int:
-    from swivel.api.trajectory_routes import plan_cartesian_request, plan_joint_request
-    from swivel.plots import trajectory_plot
-    from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
-
-    kind, request = _plan_request(_read_json(args.spec, "spec"))
-    out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
-    if out_format not in (*FORMATS, "trc"):
-        raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
-    if args.coordinates != "model" and (out_format not in ("csv", "mot") or args.derivatives):
-        raise CLIError("--coordinates mobl-arms applies to --format csv or mot, without --derivatives")
-    image_format = Path(args.plot).suffix.lstrip(".").lower() if args.plot else None
-    if image_format is not None and image_format not in PLOT_MEDIA_TYPES:
-        raise CLIError(f"--plot must end in .png or .svg, got {Path(args.plot).name!r}")
-    show_progress = sys.stderr.isatty() and not args.quiet
-    bar = None
-    if show_progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=100, desc=f"planning {kind}", unit="%", file=sys.stderr, leave=False)
-
-    def progress(fraction: float) -> None:
-        if bar is not None:
-            bar.update(round(100 * fraction) - bar.n)
-
-    planned = plan_joint_request(request) if kind == "joint" else plan_cartesian_request(request, progress)
-    progress(1.0)
-    if bar is not None:
-        bar.close()
-    from swivel.anatomy_cli import plan_columns, plan_trc
-
-    response, names = planned.response, planned.model.joint_names
-    columns, values = plan_columns(planned.model, planned.samples, args.coordinates)
-    if out_format == "csv":
-        text = to_csv(columns, values, degrees=args.degrees, derivatives=args.derivatives)
-    elif out_format == "mot":
-        text = to_mot(columns, values, title=planned.model.name)
-    elif out_format == "trc":
-        text = plan_trc(planned.model, planned.samples, Path(args.output or "motion.trc").name)
-    else:
-        text = to_json(response.model_dump(exclude_none=True))
-    _write(args.output, text.encode())
-    if image_format is not None:
-        _write(args.plot, trajectory_plot(names, planned.samples, planned.limits, image_format))
-    if args.output:
-        print(
-            f"{kind} trajectory: {response.duration:.4f} s, {planned.samples.t.size} samples -> {args.output}",
-            file=sys.stderr,
-        )
     return 0
 
 
@@ -235,27 +162,10 @@ def _add_kinematics_parsers(sub: Any) -> None:
 
 
 def _add_plan_and_view_parsers(sub: Any) -> None:
-    """plan, view."""
-    plan = sub.add_parser(
-        "plan", help='plan a trajectory from a JSON spec (an endpoint\'s body plus "type": joint|cartesian)'
-    )
-    plan.add_argument("spec", help="spec file (or inline JSON)")
-    plan.add_argument(
-        "--format", choices=("csv", "json", "mot", "trc"), help="output format (default: from -o, else json)"
-    )
-    plan.add_argument(
-        "--coordinates",
-        choices=("model", "mobl-arms"),
-        default="model",
-        help="csv/mot columns: the model's joints (default) or the MoBL-ARMS coordinates of each sample",
-    )
-    plan.add_argument("-o", "--output", help="output file (default stdout)")
-    plan.add_argument("--plot", help="also write q, qd, qdd against time with the limits to this .png or .svg")
-    plan.add_argument("--degrees", action="store_true", help="CSV angles in degrees (.mot is always degrees)")
-    plan.add_argument("--derivatives", action="store_true", help="CSV: add qd, qdd, qddd columns")
-    plan.add_argument("--quiet", action="store_true", help="no progress bar")
-    plan.set_defaults(func=cmd_plan)
+    """plan (``swivel.plan_cli``), view."""
+    from swivel.plan_cli import add_plan_parser  # here: it imports the CLI's shared helpers
 
+    add_plan_parser(sub)
     view = sub.add_parser("view", help="open the 3D viewer in a browser (starts a local server if none runs)")
     view.add_argument(
         "model", nargs="?", default="human-arm-left", help="built-in id, a JSON model file, or inline JSON"

@@ -15,9 +15,10 @@ HTTP_MODULES = ("fastapi", "starlette", "uvicorn", "pydantic", "swivel.api", "sw
 USE_CASES = ("ik", "warm", "plan", "motion_answers")
 #: The command line: cli.py, cli_io.py and one module per command group.
 CLI = sorted(p.stem for p in SWIVEL.glob("*cli*.py"))
-#: Functions allowed to break the CLI rule, with the reason: ``swivel plan`` still goes through the HTTP schemas;
-#: it is being moved into a use case (swivel/plan.py) and its own CLI module in the same round of work.
-CLI_EXEMPT = {"cmd_plan", "_plan_request"}
+#: Functions allowed to break the CLI rule, with the reason: ``swivel plan`` plans through the use case
+#: (swivel/plan.py) but still validates its spec with the trajectory endpoints' schemas and writes their JSON
+#: answer (a spec is an endpoint's body); a core spec parser would remove these two.
+CLI_EXEMPT = {"_plan_input", "_answer"}
 
 #: The layout section of the README as rules: a package may import swivel.X only for X in its set (beside
 #: itself). Lower layers first: errors and deadline < kinematics < models < solvers < the feature packages
