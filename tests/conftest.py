@@ -77,13 +77,17 @@ def run_cli(*args: str, process: bool = False) -> subprocess.CompletedProcess[st
         return subprocess.run([sys.executable, "-m", "swivel.cli", *args], capture_output=True, text=True, timeout=120)
     from swivel.cli import main
 
-    out, err = io.StringIO(), io.StringIO()
+    # Text streams over bytes, as a process has them: commands that write bytes use sys.stdout.buffer.
+    out_bytes, err_bytes = io.BytesIO(), io.BytesIO()
+    out = io.TextIOWrapper(out_bytes, encoding="utf-8", write_through=True)
+    err = io.TextIOWrapper(err_bytes, encoding="utf-8", write_through=True)
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         try:
             code = main(list(args))
         except SystemExit as exit_:  # argparse's usage errors and --help exit as the console script would
             code = exit_.code if isinstance(exit_.code, int) else int(exit_.code is not None)
-    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+    out.flush(), err.flush()
+    return subprocess.CompletedProcess(list(args), code, out_bytes.getvalue().decode(), err_bytes.getvalue().decode())
 
 
 BUILTIN_IDS = ("human-arm-left", "human-arm-right", "human-arm-seed", "kuka-iiwa7", "kuka-iiwa14")

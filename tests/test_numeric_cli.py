@@ -32,8 +32,9 @@ def test_numeric_ik_json_round_trip(method):
 
 
 def test_numeric_ik_errors_are_one_line():
+    # --max-time 10: every start runs even on a busy machine (at the 1 s default the message says max_time instead)
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "2", "0", "0.4", "--quaternion", "1", "0", "0", "0",
-                    "--method", "ipopt")  # fmt: skip
+                    "--method", "ipopt", "--max-time", "10")  # fmt: skip
     assert result.returncode == 2
     assert result.stderr.startswith("swivel: error: ipopt found no solution") and result.stderr.count("\n") == 1
     result = swivel("ik", "--model", "kuka-iiwa14", "--position", "0.5", "0", "0.4", "--quaternion", "1", "0", "0",

@@ -70,4 +70,7 @@ def test_plan_cli_imports_the_use_case_not_the_routes_for_planning():
     tree = ast.parse(Path(plan_cli.__file__).read_text())
     top_level = [node for node in tree.body if isinstance(node, ast.Import | ast.ImportFrom)]
     modules = {node.module for node in top_level if isinstance(node, ast.ImportFrom)}
-    assert "swivel.plan" in modules and not any(m and m.startswith("swivel.api") for m in modules)
+    assert not any(m and m.startswith("swivel.api") for m in modules)
+    command = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "cmd_plan")
+    planned_with = {n.module for n in ast.walk(command) if isinstance(n, ast.ImportFrom)}
+    assert "swivel.plan" in planned_with  # loaded when the command runs, so `swivel --help` stays fast

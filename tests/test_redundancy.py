@@ -348,6 +348,8 @@ def test_limit_touching_a_stationary_point():
 
 
 KERNEL_MODULES = (
+    "swivel.kinematics.angles",
+    "swivel.kinematics.rotations",
     "swivel.kinematics.kernels",
     "swivel.kinematics.rotation_kernel",
     "swivel.solvers.closed_form_kernel",

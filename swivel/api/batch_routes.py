@@ -55,7 +55,9 @@ class BatchOptions(schemas.Strict):
     sequence: bool = False
 
 
-BODY_MODELS[BatchOptions.__name__] = BatchOptions  # listed in the OpenAPI components (swivel.service.contract)
+# Listed in the OpenAPI components (swivel.service.contract): the request body refers to them by name.
+BODY_MODELS[BatchOptions.__name__] = BatchOptions
+BODY_MODELS[schemas.BatchRequest.__name__] = schemas.BatchRequest
 
 
 def _invalid(loc: tuple[Any, ...], message: str, kind: str = "value_error") -> RequestValidationError:

@@ -102,7 +102,7 @@ def representative(angle, lower, upper, tolerance):  # type: ignore[no-untyped-d
     return shift_into_limits(wrap_angle(angle), lower, upper, tolerance)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _shift_rows(q, lower, upper, tolerance, out):  # type: ignore[no-untyped-def]
     for n in range(q.shape[0]):
         for j in range(q.shape[1]):
