@@ -101,7 +101,9 @@ def test_unreachable_gives_the_best_residual(client):
 def test_deadline(client):
     pose = {"position": [1.5, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
     start = time.monotonic()
-    response = client.post(URL, json={"model": FRANKA_PANDA_SPEC, "pose": pose, "max_time": 0.02, "starts": 64})
+    # A built-in: its solver is built at start-up in every worker process, so the 20 ms go to the starts (an inline
+    # model's first request in a worker spends them building its NLP and says "no start could run").
+    response = client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "max_time": 0.02, "starts": 64})
     assert time.monotonic() - start < 0.5
     # The client's own max_time ran out: the solve did not converge (a 422), not a server timeout (504).
     body = assert_problem(response, 422, "not-converged")
