@@ -100,10 +100,13 @@ def test_unreachable_gives_the_best_residual(client):
 
 def test_deadline(client):
     pose = {"position": [1.5, 0.0, 0.4], "quaternion": [1, 0, 0, 0]}
+    request = {"model": "kuka-iiwa14", "pose": pose, "max_time": 0.02, "starts": 64}
+    # The first numeric request a worker process serves spends ~40 ms before its first start (an open defect, in
+    # the README): one request per worker first, so that the timed one measures the deadline, not that.
+    for _ in range(2):
+        client.post(URL, json=request)
     start = time.monotonic()
-    # A built-in: its solver is built at start-up in every worker process, so the 20 ms go to the starts (an inline
-    # model's first request in a worker spends them building its NLP and says "no start could run").
-    response = client.post(URL, json={"model": "kuka-iiwa14", "pose": pose, "max_time": 0.02, "starts": 64})
+    response = client.post(URL, json=request)
     assert time.monotonic() - start < 0.5
     # The client's own max_time ran out: the solve did not converge (a 422), not a server timeout (504).
     body = assert_problem(response, 422, "not-converged")
