@@ -66,3 +66,13 @@ def test_plane_crossings():
     assert tilted.transverse == pytest.approx(-0.3)
     with pytest.raises(InvalidInputError, match="parallel to the planes"):
         plane_crossings(np.zeros(3), np.array([1.0, 0, 0]), 0.04)
+
+
+def test_one_line_far_from_the_origin_has_zero_dispersion_not_nan():
+    # Found by the contract fuzz (a 500): with c_opt on the line, round-off made the mean squared distance
+    # slightly negative and its square root NaN.
+    point = np.array([346768.4767907802, -7981534.905345841, 929396.4144480973])
+    direction = np.array([-999999.9999999999, -205537.72140918113, 44350.745379331056])
+    result = mean_axis(point[None], direction[None], np.array([8085161.713203669, 7917923.974290516, 1.8e-137]))
+    assert result.d_eff == pytest.approx(0.0, abs=1e-6 * np.linalg.norm(point))
+    assert np.isfinite(result.point).all() and result.chi_eff == pytest.approx(0.0, abs=1e-7)

@@ -77,7 +77,10 @@ def mean_axis(points: FloatArray, directions: FloatArray, reference: FloatArray 
     else:
         point = np.linalg.solve(q, rhs)
     offset = point - points
-    d_eff = float(np.sqrt(np.einsum("fi,fij,fj->f", offset, q_i, offset).mean()))
+    # Each term is >= 0 in exact arithmetic; round-off makes it slightly negative when c_opt lies on the lines.
+    d_eff = float(np.sqrt(max(float(np.einsum("fi,fij,fj->f", offset, q_i, offset).mean()), 0.0)))
+    if not (np.isfinite(point).all() and np.isfinite(d_eff)):
+        raise InvalidInputError("the coordinates are too large for a finite mean axis (overflow)")
     # λ_min = n_optᵀ Q n_opt = mean |n_i × n_opt|², summed from the cross products: no sqrt(eps) floor.
     sin_squared = float(np.mean(np.sum(np.cross(n, direction) ** 2, axis=1)))
     chi = float(np.arcsin(np.sqrt(min(sin_squared, 1.0))))
