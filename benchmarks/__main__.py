@@ -15,7 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from benchmarks import coupled, motion, trajectories  # noqa: E402
+from benchmarks import batch, coupled, motion, trajectories  # noqa: E402
 from benchmarks.maps import map_rows  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
@@ -202,6 +202,7 @@ def closed_form_rows() -> list[tuple[str, str, str, str]]:
 def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
+    _print(batch.batch_rows(), batch.HEADER)  # batch max_margin against 6f8fbfd's, and the fixed-phi floor
     _print(coupled.coupled_rows(), coupled.HEADER)  # coupled limits in the kernel vs the old Python path
     trajectory_rows = (
         trajectories.waypoint_rows()

@@ -251,6 +251,7 @@ def test_triple_rates_match_finite_differences(seed, phi):
     """dtheta/dphi in closed form (the triples' angular velocity solved for the joint rates, which the phi
     optimiser steps with) against central differences of the joint angles along the self-motion."""
     from swivel.solvers import closed_form_kernel as kernel
+    from swivel.solvers import margin_kernel
     from swivel.solvers.closed_form import kernel_constants
 
     model = load_model(BUILTIN_IDS[seed % len(BUILTIN_IDS)])
@@ -274,8 +275,8 @@ def test_triple_rates_match_finite_differences(seed, phi):
         for root in range(2):
             *theta, c1, s1, singular = angles(phi, triple, root)
             kernel.affine_at(affine, triple, np.sin(phi), np.cos(phi), m)
-            kernel.affine_rate_at(affine, triple, np.sin(phi), np.cos(phi), m_rate)
-            *rates, finite = kernel.triple_rates(m, m_rate, triple_p, triple, c1, s1)
+            margin_kernel.affine_rate_at(affine, triple, np.sin(phi), np.cos(phi), m_rate)
+            *rates, finite = margin_kernel.triple_rates(m, m_rate, triple_p, triple, c1, s1)
             assume(finite and not singular and abs(np.cos(theta[1] + joints[kernel.OFFSET, 4 * triple + 1])) < 0.999)
             ahead, behind = np.array(angles(phi + h, triple, root)[:3]), np.array(angles(phi - h, triple, root)[:3])
             numeric = angle_difference(ahead, behind) / (2 * h)

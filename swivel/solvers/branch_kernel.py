@@ -41,11 +41,13 @@ OBJECTIVE_MAX_MARGIN, OBJECTIVE_CLOSEST_PHI, OBJECTIVE_CLOSEST_Q, OBJECTIVE_WEIG
 # Entries of ``weights``: the cost is w_margin * (-margin) + w_phi * dphi^2 + w_q * sum(q_weights * dq^2).
 W_MARGIN, W_PHI, W_Q = range(3)
 
-#: Everything the 1-D optimisers need about one branch of one pose (``q``, ``m``, ``work``: buffers; ``q``
-#: receives the joints of the last evaluation).
+#: What "best" means for one pose: the objective code, its term weights (3,), the phi target [rad], the reference
+#: configuration (DOF,) [rad] and the joint weights (DOF,).
+PoseGoal = namedtuple("PoseGoal", ["objective", "weights", "phi0", "q_ref", "q_weights"])
+#: Everything the 1-D optimisers need about one branch of one pose (``goal``: its :data:`PoseGoal`; ``q``,
+#: ``m``, ``work``: buffers; ``q`` receives the joints of the last evaluation).
 BranchContext = namedtuple(
-    "BranchContext",
-    ["t4", "affine", "model", "shoulder_root", "wrist_root", "weights", "phi0", "q_ref", "q_weights", "q", "m", "work"],
+    "BranchContext", ["t4", "affine", "model", "shoulder_root", "wrist_root", "goal", "q", "m", "work"]
 )
 
 
@@ -98,17 +100,17 @@ def cost_of(q, phi, joints, coupled, weights, phi0, q_ref, q_weights):
 
 
 @njit(cache=True, inline="always")
-def branch_context(t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work):
+def branch_context(t4, affine, model, shoulder_root, wrist_root, goal, q, m, work):
     """The :data:`BranchContext` of one branch of one pose."""
-    return BranchContext(t4, affine, model, shoulder_root, wrist_root, weights, phi0, q_ref, q_weights, q, m, work)
+    return BranchContext(t4, affine, model, shoulder_root, wrist_root, goal, q, m, work)
 
 
 @njit(cache=True, nogil=True)
 def branch_cost(phi, ctx):
     """Cost of one branch at phi; ``ctx``: its :data:`BranchContext` (``ctx.q`` receives the joints)."""
-    model, q = ctx.model, ctx.q
+    model, q, goal = ctx.model, ctx.q, ctx.goal
     branch_angles(phi, ctx.t4, ctx.affine, model, ctx.shoulder_root, ctx.wrist_root, q, ctx.m, ctx.work)
-    return cost_of(q, phi, model[JOINTS], model[COUPLED], ctx.weights, ctx.phi0, ctx.q_ref, ctx.q_weights)
+    return cost_of(q, phi, model[JOINTS], model[COUPLED], goal.weights, goal.phi0, goal.q_ref, goal.q_weights)
 
 
 @njit(cache=True, inline="always")
@@ -146,21 +148,3 @@ def branch_angles(phi, t4, affine, model, shoulder_root, wrist_root, q, m, work)
             m, triple_p, triple_scalars, joints, tolerances, triple, root, work
         )
     q[3] = representative(t4 - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], tolerances[LIMIT_TOL])
-
-
-@njit(cache=True, nogil=True)
-def root_angles(phi, affine, model, theta, m, work):
-    """Joint values of both roots of both triples at phi, shifted into the limits: theta[triple, root, 3]."""
-    triple_p, triple_scalars, joints, tolerances = (
-        model[TRIPLE_P],
-        model[TRIPLE_SCALARS],
-        model[JOINTS],
-        model[TOLERANCES],
-    )
-    s, c = math.sin(phi), math.cos(phi)
-    for triple in range(2):
-        affine_at(affine, triple, s, c, m)
-        for root in range(2):
-            theta[triple, root, 0], theta[triple, root, 1], theta[triple, root, 2], _, _, _ = root_values(
-                m, triple_p, triple_scalars, joints, tolerances, triple, root, work
-            )

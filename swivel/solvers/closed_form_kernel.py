@@ -152,7 +152,7 @@ def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tole
     """Joint variables of root ``root`` of triple ``triple`` (0 shoulder, 1 wrist) for ``m = P0^T R``.
 
     Returns ``(theta_a, theta_b, theta_c, cos_t1, sin_t1, singular)``: the triple's joints in order, the
-    cosine and sine of its first joint variable (for :func:`triple_rates`), and True at a gimbal
+    cosine and sine of its first joint variable (for ``margin_kernel.triple_rates``), and True at a gimbal
     (axis 3 along axis 1), where the coupled rotation is shared so that both outer joints sit equally deep
     inside their limits. Three atan2 per call: the sines and cosines come from :func:`triple_directions`.
     """
@@ -171,30 +171,6 @@ def triple_angles(m, triple_p, triple_scalars, joints, triple, root, gimbal_tole
         th1 = centre1 + excess * half1 / (half1 + half3)
         th3 = sign * (sigma - th1)
     return th1, th2, th3, c1, s1, singular
-
-
-@njit(cache=True, inline="always")
-def triple_rates(m, m_rate, triple_p, triple, cos_t1, sin_t1):
-    """Joint rates dt/dphi of a triple solution of ``m`` moving at ``m_rate`` = dm/dphi: ``(r1, r2, r3, ok)``.
-
-    The angular velocity of the triple, vee(m' m^T), is t1' z1 + t2' z2 + t3' z3 with the joint axes z1 = e_z,
-    z2 = Rz(t1) P1 e_z, z3 = m e_z; Cramer's rule solves for the rates. ``ok`` is False near a gimbal (z1 and
-    z3 parallel), where the rates are unbounded.
-    """
-    wx = m_rate[2, 0] * m[1, 0] + m_rate[2, 1] * m[1, 1] + m_rate[2, 2] * m[1, 2]
-    wy = m_rate[0, 0] * m[2, 0] + m_rate[0, 1] * m[2, 1] + m_rate[0, 2] * m[2, 2]
-    wz = m_rate[1, 0] * m[0, 0] + m_rate[1, 1] * m[0, 1] + m_rate[1, 2] * m[0, 2]
-    z2x = cos_t1 * triple_p[triple, 1, 0, 2] - sin_t1 * triple_p[triple, 1, 1, 2]
-    z2y = sin_t1 * triple_p[triple, 1, 0, 2] + cos_t1 * triple_p[triple, 1, 1, 2]
-    z2z = triple_p[triple, 1, 2, 2]
-    z3x, z3y, z3z = m[0, 2], m[1, 2], m[2, 2]
-    det = z2x * z3y - z2y * z3x
-    if abs(det) < 1e-9:
-        return 0.0, 0.0, 0.0, False
-    r1 = (wx * (z2y * z3z - z2z * z3y) + wy * (z2z * z3x - z2x * z3z) + wz * det) / det
-    r2 = (wx * z3y - wy * z3x) / det
-    r3 = (wy * z2x - wx * z2y) / det
-    return r1, r2, r3, True
 
 
 @njit(cache=True, nogil=True)
@@ -322,14 +298,6 @@ def affine_at(affine, triple, sin_phi, cos_phi, out):
     for i in range(3):
         for j in range(3):
             out[i, j] = affine[triple, 0, i, j] * sin_phi + affine[triple, 1, i, j] * cos_phi + affine[triple, 2, i, j]
-
-
-@njit(cache=True, inline="always")
-def affine_rate_at(affine, triple, sin_phi, cos_phi, out):
-    """d/dphi of :func:`affine_at`."""
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = affine[triple, 0, i, j] * cos_phi - affine[triple, 1, i, j] * sin_phi
 
 
 @njit(cache=True, inline="always")

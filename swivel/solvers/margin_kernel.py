@@ -1,7 +1,7 @@
 """Compiled global ``max_margin`` of one branch: an ascent led by the joints' phi-rates, then exact level sets.
 
 An ascent led by the joints' (and the coupled combinations') phi-rates (closed form,
-``closed_form_kernel.triple_rates``) finds a local maximum to ``PHI_TOLERANCE``, then the set where the margin
+the joints' phi-rates, :func:`triple_rates`) finds a local maximum to ``PHI_TOLERANCE``, then the set where the margin
 beats it is computed exactly, like the feasible set with every limit moved inwards by that margin; empty, the
 maximum is global, else the search goes on inside it.
 """
@@ -35,10 +35,8 @@ from swivel.solvers.closed_form_kernel import (
     TWO_PI,
     UPPER,
     affine_at,
-    affine_rate_at,
     arc_table,
     first_joint,
-    triple_rates,
     wrap_to_pi,
 )
 from swivel.solvers.coupled_kernel import (
@@ -52,6 +50,8 @@ from swivel.solvers.coupled_kernel import (
     raw_margin,
 )
 from swivel.solvers.interval_kernel import (
+    MAX_BREAKPOINTS,
+    MAX_INTERVALS,
     intersect,
     join_wrap,
     root_sets,
@@ -63,36 +63,88 @@ from swivel.solvers.interval_kernel import (
 LEVEL_TOLERANCE = 1e-9
 MAX_ROUNDS = 8
 
-#: Scratch of the margin level sets: bounds (2, DOF + L), arc table (DOF, 5), breakpoints, per-root sets and
-#: counts, and the roots to compute.
-LevelBuffers = namedtuple("LevelBuffers", ["bounds", "table", "breakpoints", "sets", "set_counts", "roots"])
+#: Scratch of the global max_margin, allocated once per batch (:func:`margin_buffers`): of the level sets, bounds
+#: (2, DOF + L), arc table (DOF, 5), breakpoints, per-root sets and counts, and the roots to compute; of the
+#: ascent, margins g, slopes and the previous slopes (DOF + L,), dm/dphi (3, 3) and joint rates (DOF,); the
+#: candidate and previous interval lists (MAX_INTERVALS, 2).
+LevelBuffers = namedtuple(
+    "LevelBuffers",
+    "bounds table breakpoints sets set_counts roots g slope previous_slope m_rate rates candidates previous",
+)
+
+
+@njit(cache=True, nogil=True)
+def margin_buffers(bounds_size):
+    """:data:`LevelBuffers` for a model with ``bounds_size`` = DOF + L margins."""
+    return LevelBuffers(
+        np.empty((2, bounds_size)),
+        np.empty((DOF, 5)),
+        np.empty(MAX_BREAKPOINTS),
+        np.empty((2, 2, MAX_INTERVALS, 2)),
+        np.zeros((2, 2), dtype=np.int64),
+        np.zeros(2, dtype=np.int64),
+        np.empty(bounds_size),
+        np.empty(bounds_size),
+        np.empty(bounds_size),
+        np.empty((3, 3)),
+        np.empty(DOF),
+        np.empty((MAX_INTERVALS, 2)),
+        np.empty((MAX_INTERVALS, 2)),
+    )
 
 
 @njit(cache=True, inline="always")
-def margin_slopes(
-    phi,
-    affine,
-    triple_p,
-    triple_scalars,
-    joints,
-    coupled,
-    tolerances,
-    shoulder_root,
-    wrist_root,
-    q,
-    m,
-    m_rate,
-    work,
-    rates,
-    g,
-    slope,
-):
+def affine_rate_at(affine, triple, sin_phi, cos_phi, out):
+    """d/dphi of :func:`affine_at`."""
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = affine[triple, 0, i, j] * cos_phi - affine[triple, 1, i, j] * sin_phi
+
+
+@njit(cache=True, inline="always")
+def triple_rates(m, m_rate, triple_p, triple, cos_t1, sin_t1):
+    """Joint rates dt/dphi of a triple solution of ``m`` moving at ``m_rate`` = dm/dphi: ``(r1, r2, r3, ok)``.
+
+    The angular velocity of the triple, vee(m' m^T), is t1' z1 + t2' z2 + t3' z3 with the joint axes z1 = e_z,
+    z2 = Rz(t1) P1 e_z, z3 = m e_z; Cramer's rule solves for the rates. ``ok`` is False near a gimbal (z1 and
+    z3 parallel), where the rates are unbounded.
+    """
+    wx = m_rate[2, 0] * m[1, 0] + m_rate[2, 1] * m[1, 1] + m_rate[2, 2] * m[1, 2]
+    wy = m_rate[0, 0] * m[2, 0] + m_rate[0, 1] * m[2, 1] + m_rate[0, 2] * m[2, 2]
+    wz = m_rate[1, 0] * m[0, 0] + m_rate[1, 1] * m[0, 1] + m_rate[1, 2] * m[0, 2]
+    z2x = cos_t1 * triple_p[triple, 1, 0, 2] - sin_t1 * triple_p[triple, 1, 1, 2]
+    z2y = sin_t1 * triple_p[triple, 1, 0, 2] + cos_t1 * triple_p[triple, 1, 1, 2]
+    z2z = triple_p[triple, 1, 2, 2]
+    z3x, z3y, z3z = m[0, 2], m[1, 2], m[2, 2]
+    det = z2x * z3y - z2y * z3x
+    if abs(det) < 1e-9:
+        return 0.0, 0.0, 0.0, False
+    r1 = (wx * (z2y * z3z - z2z * z3y) + wy * (z2z * z3x - z2x * z3z) + wz * det) / det
+    r2 = (wx * z3y - wy * z3x) / det
+    r3 = (wy * z2x - wx * z2y) / det
+    return r1, r2, r3, True
+
+
+@njit(cache=True, inline="always")
+def margin_slopes(phi, ctx, m_rate, rates, g, slope):
     """Normalised margins g (DOF + L,) of the phi-dependent joints (others +inf) and of the L coupled limits,
-    and their phi-derivatives at phi, for one branch (its joint values into q, their rates into ``rates``).
+    and their phi-derivatives at phi, for one branch (``ctx``: its ``BranchContext``; its joint values into
+    ``ctx.q``, their rates into ``rates``).
 
     Returns ``(active, ok)``: the joint with the smallest margin, and False where a triple is at a gimbal (its
     rates unbounded) or no joint depends on phi.
     """
+    affine, model, shoulder_root, wrist_root, q, m, work = (
+        ctx.affine,
+        ctx.model,
+        ctx.shoulder_root,
+        ctx.wrist_root,
+        ctx.q,
+        ctx.m,
+        ctx.work,
+    )
+    triple_p, triple_scalars, joints = model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS]
+    tolerances, coupled = model[TOLERANCES], model[COUPLED]
     s, c = math.sin(phi), math.cos(phi)
     ok = True
     for triple in range(2):
@@ -132,7 +184,7 @@ def margin_slopes(
 
 
 @njit(cache=True, nogil=True)
-def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
+def ascend_margin(lo, hi, x, ctx, buffers):
     """A local maximum of one branch's margin in (lo, hi) from x: ``(phi, margin)`` (margin -inf when no joint
     depends on phi).
 
@@ -141,40 +193,15 @@ def ascend_margin(lo, hi, x, ctx, g, slope, previous_slope):
     the joints' tangents predict the first turn: a kink (the active joint's tangent meets another's: Newton's
     step on m_a - m_b) or, with the previous point's slope of the same joint, a smooth maximum (a secant step
     on the slope); the bracket where the slope changes sign keeps every step inside (bisection otherwise).
-    Near a gimbal (unbounded rates) Brent's method finishes.
+    Near a gimbal (unbounded rates) Brent's method finishes. ``buffers``: :data:`LevelBuffers`.
     """
-    affine, model, shoulder_root, wrist_root = ctx.affine, ctx.model, ctx.shoulder_root, ctx.wrist_root
-    weights, q, m, work = ctx.weights, ctx.q, ctx.m, ctx.work
-    triple_p, triple_scalars, joints, tolerances = (
-        model[TRIPLE_P],
-        model[TRIPLE_SCALARS],
-        model[JOINTS],
-        model[TOLERANCES],
-    )
-    coupled = model[COUPLED]
-    m_rate, rates = np.empty((3, 3)), np.empty(DOF)
-    weight = weights[W_MARGIN]
+    g, slope, previous_slope = buffers.g, buffers.slope, buffers.previous_slope
+    m_rate, rates = buffers.m_rate, buffers.rates
+    weight = ctx.goal.weights[W_MARGIN]
     best_x, best = x, -math.inf
     previous_x, previous_active = math.nan, -1
     for step_index in range(61):  # the first evaluation, then at most 60 steps
-        active, ok = margin_slopes(
-            x,
-            affine,
-            triple_p,
-            triple_scalars,
-            joints,
-            coupled,
-            tolerances,
-            shoulder_root,
-            wrist_root,
-            q,
-            m,
-            m_rate,
-            work,
-            rates,
-            g,
-            slope,
-        )
+        active, ok = margin_slopes(x, ctx, m_rate, rates, g, slope)
         if step_index == 0:
             if active < 0:
                 return x, -math.inf
@@ -274,7 +301,7 @@ def branch_level_set(level, ctx, within, within_count, buffers, out):
 
 
 @njit(cache=True, nogil=True)
-def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slope, previous_slope):
+def maximise_margin(intervals, count, ctx, buffers):
     """The global maximum of one branch's margin over its feasible intervals: ``(phi, cost)``.
 
     Each round ascends from the widest interval of the candidate set to a local maximum (:func:`ascend_margin`),
@@ -282,7 +309,8 @@ def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slo
     exceeds the best found by ``LEVEL_TOLERANCE``: when it is empty the optimum is global, otherwise it is the
     next round's candidate set (inside the last one: the level only rises, so the search narrows).
     """
-    weight = ctx.weights[W_MARGIN]
+    weight = ctx.goal.weights[W_MARGIN]
+    candidates, previous = buffers.candidates, buffers.previous
     candidates[:count] = intervals[:count]
     n = join_wrap(candidates, count)
     best_phi, best_margin = intervals[0, 0], -math.inf
@@ -297,7 +325,7 @@ def maximise_margin(intervals, count, ctx, buffers, candidates, previous, g, slo
         start = 0.5 * (lo + hi)
         if hi - lo >= 2.0 * math.pi:  # the whole circle: the margin at start + 2 pi is its margin at start
             lo, hi = start - 2.0 * math.pi, start + 2.0 * math.pi
-        phi, margin = ascend_margin(lo, hi, start, ctx, g, slope, previous_slope)
+        phi, margin = ascend_margin(lo, hi, start, ctx, buffers)
         if margin == -math.inf:  # no joint depends on phi: margin 1 everywhere, the smallest phi is chosen
             return intervals[0, 0], -weight
         if margin > best_margin:

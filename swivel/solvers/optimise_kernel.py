@@ -13,9 +13,9 @@ from numba import njit
 from swivel.solvers.branch_kernel import (
     OBJECTIVE_CLOSEST_PHI,
     OBJECTIVE_MAX_MARGIN,
+    branch_angles,
     branch_context,
     cost_of,
-    root_angles,
     root_values,
 )
 from swivel.solvers.brent_kernel import (
@@ -31,10 +31,6 @@ from swivel.solvers.closed_form_kernel import (
 )
 from swivel.solvers.coupled_kernel import (
     COUPLED,
-    DOF,
-)
-from swivel.solvers.interval_kernel import (
-    MAX_INTERVALS,
 )
 from swivel.solvers.margin_kernel import (
     maximise_margin,
@@ -55,11 +51,7 @@ def optimise_elbow(
     elbow_q,
     affine,
     model,
-    objective,
-    weights,
-    phi0,
-    q_ref,
-    q_weights,
+    goal,
     best_phi,
     best_cost,
     q,
@@ -67,8 +59,8 @@ def optimise_elbow(
     work,
     theta,
 ):
-    """Best phi of the four branches of one elbow root (``branches[k]`` has roots ``roots[k]``) for the objective
-    code ``objective`` (``branch_kernel``) with its term ``weights``.
+    """Best phi of the four branches of one elbow root (``branches[k]`` has roots ``roots[k]``) for the pose's
+    objective ``goal`` (``branch_kernel.PoseGoal``: the objective code and its terms).
 
     OBJECTIVE_CLOSEST_PHI is exact per interval, OBJECTIVE_MAX_MARGIN global by level sets
     (:func:`maximise_margin`). Otherwise one coarse grid over the union of the feasible intervals (plus every
@@ -81,21 +73,15 @@ def optimise_elbow(
         model[JOINTS],
         model[TOLERANCES],
     )
-    exact_phi = objective == OBJECTIVE_CLOSEST_PHI
-    if objective == OBJECTIVE_MAX_MARGIN:
-        size = DOF + model[COUPLED].shape[0]
-        g, slope, previous_slope = np.empty(size), np.empty(size), np.empty(size)
-        candidates, previous = np.empty((MAX_INTERVALS, 2)), np.empty((MAX_INTERVALS, 2))
+    weights, phi0, q_ref, q_weights = goal.weights, goal.phi0, goal.q_ref, goal.q_weights
+    exact_phi = goal.objective == OBJECTIVE_CLOSEST_PHI
+    if goal.objective == OBJECTIVE_MAX_MARGIN:
         for k in range(4):
             b = branches[k]
             if counts[b] == 0:
                 continue
-            ctx = branch_context(
-                t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work
-            )
-            best_phi[b], best_cost[b] = maximise_margin(
-                intervals[b], counts[b], ctx, buffers, candidates, previous, g, slope, previous_slope
-            )
+            ctx = branch_context(t4, affine, model, roots[k, 0], roots[k, 2], goal, q, m, work)
+            best_phi[b], best_cost[b] = maximise_margin(intervals[b], counts[b], ctx, buffers)
         return
     h = 2.0 * math.pi / GRID_PER_TURN
     cell = np.full((4, 2), math.nan)
@@ -114,8 +100,7 @@ def optimise_elbow(
             lo, hi = intervals[b, c, 0], intervals[b, c, 1]
             if exact_phi:
                 phi = nearest_in_interval(lo, hi, phi0)
-                root_angles(phi, affine, model, theta, m, work)
-                q[0:3], q[3], q[4:7] = theta[0, roots[k, 0]], elbow_q, theta[1, roots[k, 2]]
+                branch_angles(phi, t4, affine, model, roots[k, 0], roots[k, 2], q, m, work)
                 cost = cost_of(q, phi, joints, model[COUPLED], weights, phi0, q_ref, q_weights)
                 if cost < best_cost[b]:
                     best_cost[b], best_phi[b] = cost, phi
@@ -158,7 +143,7 @@ def optimise_elbow(
         b = branches[k]
         if math.isnan(cell[k, 0]):
             continue
-        ctx = branch_context(t4, affine, model, roots[k, 0], roots[k, 2], weights, phi0, q_ref, q_weights, q, m, work)
+        ctx = branch_context(t4, affine, model, roots[k, 0], roots[k, 2], goal, q, m, work)
         phi, cost = brent_full(cell[k, 0], cell[k, 1], best_phi[b], best_cost[b], ctx)
         if cost <= best_cost[b]:
             best_cost[b], best_phi[b] = cost, phi

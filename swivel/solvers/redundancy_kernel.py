@@ -1,19 +1,9 @@
 """Compiled loops of the redundancy resolution: exact feasible swivel-angle intervals and the best phi.
 
-Exact intervals. Along the self-motion ``P0^T R(phi) = A sin(phi) + B cos(phi) + C`` for each spherical
-triple (see ``closed_form_kernel``). A joint of a triple ``Rz(t1) P1 Rz(t2) P2 Rz(t3)`` sits at a value t
-exactly where a scalar condition that is *linear* in that matrix holds, so every limit crossing solves
-``a sin(phi) + b cos(phi) + c = 0`` in closed form:
-
-* first joint at t1:  ``(Rz(t1) P1 e_z) . (M(phi) e_z) = (P2)_zz``  (the twist between axes 2 and 3),
-* middle joint at t2: ``(M(phi))_zz = rho cos(t2 - base) + delta``,
-* last joint at t3:   ``e_z . M(phi) Rz(-t3) P2^T e_z = (P1)_zz``   (the twist between axes 1 and 2).
-
-For each triple, these roots (for both of its roots at once), the stationary points of ``(M)_zz`` (where a
-gimbal can occur and the outer angles may jump) and +-pi cut the circle into arcs on which none of its joints
-crosses a limit. Each arc is classified by solving the triple at its midpoint: not a sampling of phi, one
-evaluation per arc, and every interval end is a closed-form root. A branch's feasible set is the intersection
-of its shoulder root's and its wrist root's sets (when its elbow angle, the same for every phi, is inside).
+Exact intervals (``interval_kernel``): every limit crossing along the self-motion is a root of
+``a sin(phi) + b cos(phi) + c = 0`` in closed form; the arcs between the crossings are classified at their
+midpoints, and a branch's feasible set is the intersection of its shoulder root's and its wrist root's sets
+(when its elbow angle, the same for every phi, is inside).
 
 Optimisation. ``max_margin`` (the default) is solved globally per branch: an ascent led by the joints' phi-rates
 (closed form, :func:`triple_rates`) finds a local maximum to ``PHI_TOLERANCE``, then the set where the margin
@@ -34,6 +24,7 @@ unpacked per call costs a reference count per array, more than the arithmetic of
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
@@ -41,6 +32,7 @@ from numba import njit
 from swivel.solvers.branch_kernel import (
     ELBOW,
     OBJECTIVE_CLOSEST_Q,
+    PoseGoal,
     branch_angles,
     limit_violation,
 )
@@ -75,8 +67,8 @@ from swivel.solvers.interval_kernel import (
     sorted_cuts,
 )
 from swivel.solvers.margin_kernel import (
-    LevelBuffers,
     level_bounds,
+    margin_buffers,
 )
 from swivel.solvers.optimise_kernel import (
     optimise_elbow,
@@ -154,6 +146,170 @@ def best_of(costs):
     return -1
 
 
+#: Scratch of one batch, allocated once (:func:`batch_scratch`): the swivel frame, R_J7, m (3, 3); the affine
+#: forms of both elbow roots (2, 2, 3, 3, 3) and their elbow angles (2,); set-up and triple buffers;
+#: breakpoints; per-triple root sets and counts; the four branches of an elbow (indices, roots); the grid's
+#: root values (2, 2, 3); a configuration (DOF,); the limits as arcs and as bounds (2, DOF + L); the margin
+#: search's buffers; the roots of every branch (8, 3).
+BatchScratch = namedtuple(
+    "BatchScratch",
+    "frame rotation7 m affine t4s setup_work setup_work3 triple_work breakpoints sets "
+    "set_counts elbow_branches elbow_roots theta q limit_table limit_bounds margin "
+    "roots_of",
+)
+
+
+@njit(cache=True, nogil=True)
+def batch_scratch(model):
+    """The :data:`BatchScratch` of a batch of poses for ``model`` (limit arcs and bounds filled in)."""
+    joints = model[JOINTS]
+    bounds_size = DOF + model[COUPLED].shape[0]
+    limit_table, limit_bounds = np.empty((DOF, 5)), np.empty((2, bounds_size))
+    arc_table(joints[LOWER], joints[UPPER], joints[OFFSET], limit_table)
+    level_bounds(joints, model[COUPLED], 0.0, limit_bounds[0], limit_bounds[1])
+    roots_of = np.zeros((8, 3), dtype=np.int64)
+    for b in range(8):  # shoulder, elbow, wrist root of each branch
+        shoulder_root, elbow_root, wrist_root = b // 4, (b // 2) % 2, b % 2
+        branch = branch_index(model, shoulder_root, elbow_root, wrist_root)
+        roots_of[branch, 0], roots_of[branch, 1], roots_of[branch, 2] = shoulder_root, elbow_root, wrist_root
+    return BatchScratch(
+        np.empty((3, 3)),
+        np.empty((3, 3)),
+        np.empty((3, 3)),
+        np.empty((2, 2, 3, 3, 3)),
+        np.empty(2),
+        np.empty((6, 3)),
+        np.empty((6, 3, 3)),
+        np.empty((3, 3, 3)),
+        np.empty(MAX_BREAKPOINTS),
+        np.empty((2, 2, MAX_INTERVALS, 2)),
+        np.zeros((2, 2), dtype=np.int64),
+        np.empty(4, dtype=np.int64),
+        np.empty((4, 3), dtype=np.int64),
+        np.empty((2, 2, 3)),
+        np.empty(DOF),
+        limit_table,
+        limit_bounds,
+        margin_buffers(bounds_size),
+        roots_of,
+    )
+
+
+@njit(cache=True, nogil=True)
+def elbow_intervals(elbow_root, model, scratch, intervals_out, counts_out):
+    """Feasible intervals of the four branches of one elbow root into ``intervals_out[branch]`` and
+    ``counts_out[branch]`` (the elbow's affine forms in ``scratch.affine[elbow_root]``); whether any is not empty.
+
+    The wrist's sets are computed only when a shoulder root has feasible phi (every branch needs both)."""
+    affine, sets, set_counts = scratch.affine[elbow_root], scratch.sets, scratch.set_counts
+    bounds = scratch.limit_bounds
+    both_roots, circle = np.array([0, 1]), np.array([[-math.pi, math.pi]])
+    set_counts[1, :] = 0
+    for triple in range(2):
+        if triple == 1 and set_counts[0, 0] == 0 and set_counts[0, 1] == 0:
+            break
+        root_sets(
+            affine,
+            model,
+            triple,
+            bounds[0],
+            bounds[1],
+            scratch.limit_table,
+            both_roots,
+            circle,
+            1,
+            scratch.breakpoints,
+            sets[triple],
+            set_counts[triple],
+            scratch.m,
+            scratch.triple_work,
+        )
+    feasible = False
+    for k in range(4):
+        shoulder_root, wrist_root = k // 2, k % 2
+        branch = branch_index(model, shoulder_root, elbow_root, wrist_root)
+        scratch.elbow_roots[k, 0], scratch.elbow_roots[k, 1], scratch.elbow_roots[k, 2] = (
+            shoulder_root,
+            elbow_root,
+            wrist_root,
+        )
+        scratch.elbow_branches[k] = branch
+        counts_out[branch] = intersect(
+            sets[0, shoulder_root],
+            set_counts[0, shoulder_root],
+            sets[1, wrist_root],
+            set_counts[1, wrist_root],
+            intervals_out[branch],
+        )
+        feasible = feasible or counts_out[branch] > 0
+    return feasible
+
+
+@njit(cache=True, nogil=True)
+def solve_pose(x4, model, goal, scratch, intervals_out, counts_out, best_phi_out, best_cost_out):
+    """Feasible intervals and each branch's optimum of one reachable pose (set up by ``pose_setup`` into
+    ``scratch``, which returned the elbow half-angle ``x4``); whether some branch is feasible."""
+    joints, limit_tolerance = model[JOINTS], model[TOLERANCES][LIMIT_TOL]
+    feasible = False
+    for elbow_root in range(2):
+        scratch.t4s[elbow_root], _ = elbow_setup(
+            elbow_root,
+            x4,
+            model,
+            scratch.frame,
+            scratch.rotation7,
+            scratch.affine[elbow_root],
+            scratch.setup_work,
+            scratch.setup_work3,
+        )
+        t4 = scratch.t4s[elbow_root]
+        elbow = representative(t4 - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], limit_tolerance)
+        if not joints[LOWER, ELBOW] <= elbow <= joints[UPPER, ELBOW]:
+            continue  # the elbow angle is the same for every phi: this elbow branch is out
+        if not elbow_intervals(elbow_root, model, scratch, intervals_out, counts_out):
+            continue
+        feasible = True
+        optimise_elbow(
+            intervals_out,
+            counts_out,
+            scratch.margin,
+            scratch.elbow_branches,
+            scratch.elbow_roots,
+            t4,
+            elbow,
+            scratch.affine[elbow_root],
+            model,
+            goal,
+            best_phi_out,
+            best_cost_out,
+            scratch.q,
+            scratch.m,
+            scratch.triple_work,
+            scratch.theta,
+        )
+    return feasible
+
+
+@njit(cache=True, nogil=True)
+def best_configurations(model, scratch, counts, best_phi, best_q_out):
+    """Joint values at each feasible branch's best phi into ``best_q_out`` (8, DOF)."""
+    for branch in range(8):
+        if counts[branch] == 0:
+            continue
+        s_root, e_root, w_root = scratch.roots_of[branch, 0], scratch.roots_of[branch, 1], scratch.roots_of[branch, 2]
+        branch_angles(
+            best_phi[branch],
+            scratch.t4s[e_root],
+            scratch.affine[e_root],
+            model,
+            s_root,
+            w_root,
+            best_q_out[branch],
+            scratch.m,
+            scratch.triple_work,
+        )
+
+
 @njit(cache=True, nogil=True)
 def resolve_batch(
     poses,
@@ -190,40 +346,12 @@ def resolve_batch(
     (``q_weights``), whatever ``weights`` say, so that a sequence of poses gives a continuous motion; with
     ``previous_given``, pose 0 too, to ``previous`` (7,) (the answer before this chunk of a longer sequence).
     """
-    joints = model[JOINTS]
-    frame, rotation7, m = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
-    affine = np.empty((2, 2, 3, 3, 3))
-    t4s = np.empty(2)
-    setup_work, setup_work3, triple_work = np.empty((6, 3)), np.empty((6, 3, 3)), np.empty((3, 3, 3))
-    breakpoints = np.empty(MAX_BREAKPOINTS)
-    roots_of = np.zeros((8, 3), dtype=np.int64)
-    sets = np.empty((2, 2, MAX_INTERVALS, 2))
-    set_counts = np.zeros((2, 2), dtype=np.int64)
-    elbow_roots = np.empty((4, 3), dtype=np.int64)
-    elbow_branches = np.empty(4, dtype=np.int64)
-    theta4 = np.empty((2, 2, 3))
-    limit_tolerance = model[TOLERANCES][LIMIT_TOL]
-    q = np.empty(DOF)
+    scratch = batch_scratch(model)
     sequence_weights = np.array([0.0, 0.0, 1.0])  # OBJECTIVE_CLOSEST_Q
-    both_roots = np.array([0, 1])
-    circle = np.array([[-math.pi, math.pi]])
-    limit_table = np.empty((DOF, 5))
-    arc_table(joints[LOWER], joints[UPPER], joints[OFFSET], limit_table)
-    bounds_size = DOF + model[COUPLED].shape[0]
-    limit_bounds = np.empty((2, bounds_size))
-    level_bounds(joints, model[COUPLED], 0.0, limit_bounds[0], limit_bounds[1])
-    level_buffers = LevelBuffers(
-        np.empty((2, bounds_size)),
-        np.empty((DOF, 5)),
-        np.empty(MAX_BREAKPOINTS),
-        np.empty((2, 2, MAX_INTERVALS, 2)),
-        np.zeros((2, 2), dtype=np.int64),
-        np.zeros(2, dtype=np.int64),
-    )
     reference = previous.copy()
     have_previous = previous_given
     for n in range(poses.shape[0]):
-        x4, excess, reachable, _ = pose_setup(poses[n], model, frame, rotation7)
+        x4, excess, reachable, _ = pose_setup(poses[n], model, scratch.frame, scratch.rotation7)
         reachable_out[n] = reachable
         reach_excess_out[n] = excess
         interval_count_out[n, :] = 0
@@ -235,95 +363,26 @@ def resolve_batch(
         if not reachable:
             have_previous = False
             continue
-        use_sequence = sequence and have_previous
-        pose_weights = sequence_weights if use_sequence else weights
-        pose_objective = OBJECTIVE_CLOSEST_Q if use_sequence else objective
-        pose_reference = reference if use_sequence else q_ref[n]
-        feasible_somewhere = False
-        for elbow_root in range(2):
-            t4s[elbow_root], _ = elbow_setup(
-                elbow_root, x4, model, frame, rotation7, affine[elbow_root], setup_work, setup_work3
-            )
-            for shoulder_root in range(2):
-                for wrist_root in range(2):
-                    branch = branch_index(model, shoulder_root, elbow_root, wrist_root)
-                    roots_of[branch, 0], roots_of[branch, 1], roots_of[branch, 2] = (
-                        shoulder_root,
-                        elbow_root,
-                        wrist_root,
-                    )
-            elbow = representative(
-                t4s[elbow_root] - joints[OFFSET, ELBOW], joints[LOWER, ELBOW], joints[UPPER, ELBOW], limit_tolerance
-            )
-            if not joints[LOWER, ELBOW] <= elbow <= joints[UPPER, ELBOW]:
-                continue  # the elbow angle is the same for every phi: this elbow branch is out
-            for triple in range(2):
-                root_sets(
-                    affine[elbow_root],
-                    model,
-                    triple,
-                    limit_bounds[0],
-                    limit_bounds[1],
-                    limit_table,
-                    both_roots,
-                    circle,
-                    1,
-                    breakpoints,
-                    sets[triple],
-                    set_counts[triple],
-                    m,
-                    triple_work,
-                )
-            for shoulder_root in range(2):
-                for wrist_root in range(2):
-                    branch = branch_index(model, shoulder_root, elbow_root, wrist_root)
-                    interval_count_out[n, branch] = intersect(
-                        sets[0, shoulder_root],
-                        set_counts[0, shoulder_root],
-                        sets[1, wrist_root],
-                        set_counts[1, wrist_root],
-                        intervals_out[n, branch],
-                    )
-                    feasible_somewhere = feasible_somewhere or interval_count_out[n, branch] > 0
-            for k in range(4):
-                elbow_roots[k, 0], elbow_roots[k, 1], elbow_roots[k, 2] = k // 2, elbow_root, k % 2
-                elbow_branches[k] = branch_index(model, k // 2, elbow_root, k % 2)
-            optimise_elbow(
-                intervals_out[n],
-                interval_count_out[n],
-                level_buffers,
-                elbow_branches,
-                elbow_roots,
-                t4s[elbow_root],
-                elbow,
-                affine[elbow_root],
-                model,
-                pose_objective,
-                pose_weights,
-                phi0[n],
-                pose_reference,
-                q_weights,
-                best_phi_out[n],
-                best_cost_out[n],
-                q,
-                m,
-                triple_work,
-                theta4,
-            )
-        if feasible_somewhere:
+        if sequence and have_previous:
+            goal = PoseGoal(OBJECTIVE_CLOSEST_Q, sequence_weights, phi0[n], reference, q_weights)
+        else:
+            goal = PoseGoal(objective, weights, phi0[n], q_ref[n], q_weights)
+        if solve_pose(
+            x4, model, goal, scratch, intervals_out[n], interval_count_out[n], best_phi_out[n], best_cost_out[n]
+        ):
             coupled_ever_within_out[n, :] = True
         else:
             diagnose(
                 n,
-                affine,
-                t4s,
+                scratch.affine,
+                scratch.t4s,
                 model,
-                limit_table,
-                limit_bounds,
-                breakpoints,
-                q,
-                m,
-                triple_work,
+                scratch.limit_table,
+                scratch.limit_bounds,
+                scratch.breakpoints,
+                scratch.q,
+                scratch.m,
+                scratch.triple_work,
                 joint_ever_within_out,
                 coupled_ever_within_out,
                 closest_q_out,
@@ -331,21 +390,7 @@ def resolve_batch(
                 closest_violation_out,
             )
         # Joint values at each branch's best phi (recomputed: the optimiser's buffer holds its last trial).
-        for branch in range(8):
-            if interval_count_out[n, branch] == 0:
-                continue
-            s_root, e_root, w_root = roots_of[branch, 0], roots_of[branch, 1], roots_of[branch, 2]
-            branch_angles(
-                best_phi_out[n, branch],
-                t4s[e_root],
-                affine[e_root],
-                model,
-                s_root,
-                w_root,
-                best_q_out[n, branch],
-                m,
-                triple_work,
-            )
+        best_configurations(model, scratch, interval_count_out[n], best_phi_out[n], best_q_out[n])
         best_branch = best_of(best_cost_out[n])
         best_branch_out[n] = best_branch
         if best_branch >= 0:
