@@ -2,9 +2,10 @@
 
 The old package is extracted from git (``git archive``) under the user's cache and run in a child process
 on the same poses (its kernels load from the content-keyed numba cache when that commit's kernels were
-compiled before; otherwise that process compiles them once). Both sides report process CPU time (median of 3)
-and their answers, which are compared: every branch's intervals, optimum phi and cost, and the best branch.
-The floor is the 8-branch closed form at a fixed phi (``solve_at_phi``, residuals included) on the same poses.
+compiled before; otherwise that process compiles them once). Old and new runs alternate (``ROUNDS`` each);
+both sides report process CPU time (the medians) and their answers, which are compared: every branch's
+intervals, optimum phi and cost, and the best branch. The floor is the 8-branch closed form at a fixed phi
+(``solve_at_phi``, residuals included) on the same poses.
 
 ``python -m benchmarks.batch`` alone, or as part of ``make bench``. ``SWIVEL_BENCH_BATCH_POSES`` sets the batch
 size (default 10,000).
@@ -39,6 +40,8 @@ MODELS: tuple[tuple[str, object], ...] = (
     ("iiwa14, A5/A6 +-45 deg", TIGHT_IIWA14),
 )
 HEADER = ("batch max_margin, poses/s (CPU)", "new", f"old ({OLD_COMMIT})", "ratio / check")
+#: Alternated runs of the old and the new code per model (the medians are reported).
+ROUNDS = 5
 #: Fields of a Resolution the comparison reads.
 FIELDS = ("interval_array", "interval_count", "best_phi", "best_cost", "best_branch")
 #: The child process: time the old ``resolve`` on the poses in ``argv[1]`` for the model spec ``argv[2]``.
@@ -50,13 +53,11 @@ from swivel.solvers.redundancy import resolve
 poses = np.load(sys.argv[1])
 model = load_model(json.loads(sys.argv[2]))
 resolve(model, poses[:10])
-seconds = []
-for _ in range(3):
-    start = time.process_time()
-    answer = resolve(model, poses)
-    seconds.append(time.process_time() - start)
+start = time.process_time()
+answer = resolve(model, poses)
+seconds = time.process_time() - start
 fields = {name: getattr(answer, name) for name in sys.argv[4].split(",")}
-np.savez(sys.argv[3], seconds=np.median(seconds), **fields)
+np.savez(sys.argv[3], seconds=seconds, **fields)
 """
 
 
@@ -71,7 +72,7 @@ def old_tree() -> Path:
 
 
 def old_resolve(poses: np.ndarray, spec: object) -> tuple[float, dict[str, np.ndarray]]:
-    """CPU seconds (median of 3) of :data:`OLD_COMMIT`'s ``resolve`` on ``poses`` and its answer's fields."""
+    """CPU seconds of one run of :data:`OLD_COMMIT`'s ``resolve`` on ``poses`` and its answer's fields."""
     with tempfile.TemporaryDirectory() as folder:
         poses_file, answer_file = Path(folder, "poses.npy"), Path(folder, "answer.npz")
         np.save(poses_file, poses)
@@ -117,9 +118,13 @@ def batch_rows() -> list[tuple[str, str, str, str]]:
         rng = np.random.default_rng(SEED)
         fk = forward_kinematics(model, rng.uniform(model.lower, model.upper, (count, 7)))
         poses = fk.pose
-        old_seconds, old_answer = old_resolve(poses, spec)
         resolve(model, poses[:10])  # compile or load the kernels
-        new_seconds = _cpu_seconds(lambda m=model, p=poses: resolve(m, p))
+        old_runs, new_runs = [], []
+        for _ in range(ROUNDS):  # alternated: the load of this shared machine drifts between runs
+            seconds, old_answer = old_resolve(poses, spec)
+            old_runs.append(seconds)
+            new_runs.append(_cpu_seconds(lambda m=model, p=poses: resolve(m, p), runs=1))
+        old_seconds, new_seconds = float(np.median(old_runs)), float(np.median(new_runs))
         check = _agree(resolve(model, poses), old_answer)
         rows.append(
             (
