@@ -15,6 +15,7 @@ import json
 import os
 import shutil
 import tempfile
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -183,35 +184,50 @@ def median_p95(values: np.ndarray) -> list[float]:
 
 
 def _drag_report(measured: dict, source: str) -> dict:
-    """Frame rate and latency of a phi drag, from the page's performance.now() times [ms]."""
+    """Frame rate and latency of a phi drag, from the page's performance.now() times [ms]: the animation frames
+    (requestAnimationFrame callbacks, frames with nothing new among them) and the frames that drew a new picture."""
     shown = [e for e in measured["trace"] if e["source"] == source and e["shownAt"] is not None]
     start, end = shown[0]["inputAt"], shown[-1]["shownAt"]
     during = np.array([f for f in measured["frames"] if start <= f <= end])
     intervals = np.diff(during)
+    drawn = [f for f in measured["renderTimes"] if start <= f <= end]
     latency = np.array([e["shownAt"] - e["inputAt"] for e in shown])
     seconds = (end - start) / 1000
     renders = measured["renders"]
-    return {
+    report = {
         "slider": "phi grid (one request)" if source == "grid" else "a solve per input event",
         "drag_seconds": round(seconds, 2),
-        "mouse_moves_sent": measured["moves"],
         "frames_per_second": round(float(1000 * len(intervals) / intervals.sum()), 1),
+        "drawn_frames_per_second": round(len(drawn) / seconds, 1),
         "frame_interval_ms_median_p95": median_p95(intervals),
         "render_ms_mean": round(renders["ms"] / max(1, renders["count"]), 2),
+        "input_events_per_second": round(len([e for e in measured["trace"] if e["source"] == source]) / seconds, 1),
         "configurations_shown": len(shown),
         "new_configurations_per_second": round(len({e["shownAt"] for e in shown}) / seconds, 1),
         "input_to_shown_ms_median_p95": median_p95(latency),
         "api_requests_during_drag": len(measured["requests"]),
     }
+    if measured["moves"] is not None:
+        report["mouse_moves_per_second"] = measured["moves_per_second"]
+    return report
 
 
-def _drag(page, phi_from: float, phi_to: float, moves: int = 60) -> dict:
-    """A mouse drag of the phi slider (a move about every frame; slower where Playwright's round trips are), then
-    the release; what the page traced and every API request sent before the release."""
-    page.evaluate(
-        "(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];"
-        " v.view.renders = 0; v.view.renderMs = 0; })()"
-    )
+START_TRACE = """(() => { const v = window.swivelViewer; v.state.trace = []; v.view.frameTimes = [];
+  v.view.renderTimes = []; v.view.renders = 0; v.view.renderMs = 0; })()"""
+STOP_TRACE = """(() => { const v = window.swivelViewer;
+  const out = {frames: v.view.frameTimes, renderTimes: v.view.renderTimes, trace: v.state.trace,
+               renders: {count: v.view.renders, ms: v.view.renderMs}};
+  v.view.frameTimes = null; v.view.renderTimes = null; v.state.trace = null; return out; })()"""
+
+#: Playwright's mouse moves on a 60 Hz clock: move i is sent at i / 60 s (at once when the previous one's round
+#: trip ran late), so the page gets an input event every frame whenever it can take them.
+MOUSE_RATE = 60.0
+
+
+def _drag(page, phi_from: float, phi_to: float, moves: int = 90) -> dict:
+    """A mouse drag of the phi slider (``moves`` moves at up to ``MOUSE_RATE`` a second), then the release; what
+    the page traced, every API request sent before the release, and the rate the moves went out at."""
+    page.evaluate(START_TRACE)
     requests: list[str] = []
     listen = lambda request: "/v1/" in request.url and requests.append(request.url)  # noqa: E731
     x0, y = slider_x(page, phi_from)
@@ -219,25 +235,23 @@ def _drag(page, phi_from: float, phi_to: float, moves: int = 60) -> dict:
     page.mouse.move(x0, y)
     page.on("request", listen)
     page.mouse.down()
+    began = time.perf_counter()
     for i in range(1, moves + 1):
+        time.sleep(max(0.0, began + i / MOUSE_RATE - time.perf_counter()))
         page.mouse.move(x0 + (x1 - x0) * i / moves, y)
-        page.wait_for_timeout(16)  # about a frame: moves are not merged into one
+    rate = moves / (time.perf_counter() - began)
     page.remove_listener("request", listen)
     page.mouse.up()  # the release solves that phi once through POST /v1/ik (the refinement)
     idle(page)
-    measured = page.evaluate(
-        "(() => { const v = window.swivelViewer; const f = v.view.frameTimes; v.view.frameTimes = null;"
-        "const t = v.state.trace; v.state.trace = null;"
-        "return {frames: f, trace: t, renders: {count: v.view.renders, ms: v.view.renderMs}}; })()"
-    )
-    return {**measured, "requests": requests, "moves": moves}
+    measured = page.evaluate(STOP_TRACE)
+    return {**measured, "requests": requests, "moves": moves, "moves_per_second": round(rate, 1)}
 
 
 #: A slider sweep at the display's pace: each animation frame moves the slider (as a drag delivers one input
 #: event a frame) and fires its input event; the page's own timers say when each position reached the screen.
 PACED_SWEEP = """async ([from, to, seconds]) => {
   const v = window.swivelViewer; const slider = document.getElementById('phi-slider');
-  v.state.trace = []; v.view.frameTimes = []; v.view.renders = 0; v.view.renderMs = 0;
+  START_TRACE;
   slider.focus();
   await new Promise((done) => {
     let t0 = null;
@@ -252,8 +266,29 @@ PACED_SWEEP = """async ([from, to, seconds]) => {
   });
   slider.dispatchEvent(new Event('change', { bubbles: true }));
   await v.idle();
-  const out = {frames: v.view.frameTimes, trace: v.state.trace, renders: {count: v.view.renders, ms: v.view.renderMs}};
-  v.view.frameTimes = null; v.state.trace = null;
+  return STOP_TRACE;
+}""".replace("START_TRACE", START_TRACE).replace("STOP_TRACE", STOP_TRACE)
+
+#: The floor: the animation frame rate of this browser with the view drawing nothing, clearing the canvas only
+#: (the scene hidden), and drawing the whole still scene, each in every frame for ``seconds``.
+FLOOR = """async (seconds) => {
+  const view = window.swivelViewer.view; const out = {};
+  const hidden = view.scene.children.filter((o) => o.visible);
+  for (const mode of ['nothing drawn', 'canvas cleared', 'still scene drawn']) {
+    hidden.forEach((o) => (o.visible = mode !== 'canvas cleared'));
+    const frames = [];
+    await new Promise((done) => {
+      const step = (now) => {
+        frames.push(now);
+        if (mode !== 'nothing drawn') view.renderNow();
+        if (now - frames[0] < 1000 * seconds) requestAnimationFrame(step); else done();
+      };
+      requestAnimationFrame(step);
+    });
+    out[mode] = Math.round((10000 * (frames.length - 1)) / (frames[frames.length - 1] - frames[0])) / 10;
+  }
+  hidden.forEach((o) => (o.visible = true));
+  view.requestRender();
   return out;
 }"""
 
@@ -269,9 +304,10 @@ def _exact(trace: list[dict]) -> None:
         assert abs(np.angle(np.exp(1j * (entry["fkPhi"] - entry["phi"])))) < 1e-8, entry  # FK's phi is the slider's
 
 
-def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, client):
+@pytest.mark.parametrize("model", ["human-arm-left", "human-arm-right", "kuka-iiwa14"])
+def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, client, model):
     page = browser.page
-    start = open_viewer(browser, server_url, "human-arm-left")
+    start = open_viewer(browser, server_url, model)
     phi_a, phi_b = interior_phis(start["feasible"], start["branch"])
     set_phi(page, phi_a)
     target = state(page)["target"]
@@ -291,19 +327,22 @@ def test_phi_drag_moves_q_with_the_hand_fixed(browser, server_url, artifacts, cl
     assert final["target"] == target
     fk = client.post("/v1/fk", json={"model": final["model"], "q": final["q"]}).json()  # read back, checked apart
     assert np.abs(np.array(fk["pose"]["matrix"]) - np.array(target)).max() < TOLERANCE
-    # the rate: the whole slider at one position a frame, from the grid and (the old way) a solve per input event
+    # the rate: the whole slider at one position a frame from the grid (and, for one arm, the old way: a solve per
+    # input event), and this browser's floor (nothing drawn, only a clear, the still scene in every frame)
     paced = _paced(page)
     _exact(paced["trace"])
-    page.evaluate("window.swivelViewer.grid.enable(false)")
-    try:
-        old = _paced(page)
-    finally:
-        page.evaluate("window.swivelViewer.grid.enable(true)")
-    _exact(old["trace"])
-    report = {"model": "human-arm-left", "mouse_drag": _drag_report(measured, "grid")}
-    report["paced_grid"] = _drag_report(paced, "grid")
-    report["paced_per_event"] = _drag_report(old, "solve")
-    (artifacts / "phi-drag-fps.json").write_text(json.dumps(report, indent=1))
+    report = {"model": model, "mouse_drag": _drag_report(measured, "grid"), "paced_grid": _drag_report(paced, "grid")}
+    if model == "human-arm-left":
+        page.evaluate("window.swivelViewer.grid.enable(false)")
+        try:
+            old = _paced(page)
+        finally:
+            page.evaluate("window.swivelViewer.grid.enable(true)")
+        _exact(old["trace"])
+        report["paced_per_event"] = _drag_report(old, "solve")
+        report["floor_frames_per_second"] = page.evaluate(FLOOR, 2.0)
+    report["renderer"] = page.evaluate("window.swivelViewer.view.rendererName")
+    (artifacts / f"phi-drag-fps-{model}.json").write_text(json.dumps(report, indent=1))
     print(f"\nphi drag: {json.dumps(report)}")
 
 

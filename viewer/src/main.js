@@ -5,7 +5,7 @@
 import { call, ApiProblem } from './api.js';
 import { DEG, listFromMatrix4, poseErrors, distance } from './kinematics.js';
 import { rowAt } from './phibar.js';
-import { bandTitle, branchKey, branchLabel, drawPanel, targetFromInputs, throttled } from './panel.js';
+import { bandTitle, branchKey, branchLabel, debounced, drawPanel, targetFromInputs, throttled } from './panel.js';
 import { ArmView } from './scene.js';
 import { createPlayback } from './playback.js';
 import { createPhiGrid } from './phigrid.js';
@@ -49,10 +49,13 @@ function display(q, configuration) {
 }
 
 function status(text, isError = false) {
+  // written only when it changes: a DOM write over the canvas costs a style, layout and paint pass
   const box = $('status');
+  const kind = isError ? state.errorKind || 'error' : '';
+  if (box.textContent === (text || '') && box.dataset.kind === kind) return;
   box.textContent = text || '';
   box.className = isError ? 'error' : '';
-  box.dataset.kind = isError ? state.errorKind || 'error' : '';
+  box.dataset.kind = kind;
 }
 
 // --- solving: one request chain at a time; the newest wish wins (a drag sends many) ---
@@ -122,8 +125,8 @@ function present(q, configuration, extra, requestedPhi, inputAt, source) {
 }
 
 // While the grid drives the slider the 3D view changes every frame; the side panel (DOM: layout, raster and
-// compositing, costly without a GPU) is redrawn at most every 100 ms, with the newest numbers.
-const renderPanelSoon = throttled(() => renderPanel(), 100);
+// compositing, costly without a GPU) is redrawn at most every 250 ms, with the newest numbers.
+const renderPanelSoon = throttled(() => renderPanel(), 250);
 
 /** The phi slider moved with the grid loaded: the grid's exact solution at the nearest grid phi, no request. */
 let gridShownAt = -Infinity; // when a grid point was last shown [ms]: older solves of the slider are dropped
@@ -252,7 +255,11 @@ function setTarget(matrix) {
 function wirePhi() {
   // A drag (or a key press) starts: fetch the grid once; until it is here each position is solved on its own.
   for (const name of ['pointerdown', 'keydown', 'focus']) $('phi-slider').addEventListener(name, () => state.branch && grid.ensure());
+  // while the slider moves the target's handles are hidden (shown again at release, or 300 ms after the last move)
+  const handlesBack = debounced(() => view.showHandles(true), 300);
   $('phi-slider').addEventListener('input', (event) => {
+    view.showHandles(false);
+    handlesBack();
     const phi = Number(event.target.value) / DEG;
     const point = grid.at(phi);
     if (point) return showGridPoint(point, event.timeStamp);
@@ -262,6 +269,7 @@ function wirePhi() {
   });
   // released: one solve at that phi through POST /v1/ik confirms the grid's answer (the same joint values)
   $('phi-slider').addEventListener('change', (event) => {
+    view.showHandles(true);
     state.phiInputAt = event.timeStamp;
     schedule('phi');
   });

@@ -6,6 +6,9 @@ import { drawBands } from './phibar.js';
 import { marginColour } from './scene.js';
 
 const $ = (id) => document.getElementById(id);
+// DOM writes only where the value changed: each write costs a style, layout and paint pass of the panel
+const text = (element, value) => element.textContent !== value && (element.textContent = value);
+const put = (element, key, value) => element[key] !== value && (element[key] = value);
 const sign = (v) => (v > 0 ? '+1' : '-1');
 export const branchKey = (b) => `${b.shoulder},${b.elbow},${b.wrist}`;
 export const branchLabel = (b) => `shoulder ${sign(b.shoulder)} / elbow ${sign(b.elbow)} / wrist ${sign(b.wrist)}`;
@@ -13,9 +16,9 @@ export const branchLabel = (b) => `shoulder ${sign(b.shoulder)} / elbow ${sign(b
 /** The side panel from `state` (and the phi grid, when loaded: the bands' margins). */
 export function drawPanel(state, loaded) {
   const phi = state.phi;
-  $('phi-value').textContent = phi === null ? '' : `${(phi * DEG).toFixed(2)} deg (${phi.toFixed(4)} rad)`;
-  $('phi-value').dataset.phi = phi === null ? '' : String(phi);
-  if (phi !== null && document.activeElement !== $('phi-slider')) $('phi-slider').value = (phi * DEG).toFixed(1);
+  text($('phi-value'), phi === null ? '' : `${(phi * DEG).toFixed(2)} deg (${phi.toFixed(4)} rad)`);
+  put($('phi-value').dataset, 'phi', phi === null ? '' : String(phi));
+  if (phi !== null && document.activeElement !== $('phi-slider')) put($('phi-slider'), 'value', (phi * DEG).toFixed(1));
   drawBands($('phi-bands'), state.feasible, state.branch && branchKey(state.branch), phi, loaded);
   const select = $('branch-select');
   if (select.options.length !== state.branches.length) {
@@ -24,9 +27,9 @@ export function drawPanel(state, loaded) {
   }
   for (const option of select.options) {
     const entry = state.feasible.find((f) => f.key === option.value);
-    option.textContent = `${branchLabel(entry.branch)}${entry.intervals.length ? '' : ' (no feasible phi)'}`;
+    text(option, `${branchLabel(entry.branch)}${entry.intervals.length ? '' : ' (no feasible phi)'}`);
   }
-  if (state.branch) select.value = branchKey(state.branch);
+  if (state.branch) put(select, 'value', branchKey(state.branch));
   const body = $('joints').tBodies[0];
   const configuration = state.configuration;
   if (body.rows.length !== state.joints.length) {
@@ -34,28 +37,28 @@ export function drawPanel(state, loaded) {
   }
   state.joints.forEach((joint, j) => {
     const cells = body.rows[j].cells;
-    cells[0].textContent = joint.name;
-    cells[1].textContent = state.q ? (state.q[j] * DEG).toFixed(2) : '';
+    text(cells[0], joint.name);
+    text(cells[1], state.q ? (state.q[j] * DEG).toFixed(2) : '');
     const limit = (v) => (v === null ? '-' : (v * DEG).toFixed(0));
-    cells[2].textContent = `${limit(joint.lower)} .. ${limit(joint.upper)}`;
+    text(cells[2], `${limit(joint.lower)} .. ${limit(joint.upper)}`);
     const margin = configuration ? configuration.margins[j] : null;
     const fill = cells[3].querySelector('.bar span');
-    fill.style.width = margin === null ? '100%' : `${Math.max(0, Math.min(1, margin)) * 100}%`;
-    fill.style.background = marginColour(margin).getStyle();
-    cells[3].lastChild.textContent = margin === null ? 'free' : margin.toFixed(2);
-    body.rows[j].dataset.margin = margin === null ? '' : String(margin);
+    put(fill.style, 'width', margin === null ? '100%' : `${Math.max(0, Math.min(1, margin)) * 100}%`);
+    if (put(fill.dataset, 'colour', marginColour(margin).getStyle())) fill.style.background = fill.dataset.colour;
+    text(cells[3].lastChild, margin === null ? 'free' : margin.toFixed(2));
+    put(body.rows[j].dataset, 'margin', margin === null ? '' : String(margin));
   });
   const e = state.poseError;
-  $('hand-errors').textContent = e
+  text($('hand-errors'), e
     ? `hand pose error (FK of the shown q vs the target): ${e.position.toExponential(1)} m, ${e.orientation.toExponential(1)} rad` +
       (state.withinLimits === false ? ' | outside the joint limits' : '')
-    : '';
+    : '');
   if (state.target && !['target-x', 'target-y', 'target-z', 'target-roll', 'target-pitch', 'target-yaw'].includes(document.activeElement.id)) {
-    ['x', 'y', 'z'].forEach((axis, i) => ($(`target-${axis}`).value = state.target[i][3].toFixed(4)));
+    ['x', 'y', 'z'].forEach((axis, i) => put($(`target-${axis}`), 'value', state.target[i][3].toFixed(4)));
     const rpy = rpyFromRotation(state.target);
-    ['roll', 'pitch', 'yaw'].forEach((name, i) => ($(`target-${name}`).value = (rpy[i] * DEG).toFixed(2)));
+    ['roll', 'pitch', 'yaw'].forEach((name, i) => put($(`target-${name}`), 'value', (rpy[i] * DEG).toFixed(2)));
   }
-  $('model-name').textContent = state.modelName;
+  text($('model-name'), state.modelName);
 }
 
 export function targetFromInputs() {
@@ -75,6 +78,15 @@ export function bandTitle(entry) {
   if (!entry) return '';
   const spans = entry.intervals.map(([a, b]) => `${(a * DEG).toFixed(1)}° to ${(b * DEG).toFixed(1)}°`);
   return `${branchLabel(entry.branch)}: ${spans.length ? `feasible φ ${spans.join(', ')}` : 'no feasible φ'} (click to choose)`;
+}
+
+/** `fn` once `ms` [ms] after the last call. */
+export function debounced(fn, ms) {
+  let timer = null;
+  return () => {
+    clearTimeout(timer);
+    timer = setTimeout(fn, ms);
+  };
 }
 
 /** `fn` now, or (called again within `ms` [ms]) once when `ms` have passed since the last run. */
