@@ -31,10 +31,15 @@ from swivel.trajectories.export import to_mot
 from swivel.trajectories.samples import Samples
 
 CHROMIUM = "/usr/bin/chromium"  # Debian's package (make chromium); Playwright's bundled driver drives it
+#: No GPU here: WebGL on SwiftShader (ANGLE's Vulkan backend; the one software path this Chromium has: its GL path
+#: on Mesa's llvmpipe gives no WebGL 2) and the page composited in software. Measured against --disable-gpu and
+#: against compositing through SwiftShader too (README, "The 3D viewer"): this is the fastest of the three.
 CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
-    "--disable-gpu",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--disable-gpu-compositing",
     "--disable-quic",
     "--no-first-run",
     "--disable-background-networking",

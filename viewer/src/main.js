@@ -255,11 +255,12 @@ function setTarget(matrix) {
 function wirePhi() {
   // A drag (or a key press) starts: fetch the grid once; until it is here each position is solved on its own.
   for (const name of ['pointerdown', 'keydown', 'focus']) $('phi-slider').addEventListener(name, () => state.branch && grid.ensure());
-  // while the slider moves the target's handles are hidden (shown again at release, or 300 ms after the last move)
-  const handlesBack = debounced(() => view.showHandles(true), 300);
+  // while the slider moves the view is drawn lighter (scene.js: sliderDrag): back at release, or 300 ms after the
+  // last move
+  const dragEnded = debounced(() => view.sliderDrag(false), 300);
   $('phi-slider').addEventListener('input', (event) => {
-    view.showHandles(false);
-    handlesBack();
+    view.sliderDrag(true);
+    dragEnded();
     const phi = Number(event.target.value) / DEG;
     const point = grid.at(phi);
     if (point) return showGridPoint(point, event.timeStamp);
@@ -269,7 +270,7 @@ function wirePhi() {
   });
   // released: one solve at that phi through POST /v1/ik confirms the grid's answer (the same joint values)
   $('phi-slider').addEventListener('change', (event) => {
-    view.showHandles(true);
+    view.sliderDrag(false);
     state.phiInputAt = event.timeStamp;
     schedule('phi');
   });

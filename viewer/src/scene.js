@@ -242,12 +242,17 @@ export class ArmView {
     this.requestRender();
   }
 
-  /** Show or hide the target's drag handles (hidden while the phi slider moves: they cannot be used then, and a
-   * software rasteriser pays for each of their draw calls in every frame). */
-  showHandles(on) {
+  /** While the phi slider moves (`on`): the target's handles hidden (they cannot be used then, and a software
+   * rasteriser pays for each of their draw calls in every frame) and, on a software rasteriser, the view drawn at
+   * half resolution (a quarter of the pixels); both back at release. */
+  sliderDrag(on) {
     const helper = this.transform.getHelper();
-    if (helper.visible === on) return;
-    helper.visible = on;
+    if (helper.visible === !on) return;
+    helper.visible = !on;
+    if (this.software) {
+      this.renderer.setPixelRatio(on ? 0.5 : 1);
+      this.resize();
+    }
     this.requestRender();
   }
 
