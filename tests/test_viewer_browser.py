@@ -275,12 +275,14 @@ PACED_SWEEP = """async ([from, to, seconds]) => {
 }""".replace("START_TRACE", START_TRACE).replace("STOP_TRACE", STOP_TRACE)
 
 #: The floor: the animation frame rate of this browser with the view drawing nothing, clearing the canvas only
-#: (the scene hidden), and drawing the whole still scene, each in every frame for ``seconds``.
+#: (the scene hidden), the still scene, and the still scene as a slider drag draws it, each every frame for
+#: ``seconds``.
 FLOOR = """async (seconds) => {
   const view = window.swivelViewer.view; const out = {};
-  const hidden = view.scene.children.filter((o) => o.visible);
-  for (const mode of ['nothing drawn', 'canvas cleared', 'still scene drawn']) {
-    hidden.forEach((o) => (o.visible = mode !== 'canvas cleared'));
+  const shown = view.scene.children.filter((o) => o.visible);
+  for (const mode of ['nothing drawn', 'canvas cleared', 'still scene drawn', 'still scene drawn as in a drag']) {
+    shown.forEach((o) => (o.visible = mode !== 'canvas cleared'));
+    view.sliderDrag(mode.endsWith('drag'));
     const frames = [];
     await new Promise((done) => {
       const step = (now) => {
@@ -292,8 +294,8 @@ FLOOR = """async (seconds) => {
     });
     out[mode] = Math.round((10000 * (frames.length - 1)) / (frames[frames.length - 1] - frames[0])) / 10;
   }
-  hidden.forEach((o) => (o.visible = true));
-  view.requestRender();
+  shown.forEach((o) => (o.visible = true));
+  view.sliderDrag(false);
   return out;
 }"""
 
