@@ -2,12 +2,16 @@
 
 import numpy as np
 import pytest
+import ruckig
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from swivel import InvalidInputError, load_model
 from swivel.trajectories import limits_for, plan_waypoints, sample_joint_trajectory
 from swivel.trajectories.samples import check_limits
+from swivel.trajectories.sampling_kernel import position_range_phases
+from swivel.trajectories.segments import JERK_PHASES
+from swivel.trajectories.waypoint_search import JointTimes, StateSearch, descend, phase_range
 
 IIWA = load_model("kuka-iiwa14")
 LIMITS = limits_for(IIWA, np.radians([85, 85, 100, 75, 130, 135, 135]), [5.0] * 7, [50.0] * 7)
@@ -135,3 +139,55 @@ def test_a_deadline_stops_the_search():
     deadline.cancel()
     with pytest.raises(DeadlineExceeded):
         plan_waypoints(np.random.default_rng(1).uniform(IIWA.lower, IIWA.upper, size=(6, 7)), LIMITS, deadline=deadline)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_the_search_s_scalar_position_range_equals_the_compiled_one(seed):
+    """phase_range (the search's per-profile exact extrema) against the kernel the segments are checked with."""
+    rng = np.random.default_rng(seed)
+    times = JointTimes(LIMITS, 1)
+    velocity, acceleration = rng.uniform(-0.6, 0.6, 2) * LIMITS.velocity[0], rng.uniform(-1, 1, 2)
+    times.load(0, 0, (0.0, velocity[0], acceleration[0]), (rng.uniform(-1, 1), velocity[1], acceleration[1]))
+    if times(0, 0) == np.inf:
+        return
+    profile = times._trajectory.profiles[0][0]
+    durations = np.array([profile.t])
+    low, high = np.empty(1), np.empty(1)
+    phases = [np.array([values[:JERK_PHASES]]) for values in (profile.p, profile.v, profile.a)]
+    start = np.cumsum(durations, axis=1) - durations
+    position_range_phases(start, durations, np.array([profile.j]), *phases, np.array([profile.p[-1]]), low, high)
+    np.testing.assert_allclose(phase_range(profile.t, profile.j, profile.p, profile.v, profile.a), [low[0], high[0]])
+
+
+def test_a_pass_through_state_ruckig_would_refuse_is_rejected_without_asking_it():
+    """A state (v, a) was reached from v - a|a|/(2 j) at zero acceleration: beyond the velocity limit ruckig
+    raises for the segment ending there (the search screens it first); forwards, v + a|a|/(2 j) must hold."""
+    points = np.stack([IIWA.lower * 0.5, np.zeros(7), IIWA.upper * 0.5])
+    search = StateSearch(JointTimes(LIMITS, 2), LIMITS, points, np.zeros((3, 7)), np.zeros((3, 7)))
+    v_max, acceleration = LIMITS.velocity[0], 2.0
+    drift = acceleration**2 / (2 * LIMITS.jerk[0])
+    search.states[1][0][1], search.states[2][0][1] = -v_max + drift / 2, acceleration  # only backwards beyond
+    assert not search.holds_velocity(1, 0)
+    search.times.load(0, 0, (points[0, 0], 0.0, 0.0), (points[1, 0], -v_max + drift / 2, acceleration))
+    with pytest.raises(ruckig.RuckigError):
+        search.times._ruckig.calculate(search.times.inputs[0][0], search.times._trajectory)
+    search.states[1][0][1] = v_max - drift  # forwards exactly at the limit, backwards inside
+    assert search.holds_velocity(1, 0)
+    search.states[1][0][1] = v_max - drift / 2  # forwards beyond: a braking phase
+    assert not search.holds_velocity(1, 0)
+
+
+def test_refreshed_rows_equal_a_table_built_from_scratch():
+    rng = np.random.default_rng(7)
+    points = rng.uniform(IIWA.lower, IIWA.upper, size=(5, 7))
+    velocity = np.zeros((5, 7))
+    velocity[1:-1] = 0.2 * np.sign(rng.normal(size=(3, 7))) * LIMITS.velocity
+    times = JointTimes(LIMITS, 4)
+    search = StateSearch(times, LIMITS, points, velocity, np.zeros((5, 7)))
+    descend(search, set())
+    search.freeze(2, 3)
+    search.exact.add(1)
+    search.refresh({1, 2})
+    fresh = StateSearch(JointTimes(LIMITS, 4), LIMITS, points, search.velocity, search.acceleration, {1})
+    assert search.table == fresh.table

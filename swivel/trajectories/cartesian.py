@@ -19,6 +19,7 @@ import numpy as np
 
 from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError
+from swivel.kinematics.angles import wrap_to_pi
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import solve_at_phi
@@ -262,7 +263,7 @@ def sample_path(
     return CartesianTrajectory(
         samples=samples,
         waypoint_times=waypoint_times,
-        phi=(phi + np.pi) % (2 * np.pi) - np.pi,
+        phi=wrap_to_pi(phi),
         hand_poses=hand_poses,
         branch=branch,
         length=path.length,

@@ -17,6 +17,7 @@ from scipy.interpolate import CubicSpline
 
 from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError, PathError
+from swivel.kinematics.angles import angle_difference
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import solve_at_phi
@@ -90,7 +91,7 @@ def _grid_s(sections: list[tuple[float, float]]) -> tuple[FloatArray, np.ndarray
 
 
 def _wrapped_distance(a: FloatArray, b: FloatArray) -> FloatArray:
-    return np.abs((a - b + np.pi) % (2 * np.pi) - np.pi)
+    return np.abs(angle_difference(a, b))
 
 
 def _optimised_phi(

@@ -7,14 +7,14 @@ from numba import njit
 
 @njit(cache=True, nogil=True)
 def evaluate_phases(phase_start, jerk, position, velocity, acceleration, times, q, qd, qdd, qddd):
-    """Fill q, qd, qdd, qddd (K, dof) at ``times`` (K,) from per-joint phases (dof, 7): the last phase
+    """Fill q, qd, qdd, qddd (K, dof) at ``times`` (K,) from per-joint phases (dof, phases): the last phase
     whose start is <= t (so zero-length phases are skipped), extrapolated within it."""
     dof = jerk.shape[0]
     for k in range(times.shape[0]):
         t = times[k]
         for joint in range(dof):
             phase = 0
-            for candidate in range(1, 7):
+            for candidate in range(1, phase_start.shape[1]):
                 if phase_start[joint, candidate] <= t:
                     phase = candidate
             tau = t - phase_start[joint, phase]
@@ -35,7 +35,7 @@ def position_range_phases(phase_start, durations, jerk, position, velocity, acce
     for joint in range(dof):
         lo = min(end[joint], position[joint, 0])
         hi = max(end[joint], position[joint, 0])
-        for k in range(7):
+        for k in range(jerk.shape[1]):
             p0 = position[joint, k]
             lo = min(lo, p0)
             hi = max(hi, p0)

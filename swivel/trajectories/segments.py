@@ -17,6 +17,8 @@ from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import POSITION_TOLERANCE, KinematicLimits
 from swivel.trajectories.sampling_kernel import evaluate_phases, position_range_phases
 
+JERK_PHASES = 7  # ruckig's phases of constant jerk per joint and segment (not the arm's 7 joints)
+
 
 @dataclass(frozen=True)
 class Segment:
@@ -24,9 +26,9 @@ class Segment:
 
     Attributes:
         duration: [s].
-        phase_start: Start time of each phase within the segment [s], shape (dof, 7).
-        jerk: Jerk of each phase [rad/s^3], shape (dof, 7).
-        position, velocity, acceleration: State at the start of each phase, shape (dof, 7).
+        phase_start: Start time of each phase within the segment [s], shape (dof, JERK_PHASES).
+        jerk: Jerk of each phase [rad/s^3], shape (dof, JERK_PHASES).
+        position, velocity, acceleration: State at the start of each phase, shape (dof, JERK_PHASES).
     """
 
     duration: float
@@ -109,11 +111,11 @@ class SegmentPlanner:
             duration=float(self._trajectory.duration),
             phase_start=np.cumsum(durations, axis=1) - durations,
             jerk=np.array([p.j for p in profiles]),
-            position=np.array([p.p[:7] for p in profiles]),
-            velocity=np.array([p.v[:7] for p in profiles]),
-            acceleration=np.array([p.a[:7] for p in profiles]),
+            position=np.array([p.p[:JERK_PHASES] for p in profiles]),
+            velocity=np.array([p.v[:JERK_PHASES] for p in profiles]),
+            acceleration=np.array([p.a[:JERK_PHASES] for p in profiles]),
         )
-        low, high = position_range(segment, durations, np.array([p.p[7] for p in profiles]))
+        low, high = position_range(segment, durations, np.array([p.p[JERK_PHASES] for p in profiles]))
         outside = np.flatnonzero((low < self._lower) | (high > self._upper))
         if outside.size:
             raise PositionLimitError(outside.tolist())

@@ -10,6 +10,7 @@ breaks ties between two limiting joints, where moving either alone gains nothing
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
@@ -18,60 +19,82 @@ import ruckig
 from swivel.deadline import Deadline
 from swivel.kinematics.rotations import FloatArray
 from swivel.trajectories.limits import POSITION_TOLERANCE, KinematicLimits
-from swivel.trajectories.sampling_kernel import position_range_phases
+from swivel.trajectories.segments import JERK_PHASES
 
-# Pattern-search steps, as fractions of each joint's velocity / acceleration limit.
+# Pattern-search steps, as fractions of each joint's velocity / acceleration limit. Chosen on the benchmark's
+# random iiwa14 problems for ruckig calls against the duration (benchmarks/trajectories.py): a finer MIN_STEP
+# (0.01) or slower SHRINK (0.3) cost ~45% more calls for under 0.1% of duration (median).
 FIRST_STEP = 0.25
-MIN_STEP = 0.01
-GROW, SHRINK = 1.5, 0.3
+MIN_STEP = 0.02
+GROW, SHRINK = 1.5, 0.25
 SEARCH_TIME = 0.5  # [s] the search stops improving after this; the result is valid either way
-NEAR_LIMITING = 0.97  # a joint within this fraction of a segment's duration may limit it after a move
+NEAR_LIMITING = 0.98  # a joint within this fraction of a segment's duration may limit it after a move
 TIE = 1e-12  # [s]
 _OK = (ruckig.Result.Working, ruckig.Result.Finished)
+INF = float("inf")
 
 
 class JointTimes:
-    """One-joint minimum durations (ruckig, one DOF), with the position limits screened by ruckig's extrema."""
+    """One-joint minimum durations (ruckig, one DOF) over the segments of one waypoint list, with the position
+    limits screened by ruckig's extrema.
 
-    def __init__(self, limits: KinematicLimits) -> None:
+    Each (segment, joint) keeps its own ruckig input holding the current end states, so a search move sets
+    the one value it changes (setting a ruckig input from Python costs more than the one-DOF solve)."""
+
+    def __init__(self, limits: KinematicLimits, segments: int) -> None:
         self._ruckig = ruckig.Ruckig(1)
         self._trajectory = ruckig.Trajectory(1)
-        self._inputs = []
-        for joint in range(limits.dof):
-            given = ruckig.InputParameter(1)
-            given.max_velocity = [float(limits.velocity[joint])]
-            given.max_acceleration = [float(limits.acceleration[joint])]
-            given.max_jerk = [float(limits.jerk[joint])]
-            self._inputs.append(given)
+        self.inputs = [[self._input(limits, joint) for joint in range(limits.dof)] for _ in range(segments)]
         self._lower = (limits.lower - POSITION_TOLERANCE).tolist()
         self._upper = (limits.upper + POSITION_TOLERANCE).tolist()
 
-    def __call__(
-        self,
-        joint: int,
-        start: tuple[float, float, float],
-        target: tuple[float, float, float],
-        at_least: float = 0.0,
-        exact: bool = False,
-    ) -> float:
-        """Minimum duration [s] of ``joint`` from ``start`` to ``target`` ((q, qd, qdd) each) inside its
-        limits, inf if none. When the fastest motion leaves the position limits, a motion of ``at_least``
-        [s] (the segment's duration by the other joints, which a synchronised segment gives this joint
-        anyway) is tried: its duration if it stays inside. ``exact`` checks the positions with the exact
-        extrema of every constant-jerk phase instead of ruckig's (which can miss one)."""
-        given = self._inputs[joint]
+    @staticmethod
+    def _input(limits: KinematicLimits, joint: int) -> ruckig.InputParameter:
+        given = ruckig.InputParameter(1)
+        given.max_velocity = [float(limits.velocity[joint])]
+        given.max_acceleration = [float(limits.acceleration[joint])]
+        given.max_jerk = [float(limits.jerk[joint])]
+        return given
+
+    def load(self, i: int, joint: int, start: tuple[float, float, float], target: tuple[float, float, float]) -> None:
+        """Set segment i's end states of ``joint`` ((q, qd, qdd) each)."""
+        given = self.inputs[i][joint]
         given.current_position, given.current_velocity, given.current_acceleration = [start[0]], [start[1]], [start[2]]
         given.target_position, given.target_velocity, given.target_acceleration = [target[0]], [target[1]], [target[2]]
-        given.minimum_duration = None
-        duration = self._inside(joint, exact)
+
+    def set_state(self, i: int, joint: int, kind: int, value: float) -> None:
+        """Set the velocity (``kind`` 1) or acceleration (2) of ``joint`` at waypoint i, in the segments
+        ending and starting there (of ``segments`` in all)."""
+        if i > 0:
+            given = self.inputs[i - 1][joint]
+            if kind == 1:
+                given.target_velocity = [value]
+            else:
+                given.target_acceleration = [value]
+        if i < len(self.inputs):
+            given = self.inputs[i][joint]
+            if kind == 1:
+                given.current_velocity = [value]
+            else:
+                given.current_acceleration = [value]
+
+    def __call__(self, i: int, joint: int, at_least: float = 0.0, exact: bool = False) -> float:
+        """Minimum duration [s] of ``joint`` over segment i between its loaded states inside its limits, inf if
+        none. When the fastest motion leaves the position limits, a motion of ``at_least`` [s] (the segment's
+        duration by the other joints, which a synchronised segment gives this joint anyway) is tried: its
+        duration if it stays inside. ``exact`` checks the positions with the exact extrema of every
+        constant-jerk phase instead of ruckig's (which can miss one)."""
+        given = self.inputs[i][joint]
+        duration = self._inside(given, joint, exact)
         if duration is None and at_least > 0:
             given.minimum_duration = at_least
-            duration = self._inside(joint, exact)
-        return float("inf") if duration is None else duration
+            duration = self._inside(given, joint, exact)
+            given.minimum_duration = None
+        return INF if duration is None else duration
 
-    def _inside(self, joint: int, exact: bool) -> float | None:
+    def _inside(self, given: ruckig.InputParameter, joint: int, exact: bool) -> float | None:
         try:
-            if self._ruckig.calculate(self._inputs[joint], self._trajectory) not in _OK:
+            if self._ruckig.calculate(given, self._trajectory) not in _OK:
                 return None
         except (RuntimeError, ruckig.RuckigError, ValueError):  # states its limits cannot hold, out-of-range results
             return None
@@ -87,13 +110,38 @@ class JointTimes:
     def _exact_range(self) -> tuple[float, float]:
         profile = self._trajectory.profiles[0][0]
         if profile.brake.duration > 0 or profile.accel.duration > 0:
-            return float("inf"), float("inf")  # a braking phase: outside the limits (as segments.py treats it)
-        durations = np.array([profile.t])
-        low, high = np.empty(1), np.empty(1)
-        phases = (np.array([profile.p[:7]]), np.array([profile.v[:7]]), np.array([profile.a[:7]]))
-        start = np.cumsum(durations, axis=1) - durations
-        position_range_phases(start, durations, np.array([profile.j]), *phases, np.array([profile.p[7]]), low, high)
-        return float(low[0]), float(high[0])
+            return INF, INF  # a braking phase: outside the limits (as segments.py treats it)
+        return phase_range(profile.t, profile.j, profile.p, profile.v, profile.a)
+
+
+def phase_range(
+    durations: list[float], jerk: list[float], position: list[float], velocity: list[float], acceleration: list[float]
+) -> tuple[float, float]:
+    """Smallest and largest position [rad] of one joint's constant-jerk phases (``position`` has the end
+    position last): phase starts, the end and every turning point strictly inside a phase. The scalar form of
+    :func:`swivel.trajectories.sampling_kernel.position_range_phases`, for the search's single profiles
+    (where setting up arrays would cost more than the arithmetic)."""
+    low = high = position[JERK_PHASES]
+    for k in range(JERK_PHASES):
+        p0 = position[k]
+        low, high = min(low, p0), max(high, p0)
+        duration = durations[k]
+        if duration <= 0.0:
+            continue
+        j, a0, v0 = jerk[k], acceleration[k], velocity[k]
+        if j == 0.0:
+            roots: tuple[float, ...] = (-v0 / a0,) if a0 != 0.0 else ()
+        else:
+            disc = a0 * a0 - 2.0 * j * v0
+            if disc < 0.0:
+                continue
+            root = math.sqrt(disc)
+            roots = ((-a0 - root) / j, (-a0 + root) / j)
+        for tau in roots:
+            if 0.0 < tau < duration:
+                value = p0 + tau * (v0 + tau * (a0 / 2.0 + tau * j / 6.0))
+                low, high = min(low, value), max(high, value)
+    return low, high
 
 
 class StateSearch:
@@ -114,12 +162,30 @@ class StateSearch:
         self.states = [points.T.tolist(), velocity.T.tolist(), acceleration.T.tolist()]  # [kind][joint][waypoint]
         self.bounds = [limits.velocity.tolist(), limits.acceleration.tolist()]
         self.jerk = limits.jerk.tolist()
-        dof = limits.dof
-        self.table = [[self.joint_time(i, j) for j in range(dof)] for i in range(len(points) - 1)]
-        for i, row in enumerate(self.table):  # joints feasible only at the others' duration
-            for j in range(dof):
-                if row[j] == float("inf"):
-                    row[j] = self.joint_time(i, j, max(row[:j] + row[j + 1 :]))
+        self.load()
+        self.table = [self._row(i) for i in range(len(points) - 1)]
+
+    def _row(self, i: int) -> list[float]:
+        row = [self.joint_time(i, j) for j in range(self.limits.dof)]
+        for j, value in enumerate(row):  # joints feasible only at the others' duration
+            if value == INF:
+                row[j] = self.joint_time(i, j, max(row[:j] + row[j + 1 :]))
+        return row
+
+    def refresh(self, segments: set[int]) -> None:
+        """Reload and recompute the table rows of ``segments`` (after their states or exactness changed)."""
+        q, v, a = self.states
+        for i in segments:
+            for j in range(self.limits.dof):
+                self.times.load(i, j, (q[j][i], v[j][i], a[j][i]), (q[j][i + 1], v[j][i + 1], a[j][i + 1]))
+            self.table[i] = self._row(i)
+
+    def load(self) -> None:
+        """Put this search's states into the shared ruckig inputs (after another search used them)."""
+        q, v, a = self.states
+        for i in range(len(self.points) - 1):
+            for j in range(self.limits.dof):
+                self.times.load(i, j, (q[j][i], v[j][i], a[j][i]), (q[j][i + 1], v[j][i + 1], a[j][i + 1]))
 
     @property
     def velocity(self) -> FloatArray:
@@ -135,15 +201,17 @@ class StateSearch:
 
     def joint_time(self, i: int, joint: int, at_least: float = 0.0) -> float:
         """Joint ``joint``'s time over segment i with the current states (see :class:`JointTimes`)."""
-        q, v, a = (kind[joint] for kind in self.states)
-        return self.times(joint, (q[i], v[i], a[i]), (q[i + 1], v[i + 1], a[i + 1]), at_least, i in self.exact)
+        return self.times(i, joint, at_least, i in self.exact)
 
     def holds_velocity(self, i: int, joint: int) -> bool:
-        """Whether the state can bring its acceleration to zero without passing the velocity limit (else
-        ruckig would need a braking phase, which leaves the limits)."""
+        """Whether the state at waypoint i is one a jerk-limited motion can pass without leaving the velocity
+        limit: bringing its acceleration to zero forwards (else the next segment needs a braking phase, which
+        leaves the limits) and backwards (else ruckig refuses the segment ending there, at a cost of a C++
+        exception, ~10x a solve)."""
         acceleration = self.states[2][joint][i]
-        coast = self.states[1][joint][i] + acceleration * abs(acceleration) / (2 * self.jerk[joint])
-        return bool(abs(coast) <= self.bounds[0][joint])
+        drift = acceleration * abs(acceleration) / (2 * self.jerk[joint])
+        velocity, bound = self.states[1][joint][i], self.bounds[0][joint]
+        return bool(abs(velocity + drift) <= bound and abs(velocity - drift) <= bound)
 
     def try_move(self, kind: int, i: int, joint: int, new_value: float) -> bool:
         """Set the velocity (``kind`` 1) or acceleration (2) of ``joint`` at interior waypoint i to
@@ -155,23 +223,31 @@ class StateSearch:
         if not self.holds_velocity(i, joint):
             values[i] = old_value
             return False
+        self.times.set_state(i, joint, kind, new_value)
         first, second = self.table[i - 1], self.table[i]
-        others = (max(first[:joint] + first[joint + 1 :]), max(second[:joint] + second[joint + 1 :]))
-        before, after = self.joint_time(i - 1, joint, others[0]), float("inf")
-        if before != float("inf"):
-            after = self.joint_time(i, joint, others[1])
         old_total = max(first) + max(second)
-        new_total = max(others[0], before) + max(others[1], after)
+        others_first = max(first[:joint] + first[joint + 1 :])
+        before = self.joint_time(i - 1, joint, others_first)
+        others_second = max(second[:joint] + second[joint + 1 :])
+        # The second segment lasts at least as long as its other joints: skip its ruckig call when the first
+        # already loses (neither a shorter total nor a tie is possible then).
+        if before == INF or max(others_first, before) + others_second > old_total + TIE:
+            values[i] = old_value
+            self.times.set_state(i, joint, kind, old_value)
+            return False
+        after = self.joint_time(i, joint, others_second)
+        new_total = max(others_first, before) + max(others_second, after)
         if new_total < old_total - TIE or (
             new_total <= old_total + TIE and first[joint] + second[joint] - before - after > TIE
         ):
             first[joint], second[joint] = before, after
             return True
         values[i] = old_value
+        self.times.set_state(i, joint, kind, old_value)
         return False
 
     def freeze(self, i: int, joint: int) -> None:
-        """Put ``joint`` at rest at waypoint i (the table is rebuilt by a new search)."""
+        """Put ``joint`` at rest at waypoint i (then :meth:`refresh` the two segments around it)."""
         self.states[1][joint][i] = self.states[2][joint][i] = 0.0
 
     def candidates(self, i: int) -> list[int]:
@@ -198,12 +274,14 @@ def descend(
     frozen: set[tuple[int, int]],
     search_time: float = SEARCH_TIME,
     deadline: Deadline | None = None,
+    steps: dict[tuple[int, int, int], float] | None = None,
 ) -> None:
     """Pattern search on the limiting joints' interior states: each variable has its own step (a fraction
     of its limit), grown after a success (in the same direction first) and cut after a failure both ways,
-    until every candidate's step is below MIN_STEP."""
+    until every candidate's step is below MIN_STEP. ``steps`` ((kind, waypoint, joint) -> signed step,
+    updated in place) resumes an earlier search: variables missing from it start at FIRST_STEP."""
     stop = time.perf_counter() + search_time
-    steps: dict[tuple[int, int, int], float] = {}
+    steps = {} if steps is None else steps
     while True:
         if deadline is not None:
             deadline.check()

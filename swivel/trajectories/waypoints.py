@@ -105,8 +105,8 @@ def plan_states(
         InvalidInputError: No motion within the limits for the given first/last states.
         DeadlineExceeded: ``deadline`` expired.
     """
-    times, planner = JointTimes(limits), SegmentPlanner(limits)
     count = points.shape[0]
+    times, planner = JointTimes(limits, count - 1), SegmentPlanner(limits)
     exact: set[int] = set()
     search = StateSearch(times, limits, points, velocity, acceleration, exact)
     if not np.all(np.isfinite(search.table)):
@@ -114,27 +114,33 @@ def plan_states(
         raise _stuck(int(i), [int(joint)])
     stop_and_go = float(search.durations.sum())
     frozen: set[tuple[int, int]] = set()
+    steps: dict[tuple[int, int, int], float] = {}
     if optimise and count > 2:
         for _ in range(HEURISTIC_ROUNDS):  # the heuristic from the best durations so far
             guess = StateSearch(times, limits, points, heuristic_velocity(search), acceleration, exact)
             if guess.durations.sum() < search.durations.sum():
                 search = guess
-        descend(search, frozen, search_time=search_time, deadline=deadline)
+            else:
+                search.load()  # the guess used the shared ruckig inputs
+        descend(search, frozen, search_time, deadline, steps)
+    planned: dict[bytes, Segment | PositionLimitError] = {}  # segments by their end states
     while True:
         segments: list[Segment] = []
         failed: list[tuple[int, list[int]]] = []
+        velocity, acceleration = search.velocity, search.acceleration
         for i in range(count - 1):
-            state = (points[i], search.velocity[i], search.acceleration[i])
-            target = (points[i + 1], search.velocity[i + 1], search.acceleration[i + 1])
-            try:
-                segments.append(planner.segment(state, target))
-            except PositionLimitError as error:
-                failed.append((i, error.joints))
+            outcome = _segment(planner, planned, points, velocity, acceleration, i)
+            if isinstance(outcome, PositionLimitError):
+                failed.append((i, outcome.joints))
+            else:
+                segments.append(outcome)
         if not failed:
-            return StatePlan(tuple(segments), points, search.velocity, search.acceleration, stop_and_go)
+            return StatePlan(tuple(segments), points, velocity, acceleration, stop_and_go)
+        changed: set[int] = set()
         for i, joints in failed:
             if i not in exact:
                 exact.add(i)
+                changed.add(i)
                 continue
             ends = [end for end in (i, i + 1) if 0 < end < count - 1]
             if not ends or all((end, j) in frozen for end in ends for j in joints):
@@ -143,8 +149,34 @@ def plan_states(
                 for joint in joints:
                     frozen.add((end, joint))
                     search.freeze(end, joint)
-        search = StateSearch(times, limits, points, search.velocity, search.acceleration, exact)
-        descend(search, frozen, search_time=search_time, deadline=deadline)
+                changed |= {end - 1, end}
+        # Search again around what changed; elsewhere the steps have converged and stay.
+        search.refresh(changed)
+        for key in [key for key in steps if key[1] in changed or key[1] - 1 in changed]:
+            del steps[key]
+        descend(search, frozen, search_time, deadline, steps)
+
+
+def _segment(
+    planner: SegmentPlanner,
+    planned: dict[bytes, Segment | PositionLimitError],
+    points: FloatArray,
+    velocity: FloatArray,
+    acceleration: FloatArray,
+    i: int,
+) -> Segment | PositionLimitError:
+    """Segment i between its end states (checked with exact extrema), or the error saying which joints leave
+    the position limits; remembered in ``planned`` by segment and end states (a new search round changes
+    only a few)."""
+    key = np.concatenate([[i], velocity[i : i + 2].ravel(), acceleration[i : i + 2].ravel()]).tobytes()
+    if key not in planned:
+        try:
+            planned[key] = planner.segment(
+                (points[i], velocity[i], acceleration[i]), (points[i + 1], velocity[i + 1], acceleration[i + 1])
+            )
+        except PositionLimitError as error:
+            planned[key] = error
+    return planned[key]
 
 
 def stretch(plan: StatePlan, limits: KinematicLimits, duration: float) -> StatePlan:
