@@ -92,7 +92,8 @@ def waypoint_rows(problems: int = 50, problems_10: int | None = None) -> list[Ro
                 f"{size} x {count} waypoints, iiwa14: Swivel",
                 f"{np.median(cpu['new']) * 1e3:.2f} ms CPU",
                 "duration / time-optimal " + spread.format(np.median(new), new.max()),
-                f"{100 * np.mean(new <= 1.02):.0f}% within 1.02x; every sample within limits (1 kHz check)",
+                f"{100 * np.mean(new <= 1.02):.0f}% within 1.02x (worst: problem {int(np.argmax(new))}); every sample "
+                "within limits (1 kHz check)",
             ),
             (
                 "  before issue 16 (7-DOF coordinate descent)",
@@ -257,7 +258,8 @@ def cartesian_optimality_rows(lines: int = 20) -> list[Row]:
             f"{np.median([c['cpu'] for c in cases]) * 1e3:.0f} ms CPU median",
             f"duration / reference {np.median(new):.3f} median, {new.max():.3f} max",
             f"before issue 16: {np.median(old):.2f} median, {old.max():.2f} max; / TOPP-RA v/a bound "
-            f"{np.median(lower):.2f} median; {len(REFUSED)} lines skipped (final limit check refused)",
+            f"{np.median(lower):.2f} median; {int(np.sum(new > 1.1))} above 1.1x; {len(REFUSED)} lines skipped "
+            "(final limit check refused)",
         )
     )
     return rows

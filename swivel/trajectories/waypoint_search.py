@@ -282,30 +282,49 @@ def descend(
     updated in place) resumes an earlier search: variables missing from it start at FIRST_STEP."""
     stop = time.perf_counter() + search_time
     steps = {} if steps is None else steps
-    while True:
+    interior = len(search.points) - 2
+    # Waypoints with something to do: an unconverged variable, or a neighbour moved (which changes the two
+    # segments' table rows and so perhaps the candidates). Skipping the others gives the same search.
+    pending = [False] + [True] * interior + [False]
+    while any(pending):
         if deadline is not None:
             deadline.check()
         if time.perf_counter() > stop:
             return
-        active = False
-        for i in range(1, len(search.points) - 1):
-            for joint in search.candidates(i):
-                if (i, joint) in frozen:
-                    continue
-                for kind in (1, 2):
-                    key = (kind, i, joint)
-                    step = steps.get(key, FIRST_STEP)
-                    if abs(step) < MIN_STEP:
-                        continue
-                    active = True
-                    bound = search.bounds[kind - 1][joint]
-                    value = search.states[kind][joint][i]
-                    for signed in (step, -step):
-                        candidate = value + signed * bound
-                        if abs(candidate) <= bound and search.try_move(kind, i, joint, candidate):
-                            steps[key] = signed * GROW
-                            break
-                    else:
-                        steps[key] = step * SHRINK
-        if not active:
-            return
+        following = [False] * len(pending)
+        for i in range(1, interior + 1):
+            if not pending[i]:
+                continue
+            active, moved = _sweep_waypoint(search, frozen, steps, i)
+            following[i] = active
+            if moved:
+                following[i - 1] = following[i - 1] or i > 1
+                pending[i + 1] = pending[i + 1] or i < interior
+        pending = following
+
+
+def _sweep_waypoint(
+    search: StateSearch, frozen: set[tuple[int, int]], steps: dict[tuple[int, int, int], float], i: int
+) -> tuple[bool, bool]:
+    """One pattern-search pass over waypoint i's candidates; returns (any step still >= MIN_STEP, any move)."""
+    active = moved = False
+    for joint in search.candidates(i):
+        if (i, joint) in frozen:
+            continue
+        for kind in (1, 2):
+            key = (kind, i, joint)
+            step = steps.get(key, FIRST_STEP)
+            if abs(step) < MIN_STEP:
+                continue
+            active = True
+            bound = search.bounds[kind - 1][joint]
+            value = search.states[kind][joint][i]
+            for signed in (step, -step):
+                candidate = value + signed * bound
+                if abs(candidate) <= bound and search.try_move(kind, i, joint, candidate):
+                    steps[key] = signed * GROW
+                    moved = True
+                    break
+            else:
+                steps[key] = step * SHRINK
+    return active, moved
