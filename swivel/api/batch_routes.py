@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import io
 import json
-from collections.abc import Iterator
 from typing import Annotated, Any
 
 import numpy as np
@@ -30,21 +29,25 @@ from pydantic import TypeAdapter, ValidationError
 from starlette.exceptions import HTTPException
 
 from swivel.api import schemas
+from swivel.api.batch_codec import columns_of, decode, fast_poses, json_answer, ndjson_chunks, npy_answer
 from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.poses import parse_poses
-from swivel.api.routes import ERRORS, batch_result, json_response, objective_of, resolve_model
+from swivel.api.routes import ERRORS, objective_of, resolve_model
 from swivel.api.work import BODY_MODELS, Work, _read_body, guarded
 from swivel.errors import InvalidInputError
-from swivel.ik import IKAnswer, solve_ik_batch
-from swivel.kinematics.model import ArmModel
+from swivel.ik import solve_ik_batch
 from swivel.kinematics.pose import poses_from_matrices, poses_from_positions_quaternions
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.closed_form import BRANCHES, require_srs
+from swivel.solvers.closed_form import require_srs
 
 router = APIRouter()
 
 JSON, NDJSON, NPY = "application/json", "application/x-ndjson", "application/x-npy"
 _POSES = TypeAdapter(list[schemas.Pose])
+#: The request schema's own cap on ``poses`` (past it the schema path answers, whatever the service's cap).
+_SCHEMA_MAX_POSES = next(
+    m.max_length for m in schemas.BatchRequest.model_fields["poses"].metadata if hasattr(m, "max_length")
+)
 
 
 class BatchOptions(schemas.Strict):
@@ -74,6 +77,17 @@ def _validated(model: Any, data: Any, loc: tuple[Any, ...] = ()) -> Any:
 
 
 def _json_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    data = decode(body)
+    if isinstance(data, dict) and isinstance(poses := data.get("poses"), list):
+        check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
+        fast = _fast_batch({k: v for k, v in data.items() if k != "poses"}, poses)
+        if fast is not None:
+            return fast
+    return _json_batch_checked(request, body)
+
+
+def _json_batch_checked(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    """The schema path: every pose through its pydantic model (what bad input's problem details come from)."""
     try:
         data = json.loads(body)
     except (ValueError, RecursionError) as error:
@@ -85,11 +99,39 @@ def _json_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, Fl
     return batch, parse_poses(batch.poses, resolve_model(batch.model))
 
 
-def _ndjson_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+def _fast_batch(options: Any, poses: list[Any]) -> tuple[schemas.BatchRequest, FloatArray] | None:
+    """The bulk path (:mod:`swivel.api.batch_codec`) for options and decoded poses the schema would take as they
+    are; None sends the request down the schema path (which names what is wrong)."""
+    if len(poses) > _SCHEMA_MAX_POSES:
+        return None
+    try:
+        parsed = BatchOptions.model_validate(options)
+    except ValidationError:
+        return None
+    resolve_model(parsed.model)  # first, as on the schema path: an unknown model is named before a bad pose
+    array = fast_poses(poses)
+    if array is None:
+        return None
+    return schemas.BatchRequest.model_construct(**dict(parsed), poses=[]), array
+
+
+def _ndjson_lines_of(request: Request, body: bytes) -> list[bytes]:
     lines = [line for line in body.split(b"\n") if line.strip()]
     if len(lines) < 2:
         raise _invalid((), "an NDJSON batch is an options line, then one pose per line: got fewer than 2 lines")
     check_count("poses", len(lines) - 1, max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
+    return lines
+
+
+def _ndjson_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    lines = _ndjson_lines_of(request, body)
+    header, poses = decode(lines[0]), decode(b"[" + b",".join(lines[1:]) + b"]")
+    fast = _fast_batch(header, poses) if isinstance(header, dict) and isinstance(poses, list) else None
+    return fast if fast is not None else _ndjson_batch_checked(lines)
+
+
+def _ndjson_batch_checked(lines: list[bytes]) -> tuple[schemas.BatchRequest, FloatArray]:
+    """The schema path of an NDJSON batch (see :func:`_json_batch_checked`)."""
     try:
         header = json.loads(lines[0])
         poses = json.loads(b"[" + b",".join(lines[1:]) + b"]")
@@ -146,41 +188,6 @@ async def batch_body(request: Request) -> tuple[schemas.BatchRequest, FloatArray
     if parser is None:
         raise HTTPException(415, f"the body must be {', '.join(PARSERS)}, not {media_type or 'none'}")
     return await run_in_threadpool(parser, request, await _read_body(request))
-
-
-def _results(answers: list[IKAnswer]) -> list[schemas.BatchResult]:
-    return [batch_result(answer) for answer in answers]
-
-
-def _ndjson_lines(results: list[schemas.BatchResult], per_chunk: int = 1000) -> Iterator[bytes]:
-    """One result per line, ``per_chunk`` lines per chunk (a sync iterator: Starlette runs it in a thread)."""
-    for start in range(0, len(results), per_chunk):
-        chunk = results[start : start + per_chunk]
-        yield "".join(r.model_dump_json(exclude_none=True) + "\n" for r in chunk).encode()
-
-
-def _npy_answer(model: ArmModel, answers: list[IKAnswer]) -> bytes:
-    """A structured array, one record per pose (NaN and zero branch signs where the status is not ``ok``)."""
-    dtype = [("status", "U11"), ("q", "<f8", (model.dof,)), ("phi", "<f8"), ("limit_margin", "<f8")]
-    dtype += [("position_error", "<f8"), ("orientation_error", "<f8")]
-    dtype += [("shoulder", "i1"), ("elbow", "i1"), ("wrist", "i1")]
-    out = np.zeros(len(answers), dtype=dtype)
-    out["status"] = [answer.status for answer in answers]
-    for name in ("q", "phi", "limit_margin", "position_error", "orientation_error"):
-        out[name] = np.nan
-    for row, answer in enumerate(answers):
-        if answer.status != "ok":
-            continue
-        best = answer.solutions[0]
-        out["q"][row] = best.q
-        out["phi"][row] = best.phi
-        out["limit_margin"][row] = best.limit_margin
-        out["position_error"][row] = best.position_error
-        out["orientation_error"][row] = best.orientation_error
-        out["shoulder"][row], out["elbow"][row], out["wrist"][row] = BRANCHES[best.branch]
-    buffer = io.BytesIO()
-    np.save(buffer, out, allow_pickle=False)
-    return buffer.getvalue()
 
 
 def wanted(request: Request) -> str:
@@ -256,10 +263,10 @@ def ik_batch(
     objective = objective_of(request.objective)
     answers = solve_ik_batch(model, poses, objective, sequence=request.sequence, deadline=work.deadline)
     work.deadline.check()
+    columns = columns_of(answers, model.dof)  # here and below: in the worker thread, not on the event loop
     answer = wanted(http)
     if answer == NPY:
-        return Response(_npy_answer(model, answers), media_type=NPY)
-    results = _results(answers)
+        return Response(npy_answer(columns), media_type=NPY)
     if answer == NDJSON:
-        return StreamingResponse(_ndjson_lines(results), media_type=NDJSON)
-    return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
+        return StreamingResponse(ndjson_chunks(columns), media_type=NDJSON)
+    return Response(json_answer(columns), media_type=JSON)

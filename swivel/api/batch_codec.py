@@ -1,0 +1,230 @@
+"""The bulk codec of ``POST /v1/ik/batch``: JSON and NDJSON poses into arrays, answers out of arrays, no per-pose
+pydantic model on either side.
+
+Request side: :func:`fast_poses` turns a decoded list of poses of one form (all ``{"matrix"}`` or all
+``{"position", "quaternion"}``) into (N, 4, 4) ``transform_hand_to_world`` [m] after checking, in bulk, what the
+request schema would check (exact keys, arrays of exact lengths, numbers and not booleans or strings, finite);
+the pose checks of the core (orthonormal rotation, unit quaternion, last row, distance) are the vectorised
+:mod:`swivel.kinematics.pose` ones. Anything else (a mixed batch, anatomical poses, any doubt) answers ``None``
+and the caller validates through the schema models, so bad input gets exactly the problem details and error
+locations of the schema path.
+
+Answer side: :class:`BatchColumns` holds the answers as columns (one array per field); :func:`json_answer`,
+:func:`ndjson_chunks` and :func:`npy_answer` write them with orjson (the bytes of the schema models' own
+``model_dump_json``: same keys, order and float text) or as a NumPy structured array.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from itertools import chain
+from typing import Any
+
+import numpy as np
+import orjson
+
+from swivel.ik import IKAnswer
+from swivel.kinematics.pose import poses_from_matrices, poses_from_positions_quaternions
+from swivel.kinematics.rotations import FloatArray
+from swivel.solvers.closed_form import BRANCHES
+
+_NUMBERS = {int, float}
+#: The key sets of the pose forms the fast path takes, and the (field, length) pairs of each.
+_FORMS: dict[frozenset[str], tuple[tuple[str, int], ...]] = {
+    frozenset({"position", "quaternion"}): (("position", 3), ("quaternion", 4)),
+    frozenset({"matrix"}): (("matrix", 4),),
+}
+
+
+def _numbers_of(lists: list[Any], length: int) -> bool:
+    """Whether every item of ``lists`` is a list of ``length`` JSON numbers (int or float, not bool)."""
+    return set(map(type, lists)) == {list} and set(map(len, lists)) == {length}
+
+
+def _flat_numbers(lists: list[list[Any]]) -> bool:
+    return set(map(type, chain.from_iterable(lists))) <= _NUMBERS
+
+
+def _column(poses: list[dict[str, Any]], name: str, length: int) -> FloatArray | None:
+    """One field of every pose as a float array, or None when one of them is not what the schema takes."""
+    values = [pose[name] for pose in poses]
+    if not _numbers_of(values, length):
+        return None
+    if name == "matrix":  # a list of 4 rows of 4 numbers
+        rows = list(chain.from_iterable(values))
+        if not _numbers_of(rows, 4) or not _flat_numbers(rows):
+            return None
+    elif not _flat_numbers(values):
+        return None
+    array = np.array(values, dtype=float)
+    return array if np.isfinite(array).all() else None
+
+
+def fast_poses(poses: object) -> FloatArray | None:
+    """(N, 4, 4) validated poses from decoded JSON poses of one form; None where the schema path must decide.
+
+    Args:
+        poses: The decoded ``poses`` value of a request (a list of dicts from the JSON parser).
+
+    Returns:
+        ``transform_hand_to_world`` [m], shape (N, 4, 4); or None (not a non-empty list of dicts of one of the
+        forms of ``_FORMS`` with well-typed finite arrays).
+
+    Raises:
+        InvalidInputError: A well-formed pose that is not a pose (a non-rotation, a non-unit quaternion, ...),
+            named by its index, as the schema path names it.
+    """
+    if not isinstance(poses, list) or not poses or set(map(type, poses)) != {dict}:
+        return None
+    forms = set(map(frozenset, poses))
+    if len(forms) != 1 or (fields := _FORMS.get(forms.pop())) is None:
+        return None
+    columns = [_column(poses, name, length) for name, length in fields]
+    if any(column is None for column in columns):
+        return None
+    if len(columns) == 1:
+        return poses_from_matrices(columns[0])
+    return poses_from_positions_quaternions(columns[0], columns[1])
+
+
+def decode(body: bytes) -> Any:
+    """``body`` decoded by orjson; None when orjson refuses it (the caller's own parser then names the error)."""
+    try:
+        return orjson.loads(body)
+    except orjson.JSONDecodeError:
+        return None
+
+
+#: The branch labels as the answers write them (index as ``BRANCHES``).
+_BRANCH_DICTS = tuple({"shoulder": s, "elbow": e, "wrist": w} for s, e, w in BRANCHES)
+
+
+@dataclass(frozen=True, slots=True)
+class BatchColumns:
+    """A batch's answers as columns (row i is pose i); NaN, branch -1 and empty flags where not ``ok``.
+
+    Attributes:
+        status: Per pose ``ok``, ``unreachable`` or ``infeasible``.
+        q: Joint values [rad], shape (N, dof).
+        phi: Swivel angle [rad], (N,).
+        limit_margin: Normalised limit margin, (N,).
+        position_error: [m], (N,).
+        orientation_error: [rad], (N,).
+        branch: Index into ``BRANCHES``, (N,).
+        within_limits: (N,) bools.
+        singular: Per pose the singularity flags met.
+        detail: Per pose why it did not solve (None where ``ok``).
+    """
+
+    status: list[str]
+    q: FloatArray
+    phi: FloatArray
+    limit_margin: FloatArray
+    position_error: FloatArray
+    orientation_error: FloatArray
+    branch: np.ndarray
+    within_limits: np.ndarray
+    singular: list[tuple[str, ...]]
+    detail: list[str | None]
+
+    @property
+    def ok(self) -> np.ndarray:
+        """Which rows solved, (N,) bools."""
+        return self.branch >= 0
+
+
+def columns_of(answers: Sequence[IKAnswer], dof: int) -> BatchColumns:
+    """The best solution of every answer, as columns (see :class:`BatchColumns`)."""
+    count = len(answers)
+    best = [answer.solutions[0] if answer.status == "ok" else None for answer in answers]
+    rows = [i for i, solution in enumerate(best) if solution is not None]
+    solved = [solution for solution in best if solution is not None]
+    q = np.full((count, dof), np.nan)
+    scalars = {name: np.full(count, np.nan) for name in ("phi", "limit_margin", "position_error", "orientation_error")}
+    branch = np.full(count, -1, dtype=np.int64)
+    within = np.zeros(count, dtype=bool)
+    if solved:
+        q[rows] = [s.q for s in solved]
+        for name, column in scalars.items():
+            column[rows] = [getattr(s, name) for s in solved]
+        branch[rows] = [s.branch for s in solved]
+        within[rows] = [s.within_limits for s in solved]
+    return BatchColumns(
+        status=[answer.status for answer in answers],
+        q=q,
+        branch=branch,
+        within_limits=within,
+        singular=[s.singular if s is not None else () for s in best],
+        detail=[None if s is not None else answer.reason() for s, answer in zip(best, answers, strict=True)],
+        **scalars,
+    )
+
+
+_OK: dict[str, Any] = {"status": "ok", "solution": None, "detail": None}
+
+
+def _failed(status: str, detail: str | None) -> dict[str, Any]:
+    return {"status": status, "solution": None, "detail": detail}
+
+
+def _rows(columns: BatchColumns, start: int, stop: int, exclude_none: bool) -> list[dict[str, Any]]:
+    """Rows ``start:stop`` as the dicts of ``BatchResult`` (keys in the schema's order)."""
+    part = slice(start, stop)
+    q = columns.q[part].tolist()
+    phi, margin = columns.phi[part].tolist(), columns.limit_margin[part].tolist()
+    position, orientation = columns.position_error[part].tolist(), columns.orientation_error[part].tolist()
+    branch, within = columns.branch[part].tolist(), columns.within_limits[part].tolist()
+    out: list[dict[str, Any]] = []
+    for k, row in enumerate(range(start, stop)):
+        if branch[k] < 0:
+            status, detail = columns.status[row], columns.detail[row]
+            out.append({"status": status, "detail": detail} if exclude_none else _failed(status, detail))
+            continue
+        solution = {
+            "q": q[k],
+            "limit_margin": margin[k],
+            "phi": phi[k],
+            "branch": _BRANCH_DICTS[branch[k]],
+            "within_limits": within[k],
+            "position_error": position[k],
+            "orientation_error": orientation[k],
+            "singular": columns.singular[row],
+        }
+        out.append({"status": "ok", "solution": solution} if exclude_none else {**_OK, "solution": solution})
+    return out
+
+
+def json_answer(columns: BatchColumns) -> bytes:
+    """The ``BatchResponse`` JSON document (what ``BatchResponse.model_dump_json()`` writes)."""
+    return orjson.dumps({"results": _rows(columns, 0, len(columns.status), exclude_none=False)})
+
+
+def ndjson_chunks(columns: BatchColumns, per_chunk: int = 1000) -> Iterator[bytes]:
+    """One ``BatchResult`` per line without its null fields, ``per_chunk`` lines a chunk (a sync iterator:
+    Starlette runs it in a worker thread)."""
+    count = len(columns.status)
+    for start in range(0, count, per_chunk):
+        rows = _rows(columns, start, min(count, start + per_chunk), exclude_none=True)
+        yield b"".join(orjson.dumps(row, option=orjson.OPT_APPEND_NEWLINE) for row in rows)
+
+
+def npy_answer(columns: BatchColumns) -> bytes:
+    """A structured ``.npy`` array, one record per pose: status, q [rad], phi [rad], limit_margin,
+    position_error [m], orientation_error [rad], shoulder, elbow, wrist (NaN and zero signs where not ``ok``)."""
+    dof = columns.q.shape[1]
+    dtype = [("status", "U11"), ("q", "<f8", (dof,)), ("phi", "<f8"), ("limit_margin", "<f8")]
+    dtype += [("position_error", "<f8"), ("orientation_error", "<f8")]
+    dtype += [("shoulder", "i1"), ("elbow", "i1"), ("wrist", "i1")]
+    out = np.zeros(len(columns.status), dtype=dtype)
+    out["status"] = columns.status
+    for name in ("q", "phi", "limit_margin", "position_error", "orientation_error"):
+        out[name] = getattr(columns, name)
+    ok = columns.ok
+    signs = np.asarray(BRANCHES, dtype=np.int8)[columns.branch[ok]]
+    for k, name in enumerate(("shoulder", "elbow", "wrist")):
+        out[name][ok] = signs[:, k]
+    buffer = io.BytesIO()
+    np.save(buffer, out, allow_pickle=False)
+    return buffer.getvalue()
