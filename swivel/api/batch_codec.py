@@ -58,7 +58,10 @@ def _column(poses: list[dict[str, Any]], name: str, length: int) -> FloatArray |
             return None
     elif not _flat_numbers(values):
         return None
-    array = np.array(values, dtype=float)
+    try:
+        array = np.array(values, dtype=float)
+    except OverflowError:  # an integer past the float range
+        return None
     return array if np.isfinite(array).all() else None
 
 
