@@ -147,7 +147,7 @@ def _pose_like(draw: st.DrawFn, form: str) -> dict[str, object]:
         pose: dict[str, object] = {"matrix": matrix.tolist()}
         rows: list[list[object]] = pose["matrix"]  # type: ignore[assignment]
     else:
-        quaternion = np.array(draw(st.lists(st.floats(-1, 1), min_size=4, max_size=4))) + [1e-3, 0, 0, 0]
+        quaternion = np.array(draw(st.lists(st.floats(-1, 1), min_size=4, max_size=4))) + np.array([1e-3, 0, 0, 0])
         scale = draw(st.sampled_from([1.0, 1.0, 1.5]))
         pose = {
             "position": draw(st.lists(numbers, min_size=3, max_size=3)),

@@ -17,8 +17,10 @@ Answer side: :class:`BatchColumns` holds the answers as columns (one array per f
 from __future__ import annotations
 
 import io
+import time
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 from itertools import chain
 from typing import Any
 
@@ -231,3 +233,23 @@ def npy_answer(columns: BatchColumns) -> bytes:
     buffer = io.BytesIO()
     np.save(buffer, out, allow_pickle=False)
     return buffer.getvalue()
+
+
+@dataclass
+class StageTimes:
+    """Wall and thread-CPU time of a request's stages, for its ``Server-Timing`` header ([ms] there)."""
+
+    stages: dict[str, tuple[float, float]] = field(default_factory=dict)
+
+    @contextmanager
+    def stage(self, name: str) -> Iterator[None]:
+        """Time the block as stage ``name`` (wall [s] and the CPU of the thread running it [s])."""
+        wall, cpu = time.perf_counter(), time.thread_time()
+        yield
+        self.stages[name] = (time.perf_counter() - wall, time.thread_time() - cpu)
+
+    def header(self) -> str:
+        """``parse;dur=1.2, parse-cpu;dur=1.1, solve;dur=...`` (RFC-style ``Server-Timing``, durations in ms)."""
+        return ", ".join(
+            f"{name};dur={1e3 * wall:.2f}, {name}-cpu;dur={1e3 * cpu:.2f}" for name, (wall, cpu) in self.stages.items()
+        )

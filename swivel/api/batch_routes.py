@@ -29,7 +29,15 @@ from pydantic import TypeAdapter, ValidationError
 from starlette.exceptions import HTTPException
 
 from swivel.api import schemas
-from swivel.api.batch_codec import columns_of, decode, fast_poses, json_answer, ndjson_chunks, npy_answer
+from swivel.api.batch_codec import (
+    StageTimes,
+    columns_of,
+    decode,
+    fast_poses,
+    json_answer,
+    ndjson_chunks,
+    npy_answer,
+)
 from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.poses import parse_poses
 from swivel.api.routes import ERRORS, objective_of, resolve_model
@@ -181,13 +189,23 @@ def _query_options(request: Request) -> dict[str, Any]:
 PARSERS = {JSON: _json_batch, NDJSON: _ndjson_batch, NPY: _npy_batch}
 
 
-async def batch_body(request: Request) -> tuple[schemas.BatchRequest, FloatArray]:
-    """The request's options and (N, 4, 4) poses, parsed and validated in a worker thread."""
+Parsed = tuple[schemas.BatchRequest, FloatArray, StageTimes]
+
+
+def _timed_parse(parser: Any, request: Request, body: bytes) -> Parsed:
+    times = StageTimes()
+    with times.stage("parse"):
+        options, poses = parser(request, body)
+    return options, poses, times
+
+
+async def batch_body(request: Request) -> Parsed:
+    """The request's options and (N, 4, 4) poses, parsed and validated in a worker thread (and how long it took)."""
     media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
     parser = PARSERS.get(JSON if media_type.endswith("+json") else media_type)
     if parser is None:
         raise HTTPException(415, f"the body must be {', '.join(PARSERS)}, not {media_type or 'none'}")
-    return await run_in_threadpool(parser, request, await _read_body(request))
+    return await run_in_threadpool(_timed_parse, parser, request, await _read_body(request))
 
 
 def wanted(request: Request) -> str:
@@ -246,7 +264,7 @@ _ANSWERS: dict[int | str, dict[str, Any]] = {
 )
 def ik_batch(
     work: Annotated[Work, Depends(guarded("batch"))],  # first: a slot before the body is parsed
-    parsed: Annotated[tuple[schemas.BatchRequest, FloatArray], Depends(batch_body)],
+    parsed: Annotated[Parsed, Depends(batch_body)],
     http: Request,
 ) -> Response:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
@@ -255,18 +273,22 @@ def ik_batch(
     sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
     more is a 413 ``too-large`` naming the cap (checked before the poses are validated). Large batches: send
     NDJSON (an options line, then a pose per line) or a ``.npy`` array (``?model=...``) and ask for NDJSON or
-    ``.npy`` back with ``Accept`` (see the request and answer media types).
+    ``.npy`` back with ``Accept`` (see the request and answer media types). The ``Server-Timing`` header gives
+    the wall and CPU milliseconds of the parse, the solve and the shaping of the answer (an NDJSON answer's lines
+    are written while it streams, after the header).
     """
-    request, poses = parsed
-    model = resolve_model(request.model)
-    require_srs(model)
-    objective = objective_of(request.objective)
-    answers = solve_ik_batch(model, poses, objective, sequence=request.sequence, deadline=work.deadline)
-    work.deadline.check()
-    columns = columns_of(answers, model.dof)  # here and below: in the worker thread, not on the event loop
+    request, poses, times = parsed
+    with times.stage("solve"):
+        model = resolve_model(request.model)
+        require_srs(model)
+        objective = objective_of(request.objective)
+        answers = solve_ik_batch(model, poses, objective, sequence=request.sequence, deadline=work.deadline)
+        work.deadline.check()
     answer = wanted(http)
-    if answer == NPY:
-        return Response(npy_answer(columns), media_type=NPY)
-    if answer == NDJSON:
-        return StreamingResponse(ndjson_chunks(columns), media_type=NDJSON)
-    return Response(json_answer(columns), media_type=JSON)
+    with times.stage("shape"):  # in the worker thread, not on the event loop
+        columns = columns_of(answers, model.dof)
+        body = None if answer == NDJSON else npy_answer(columns) if answer == NPY else json_answer(columns)
+    headers = {"Server-Timing": times.header()}
+    if body is None:
+        return StreamingResponse(ndjson_chunks(columns), media_type=NDJSON, headers=headers)
+    return Response(body, media_type=answer, headers=headers)
