@@ -130,3 +130,52 @@ def test_openapi_documents_the_formats_with_examples(client):
     assert {"application/json", NDJSON, NPY} <= set(operation["requestBody"]["content"])
     assert operation["requestBody"]["content"][NDJSON]["example"].count("\n") == 3
     assert {NDJSON, NPY} <= set(operation["responses"]["200"]["content"])
+
+
+def test_bad_json_poses_are_named_as_before(client):
+    """The bulk path leaves doubtful bodies to the schema models: their problem details and error locations."""
+
+    def post(poses: list[object], model: str = "kuka-iiwa14"):  # type: ignore[no-untyped-def]
+        return client.post("/v1/ik/batch", json={"model": model, "poses": poses})
+
+    bad = assert_problem(
+        post([POSES[0], {"position": [0.5, True, 0.5], "quaternion": [0, 1, 0, 0]}]), 422, "validation"
+    )
+    assert [e["loc"] for e in bad["errors"]] == ["poses.1.position_quaternion.position.1"]
+    unit = assert_problem(
+        post([POSES[0], {"position": [0.5, 0.1, 0.5], "quaternion": [0, 2, 0, 0]}]), 422, "validation"
+    )
+    assert "poses[1]" in unit["detail"]
+    assert_problem(
+        post([{"position": [0.5, 0.1, 0.5], "quaternion": [0, 2, 0, 0]}], "no-such-arm"), 404, "unknown-model"
+    )
+    assert_problem(
+        client.post(
+            "/v1/ik/batch",
+            content=b'{"model": "kuka-iiwa14", "poses": [{"position": [NaN, 0, 0], "quaternion": [1, 0, 0, 0]}]}',
+            headers={"content-type": "application/json"},
+        ),
+        422,
+        "validation",
+    )
+
+
+def test_a_mixed_batch_answers_like_its_parts(client, json_answer):
+    from swivel.kinematics.pose import pose_from_position_quaternion
+
+    matrix = pose_from_position_quaternion(POSES[1]["position"], POSES[1]["quaternion"]).tolist()
+    mixed = [POSES[0], {"matrix": matrix}, POSES[2]]
+    response = client.post("/v1/ik/batch", json={"model": "kuka-iiwa14", "poses": mixed})
+    assert response.status_code == 200, response.text
+    results = response.json()["results"]
+    assert [r["status"] for r in results] == [r["status"] for r in json_answer]
+    np.testing.assert_allclose(results[1]["solution"]["q"], json_answer[1]["solution"]["q"], atol=1e-9)
+
+
+@pytest.mark.parametrize("accept", ["application/json", NDJSON, NPY])
+def test_server_timing_names_parse_solve_and_shape(client, accept):
+    response = client.post("/v1/ik/batch", json={"model": "kuka-iiwa14", "poses": POSES}, headers={"accept": accept})
+    assert response.status_code == 200, response.text
+    entries = dict(item.strip().split(";dur=") for item in response.headers["server-timing"].split(","))
+    assert set(entries) == {f"{stage}{kind}" for stage in ("parse", "solve", "shape") for kind in ("", "-cpu")}
+    assert all(float(value) >= 0 for value in entries.values())
