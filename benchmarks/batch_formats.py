@@ -1,74 +1,255 @@
-"""/v1/ik/batch at 10,000 iiwa14 poses: parse and answer-shaping time per format, against the solve itself.
+"""/v1/ik/batch at 10,000 poses: the overhead of each body format (parse + validation + answer shaping +
+serialisation), apart from the solve, old (6f8fbfd) against new in the same run.
 
-``python -m benchmarks.batch_formats``: in-process (the ASGI app through Starlette's test client, no sockets);
-each row is the median of 3 runs; "overhead" is the end-to-end time minus the solve (resolve) time.
+``python -m benchmarks.batch_formats [--poses N] [--repeats R] [--no-http]``
+
+1. In process, process CPU: the old route's parse and answer functions (its module from ``git show
+   6f8fbfd:swivel/api/batch_routes.py``, imported) against the new ones, on the same bodies and the same answers.
+2. End to end through the real app: ``swivel serve`` (uvicorn, loopback) of the old tree (``git archive 6f8fbfd``)
+   and of this one, an httpx client. Per format: the client's wall time, the server process's CPU (psutil), and
+   the overhead = server CPU - the solve's CPU (new: the request's own ``Server-Timing: solve-cpu``; old: the
+   median CPU of ``solve_ik_batch`` on the same poses in this process, so noisier).
+
+Poses: FK of random configurations inside 90% of the joint ranges (all reachable), kuka-iiwa14 and
+human-arm-left. Every number is a median over the repeats.
 """
 
 from __future__ import annotations
 
+import argparse
+import importlib.util
 import io
 import json
+import os
+import socket
+import subprocess
+import sys
+import tempfile
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from types import ModuleType, SimpleNamespace
+from typing import Any
 
+import httpx
 import numpy as np
-from fastapi.testclient import TestClient
+import psutil
+from starlette.requests import Request
 
 from swivel import load_model
+from swivel.api import batch_routes, schemas
+from swivel.api.batch_codec import columns_of, json_answer, ndjson_chunks, npy_answer
+from swivel.ik import solve_ik_batch
 from swivel.kinematics.fk import forward_kinematics
-from swivel.service import create_app
+from swivel.kinematics.rotations import matrix_to_quaternion
 from swivel.service.settings import Settings
-from swivel.solvers.redundancy import resolve
 
-N = 10_000
+OLD = "6f8fbfd"
+ROOT = Path(__file__).resolve().parent.parent
+MODELS = ("kuka-iiwa14", "human-arm-left")
+#: (name, request media type, answer media type)
+FORMATS = (
+    ("json -> json", "application/json", "application/json"),
+    ("ndjson -> ndjson", "application/x-ndjson", "application/x-ndjson"),
+    ("npy -> npy", "application/x-npy", "application/x-npy"),
+    ("npy -> json", "application/x-npy", "application/json"),
+)
 
 
-def _median(run, repeats: int = 3) -> float:  # type: ignore[no-untyped-def]
+def poses_of(model_id: str, count: int, seed: int = 1) -> np.ndarray:
+    """FK of random configurations inside 90% of the joint ranges: (count, 4, 4) [m]."""
+    model = load_model(model_id)
+    lower = np.maximum(np.nan_to_num(model.lower, nan=-np.pi), -np.pi)
+    upper = np.minimum(np.nan_to_num(model.upper, nan=np.pi), np.pi)
+    middle, half = 0.5 * (lower + upper), 0.45 * (upper - lower)
+    q = np.random.default_rng(seed).uniform(middle - half, middle + half, size=(count, model.dof))
+    return np.asarray(forward_kinematics(model, q).pose)
+
+
+def bodies(model_id: str, poses: np.ndarray) -> dict[str, bytes]:
+    """The request bodies by media type: JSON and NDJSON with position and quaternion, .npy (N, 7) rows."""
+    rows = np.array([np.r_[p[:3, 3], matrix_to_quaternion(p[:3, :3])] for p in poses])
+    dicts = [{"position": r[:3].tolist(), "quaternion": r[3:].tolist()} for r in rows]
+    buffer = io.BytesIO()
+    np.save(buffer, rows)
+    return {
+        "application/json": json.dumps({"model": model_id, "poses": dicts}).encode(),
+        "application/x-ndjson": "".join(json.dumps(d) + "\n" for d in [{"model": model_id}, *dicts]).encode(),
+        "application/x-npy": buffer.getvalue(),
+    }
+
+
+def median_cpu(run: Callable[[], object], repeats: int) -> float:
+    """Median process CPU [s] of ``run``."""
     times = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()
         run()
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return float(np.median(times))
 
 
-def main() -> None:
-    model = load_model("kuka-iiwa14")
-    rng = np.random.default_rng(1)
-    q = rng.uniform(model.lower * 0.9, model.upper * 0.9, size=(N, 7))
-    poses = forward_kinematics(model, q).pose
-    from swivel.kinematics.rotations import matrix_to_quaternion
+def _old_routes() -> ModuleType:
+    source = subprocess.run(
+        ["git", "-C", str(ROOT), "show", f"{OLD}:swivel/api/batch_routes.py"], capture_output=True, check=True
+    ).stdout
+    path = Path(tempfile.mkdtemp(prefix="swivel-old-batch-")) / "old_batch_routes.py"
+    path.write_bytes(source)
+    spec = importlib.util.spec_from_file_location("old_batch_routes", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its annotations (pydantic) resolve in its own namespace
+    spec.loader.exec_module(module)
+    return module
 
-    rows = np.array([np.r_[p[:3, 3], matrix_to_quaternion(p[:3, :3])] for p in poses])
-    pose_dicts = [{"position": r[:3].tolist(), "quaternion": r[3:].tolist()} for r in rows]
-    json_body = json.dumps({"model": "kuka-iiwa14", "poses": pose_dicts}).encode()
-    ndjson_body = ("".join(json.dumps(d) + "\n" for d in [{"model": "kuka-iiwa14"}, *pose_dicts])).encode()
-    buffer = io.BytesIO()
-    np.save(buffer, rows)
-    npy_body = buffer.getvalue()
-    app = create_app(Settings(worker_processes=0, access_log=False, request_timeout=120))
-    app.state.ready = True
-    client = TestClient(app)
-    solve = _median(lambda: resolve(model, poses))
-    print(f"solve (resolve) of {N} poses: {1000 * solve:.0f} ms")
-    cases = [
-        ("json -> json", json_body, "application/json", "application/json", ""),
-        ("ndjson -> ndjson", ndjson_body, "application/x-ndjson", "application/x-ndjson", ""),
-        ("npy -> npy", npy_body, "application/x-npy", "application/x-npy", "?model=kuka-iiwa14"),
-        ("npy -> json", npy_body, "application/x-npy", "application/json", "?model=kuka-iiwa14"),
-    ]
-    for name, body, content_type, accept, query in cases:
 
-        def call(body=body, content_type=content_type, accept=accept, query=query) -> None:  # type: ignore[no-untyped-def]
-            response = client.post(
-                f"/v1/ik/batch{query}", content=body, headers={"content-type": content_type, "accept": accept}
+def _request(model_id: str) -> Request:
+    app = SimpleNamespace(state=SimpleNamespace(settings=Settings(max_batch_poses=100_000)))
+    query = f"model={model_id}".encode()
+    return Request({"type": "http", "method": "POST", "path": "/", "headers": [], "query_string": query, "app": app})
+
+
+def codec_rows(model_id: str, count: int, repeats: int, old: ModuleType) -> Iterator[str]:
+    """Part 1: parse and answer CPU [ms] per format, old against new, in this process."""
+    model, poses = load_model(model_id), poses_of(model_id, count)
+    body, request = bodies(model_id, poses), _request(model_id)
+    answers = solve_ik_batch(model, poses)
+    solve = median_cpu(lambda: solve_ik_batch(model, poses), repeats)
+    yield f"{model_id}: {count} poses, solve_ik_batch {1e3 * solve:.0f} ms CPU"
+    parse_old = {m: old.PARSERS[m] for m in body}
+    parse_new = {m: batch_routes.PARSERS[m] for m in body}
+
+    def answer_old(media: str) -> object:
+        if media == "application/x-npy":
+            return old._npy_answer(model, answers)
+        results = old._results(answers)
+        if media == "application/x-ndjson":
+            return b"".join(old._ndjson_lines(results))
+        return schemas.BatchResponse(results=results).model_dump_json()
+
+    def answer_new(media: str) -> object:
+        columns = columns_of(answers, model.dof, details=media != "application/x-npy")
+        if media == "application/x-npy":
+            return npy_answer(columns)
+        return b"".join(ndjson_chunks(columns)) if media == "application/x-ndjson" else json_answer(columns)
+
+    for name, request_type, answer_type in FORMATS:
+        ms = [
+            1e3 * median_cpu(lambda f=f, a=a: f(a), repeats)  # type: ignore[misc]
+            for f, a in (
+                (lambda m: parse_old[m](request, body[m]), request_type),
+                (lambda m: parse_new[m](request, body[m]), request_type),
+                (answer_old, answer_type),
+                (answer_new, answer_type),
             )
-            assert response.status_code == 200, response.text[:200]
-
-        total = _median(call)
-        print(
-            f"{name:18s} {len(body) / 1e6:5.2f} MB in: end to end {1000 * total:5.0f} ms,"
-            f" overhead (parse + shape) {1000 * (total - solve):5.0f} ms"
+        ]
+        yield (
+            f"  {name:17s} parse {ms[0]:7.1f} -> {ms[1]:6.1f} ms ({ms[0] / ms[1]:5.1f}x), answer {ms[2]:7.1f} -> "
+            f"{ms[3]:6.1f} ms ({ms[2] / ms[3]:5.1f}x); overhead {ms[0] + ms[2]:7.1f} -> {ms[1] + ms[3]:6.1f} ms"
         )
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@contextmanager
+def serve(tree: Path) -> Iterator[tuple[str, psutil.Process]]:
+    """``swivel serve`` of the package in ``tree`` on loopback (no worker processes: the batch route runs in the
+    server process); its URL and process."""
+    port = _free_port()
+    env = {**os.environ, "PYTHONPATH": str(tree), "SWIVEL_ACCESS_LOG": "false", "SWIVEL_REQUEST_TIMEOUT": "600"}
+    env["SWIVEL_WORKER_PROCESSES"] = "0"
+    command = [sys.executable, "-m", "swivel.cli", "serve", "--host", "127.0.0.1", "--port", str(port)]
+    process = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(600):
+            try:
+                if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
+                    break
+            except httpx.TransportError:
+                pass
+            time.sleep(0.5)
+        else:
+            raise RuntimeError(f"the server of {tree} did not become ready")
+        yield url, psutil.Process(process.pid)
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
+
+
+def _cpu(process: psutil.Process) -> float:
+    times = [process.cpu_times(), *(child.cpu_times() for child in process.children(recursive=True))]
+    return sum(t.user + t.system for t in times)
+
+
+def _solve_cpu(response: httpx.Response) -> float | None:
+    """The ``solve-cpu`` of a ``Server-Timing`` header [s] (the new route's), else None."""
+    for item in response.headers.get("server-timing", "").split(","):
+        name, _, value = item.strip().partition(";dur=")
+        if name == "solve-cpu":
+            return float(value) / 1e3
+    return None
+
+
+def http_rows(tree: Path, label: str, cases: dict[str, Any], repeats: int) -> Iterator[str]:
+    """Part 2: per model and format, wall, server CPU and overhead [ms], through ``swivel serve`` of ``tree``."""
+    with serve(tree) as (url, process), httpx.Client(base_url=url, timeout=600) as client:
+        for model_id, (body, solve) in cases.items():
+            for name, request_type, answer_type in FORMATS:
+                query = f"?model={model_id}" if request_type == "application/x-npy" else ""
+                walls, cpus, overheads = [], [], []
+                for _ in range(repeats):
+                    cpu, wall = _cpu(process), time.perf_counter()
+                    response = client.post(
+                        f"/v1/ik/batch{query}",
+                        content=body[request_type],
+                        headers={"content-type": request_type, "accept": answer_type},
+                    )
+                    walls.append(time.perf_counter() - wall)
+                    cpus.append(_cpu(process) - cpu)
+                    assert response.status_code == 200, response.text[:300]
+                    overheads.append(cpus[-1] - (_solve_cpu(response) or solve))
+                wall, cpu, overhead = (1e3 * float(np.median(v)) for v in (walls, cpus, overheads))
+                yield (
+                    f"  {label:3s} {model_id:15s} {name:17s} wall {wall:6.0f} ms, server CPU {cpu:6.0f} ms, "
+                    f"overhead (server CPU - solve) {overhead:6.1f} ms"
+                )
+
+
+def _old_tree() -> Path:
+    tree = Path(tempfile.mkdtemp(prefix="swivel-old-tree-"))
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", OLD, "swivel"], capture_output=True, check=True)
+    subprocess.run(["tar", "-x", "-C", str(tree)], input=archive.stdout, check=True)
+    return tree
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=10_000)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--no-http", action="store_true", help="only the in-process part")
+    args = parser.parse_args()
+    old = _old_routes()
+    print(f"part 1, in process: parse and answer CPU per format, old ({OLD}) -> new, medians of {args.repeats}")
+    for model_id in MODELS:
+        for line in codec_rows(model_id, args.poses, args.repeats, old):
+            print(line, flush=True)
+    if args.no_http:
+        return
+    cases = {}
+    for model_id in MODELS:
+        model, poses = load_model(model_id), poses_of(model_id, args.poses)
+        solve = median_cpu(lambda m=model, p=poses: solve_ik_batch(m, p), args.repeats)  # type: ignore[misc]
+        cases[model_id] = (bodies(model_id, poses), solve)
+    print(f"part 2, end to end (swivel serve, uvicorn, loopback, httpx): {args.poses} poses, medians of {args.repeats}")
+    for tree, label in ((_old_tree(), "old"), (ROOT, "new")):
+        for line in http_rows(tree, label, cases, args.repeats):
+            print(line, flush=True)
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from itertools import chain
+from operator import attrgetter
 from typing import Any
 
 import numpy as np
@@ -40,31 +41,31 @@ _FORMS: dict[frozenset[str], tuple[tuple[str, int], ...]] = {
 }
 
 
-def _numbers_of(lists: list[Any], length: int) -> bool:
-    """Whether every item of ``lists`` is a list of ``length`` JSON numbers (int or float, not bool)."""
-    return set(map(type, lists)) == {list} and set(map(len, lists)) == {length}
-
-
-def _flat_numbers(lists: list[list[Any]]) -> bool:
-    return set(map(type, chain.from_iterable(lists))) <= _NUMBERS
+def _lists_of(items: list[Any], length: int) -> bool:
+    """Whether every item is a list (a JSON array) of ``length`` items."""
+    return set(map(type, items)) == {list} and set(map(len, items)) == {length}
 
 
 def _column(poses: list[dict[str, Any]], name: str, length: int) -> FloatArray | None:
-    """One field of every pose as a float array, or None when one of them is not what the schema takes."""
+    """One field of every pose as a float array (N, length) or (N, 4, 4) for ``matrix``; None when one of them
+    is not what the schema takes (exact lengths, JSON numbers: int or float, not bool, finite)."""
     values = [pose[name] for pose in poses]
-    if not _numbers_of(values, length):
+    if not _lists_of(values, length):
         return None
-    if name == "matrix":  # a list of 4 rows of 4 numbers
-        rows = list(chain.from_iterable(values))
-        if not _numbers_of(rows, 4) or not _flat_numbers(rows):
+    flat = list(chain.from_iterable(values))
+    if name == "matrix":  # 4 rows of 4 numbers
+        if not _lists_of(flat, 4):
             return None
-    elif not _flat_numbers(values):
+        flat = list(chain.from_iterable(flat))
+    if not set(map(type, flat)) <= _NUMBERS:
         return None
     try:
-        array = np.array(values, dtype=float)
+        array = np.array(flat, dtype=float)
     except OverflowError:  # an integer past the float range
         return None
-    return array if np.isfinite(array).all() else None
+    if not np.isfinite(array).all():
+        return None
+    return array.reshape(len(poses), 4, 4) if name == "matrix" else array.reshape(len(poses), length)
 
 
 def fast_poses(poses: object) -> FloatArray | None:
@@ -140,70 +141,81 @@ class BatchColumns:
         return self.branch >= 0
 
 
-def columns_of(answers: Sequence[IKAnswer], dof: int) -> BatchColumns:
-    """The best solution of every answer, as columns (see :class:`BatchColumns`)."""
+_SCALARS = ("phi", "limit_margin", "position_error", "orientation_error")
+_FIELDS = attrgetter(*_SCALARS, "branch", "within_limits")
+
+
+def columns_of(answers: Sequence[IKAnswer], dof: int, details: bool = True) -> BatchColumns:
+    """The best solution of every answer, as columns (see :class:`BatchColumns`).
+
+    Args:
+        answers: From :func:`swivel.ik.solve_ik_batch`.
+        dof: Joints of the model.
+        details: Say why each unsolved pose did not solve (the JSON answers do; ``.npy`` has no such field).
+    """
     count = len(answers)
     best = [answer.solutions[0] if answer.status == "ok" else None for answer in answers]
     rows = [i for i, solution in enumerate(best) if solution is not None]
     solved = [solution for solution in best if solution is not None]
     q = np.full((count, dof), np.nan)
-    scalars = {name: np.full(count, np.nan) for name in ("phi", "limit_margin", "position_error", "orientation_error")}
-    branch = np.full(count, -1, dtype=np.int64)
-    within = np.zeros(count, dtype=bool)
+    scalars = np.full((count, len(_SCALARS) + 2), np.nan)
     if solved:
-        q[rows] = [s.q for s in solved]
-        for name, column in scalars.items():
-            column[rows] = [getattr(s, name) for s in solved]
-        branch[rows] = [s.branch for s in solved]
-        within[rows] = [s.within_limits for s in solved]
+        q[rows] = np.stack([s.q for s in solved])
+        scalars[rows] = np.array(list(map(_FIELDS, solved)), dtype=float)
+    branch = np.where(np.isnan(scalars[:, -2]), -1, scalars[:, -2]).astype(np.int64)
     return BatchColumns(
         status=[answer.status for answer in answers],
         q=q,
         branch=branch,
-        within_limits=within,
+        within_limits=scalars[:, -1] == 1.0,
         singular=[s.singular if s is not None else () for s in best],
-        detail=[None if s is not None else answer.reason() for s, answer in zip(best, answers, strict=True)],
-        **scalars,
+        detail=[
+            None if s is not None or not details else answer.reason() for s, answer in zip(best, answers, strict=True)
+        ],
+        **{name: np.ascontiguousarray(scalars[:, k]) for k, name in enumerate(_SCALARS)},
     )
 
 
-_OK: dict[str, Any] = {"status": "ok", "solution": None, "detail": None}
+#: One solved row of the answer, as ``BatchResult.model_dump_json`` writes it (``%b``: the values' JSON text).
+_OK_ROW = (
+    b'{"status":"ok","solution":{"q":[%b],"limit_margin":%b,"phi":%b,"branch":%b,"within_limits":%b,'
+    b'"position_error":%b,"orientation_error":%b,"singular":%b}%b}'
+)
+_BRANCH_TEXTS = tuple(orjson.dumps(label) for label in _BRANCH_DICTS)
+_BOOL_TEXTS = (b"false", b"true")
 
 
-def _failed(status: str, detail: str | None) -> dict[str, Any]:
-    return {"status": status, "solution": None, "detail": detail}
+def _texts(values: np.ndarray) -> list[bytes]:
+    """The JSON text of each number of a 1-D float array (orjson's float text: the schema models' too)."""
+    return orjson.dumps(values, option=orjson.OPT_SERIALIZE_NUMPY)[1:-1].split(b",")
 
 
-def _rows(columns: BatchColumns, start: int, stop: int, exclude_none: bool) -> list[dict[str, Any]]:
-    """Rows ``start:stop`` as the dicts of ``BatchResult`` (keys in the schema's order)."""
+def _row_texts(columns: BatchColumns, start: int, stop: int, exclude_none: bool) -> list[bytes]:
+    """Rows ``start:stop`` as ``BatchResult`` JSON texts (without null fields with ``exclude_none``)."""
     part = slice(start, stop)
-    q = columns.q[part].tolist()
-    phi, margin = columns.phi[part].tolist(), columns.limit_margin[part].tolist()
-    position, orientation = columns.position_error[part].tolist(), columns.orientation_error[part].tolist()
+    q = orjson.dumps(np.ascontiguousarray(columns.q[part]), option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].split(b"],[")
+    margin, phi = _texts(columns.limit_margin[part]), _texts(columns.phi[part])
+    position, orientation = _texts(columns.position_error[part]), _texts(columns.orientation_error[part])
     branch, within = columns.branch[part].tolist(), columns.within_limits[part].tolist()
-    out: list[dict[str, Any]] = []
+    tail = b"" if exclude_none else b',"detail":null'
+    singular: dict[tuple[str, ...], bytes] = {}
+    out: list[bytes] = []
     for k, row in enumerate(range(start, stop)):
         if branch[k] < 0:
-            status, detail = columns.status[row], columns.detail[row]
-            out.append({"status": status, "detail": detail} if exclude_none else _failed(status, detail))
+            failed = {"status": columns.status[row], "solution": None, "detail": columns.detail[row]}
+            out.append(orjson.dumps({k: v for k, v in failed.items() if v is not None} if exclude_none else failed))
             continue
-        solution = {
-            "q": q[k],
-            "limit_margin": margin[k],
-            "phi": phi[k],
-            "branch": _BRANCH_DICTS[branch[k]],
-            "within_limits": within[k],
-            "position_error": position[k],
-            "orientation_error": orientation[k],
-            "singular": columns.singular[row],
-        }
-        out.append({"status": "ok", "solution": solution} if exclude_none else {**_OK, "solution": solution})
+        flags = columns.singular[row]
+        if flags not in singular:
+            singular[flags] = orjson.dumps(flags)
+        values = (q[k], margin[k], phi[k], _BRANCH_TEXTS[branch[k]], _BOOL_TEXTS[within[k]], position[k])
+        out.append(_OK_ROW % (*values, orientation[k], singular[flags], tail))
     return out
 
 
 def json_answer(columns: BatchColumns) -> bytes:
     """The ``BatchResponse`` JSON document (what ``BatchResponse.model_dump_json()`` writes)."""
-    return orjson.dumps({"results": _rows(columns, 0, len(columns.status), exclude_none=False)})
+    return b'{"results":[' + b",".join(_row_texts(columns, 0, len(columns.status), exclude_none=False)) + b"]}"
 
 
 def ndjson_chunks(columns: BatchColumns, per_chunk: int = 1000) -> Iterator[bytes]:
@@ -211,8 +223,7 @@ def ndjson_chunks(columns: BatchColumns, per_chunk: int = 1000) -> Iterator[byte
     Starlette runs it in a worker thread)."""
     count = len(columns.status)
     for start in range(0, count, per_chunk):
-        rows = _rows(columns, start, min(count, start + per_chunk), exclude_none=True)
-        yield b"".join(orjson.dumps(row, option=orjson.OPT_APPEND_NEWLINE) for row in rows)
+        yield b"\n".join(_row_texts(columns, start, min(count, start + per_chunk), exclude_none=True)) + b"\n"
 
 
 def npy_answer(columns: BatchColumns) -> bytes:

@@ -286,7 +286,7 @@ def ik_batch(
         work.deadline.check()
     answer = wanted(http)
     with times.stage("shape"):  # in the worker thread, not on the event loop
-        columns = columns_of(answers, model.dof)
+        columns = columns_of(answers, model.dof, details=answer != NPY)
         body = None if answer == NDJSON else npy_answer(columns) if answer == NPY else json_answer(columns)
     headers = {"Server-Timing": times.header()}
     if body is None:
