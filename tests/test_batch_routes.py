@@ -130,6 +130,7 @@ def test_openapi_documents_the_formats_with_examples(client):
     assert {"application/json", NDJSON, NPY} <= set(operation["requestBody"]["content"])
     assert operation["requestBody"]["content"][NDJSON]["example"].count("\n") == 3
     assert {NDJSON, NPY} <= set(operation["responses"]["200"]["content"])
+    assert "Server-Timing" in operation["responses"]["200"]["headers"]
 
 
 def test_bad_json_poses_are_named_as_before(client):

@@ -160,8 +160,9 @@ def columns_of(answers: Sequence[IKAnswer], dof: int, details: bool = True) -> B
     q = np.full((count, dof), np.nan)
     scalars = np.full((count, len(_SCALARS) + 2), np.nan)
     if solved:
-        q[rows] = np.stack([s.q for s in solved])
-        scalars[rows] = np.array(list(map(_FIELDS, solved)), dtype=float)
+        q[rows] = np.concatenate([s.q for s in solved]).reshape(len(solved), dof)
+        fields = np.fromiter(chain.from_iterable(map(_FIELDS, solved)), float, count=scalars.shape[1] * len(solved))
+        scalars[rows] = fields.reshape(len(solved), scalars.shape[1])
     branch = np.where(np.isnan(scalars[:, -2]), -1, scalars[:, -2]).astype(np.int64)
     return BatchColumns(
         status=[answer.status for answer in answers],

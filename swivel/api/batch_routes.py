@@ -242,6 +242,12 @@ _ANSWERS: dict[int | str, dict[str, Any]] = {
         "description": "JSON; or with Accept: application/x-ndjson one BatchResult per line (streamed); or with "
         "Accept: application/x-npy a structured array (status, q, phi, limit_margin, position_error, "
         "orientation_error, shoulder, elbow, wrist)",
+        "headers": {
+            "Server-Timing": {
+                "description": "wall and CPU ms of the stages: parse, parse-cpu, solve, solve-cpu, shape, shape-cpu",
+                "schema": {"type": "string"},
+            }
+        },
         "content": {
             NDJSON: {
                 "schema": {"type": "string"},
