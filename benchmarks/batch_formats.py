@@ -6,9 +6,9 @@ serialisation), apart from the solve, old (6f8fbfd) against new in the same run.
 1. In process, process CPU: the old route's parse and answer functions (its module from ``git show
    6f8fbfd:swivel/api/batch_routes.py``, imported) against the new ones, on the same bodies and the same answers.
 2. End to end through the real app: ``swivel serve`` (uvicorn, loopback) of the old tree (``git archive 6f8fbfd``)
-   and of this one, an httpx client. Per format: the client's wall time, the server process's CPU (psutil), and
-   the overhead = server CPU - the solve's CPU (new: the request's own ``Server-Timing: solve-cpu``; old: the
-   median CPU of ``solve_ik_batch`` on the same poses in this process, so noisier).
+   and of this one side by side, an httpx client, their calls alternating. Per format: the client's wall time,
+   the server process's CPU (psutil) and, for the new route, its ``Server-Timing`` (the solve's CPU, and the
+   parse + shape CPU: the overhead apart from the solve; an NDJSON answer's lines are written after the header).
 
 Poses: FK of random configurations inside 90% of the joint ranges (all reachable), kuka-iiwa14 and
 human-arm-left. Every number is a median over the repeats.
@@ -30,7 +30,6 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from types import ModuleType, SimpleNamespace
-from typing import Any
 
 import httpx
 import numpy as np
@@ -116,7 +115,12 @@ def codec_rows(model_id: str, count: int, repeats: int, old: ModuleType) -> Iter
     body, request = bodies(model_id, poses), _request(model_id)
     answers = solve_ik_batch(model, poses)
     solve = median_cpu(lambda: solve_ik_batch(model, poses), repeats)
-    yield f"{model_id}: {count} poses, solve_ik_batch {1e3 * solve:.0f} ms CPU"
+    unsolved = [a for a in answers if a.status != "ok"]
+    details = median_cpu(lambda: [a.reason() for a in unsolved], repeats)
+    yield (
+        f"{model_id}: {count} poses, solve_ik_batch {1e3 * solve:.0f} ms CPU; {len(unsolved)} not ok, whose detail "
+        f"texts (IKAnswer.reason, in both JSON answers, old and new) take {1e3 * details:.1f} ms"
+    )
     parse_old = {m: old.PARSERS[m] for m in body}
     parse_new = {m: batch_routes.PARSERS[m] for m in body}
 
@@ -187,37 +191,49 @@ def _cpu(process: psutil.Process) -> float:
     return sum(t.user + t.system for t in times)
 
 
-def _solve_cpu(response: httpx.Response) -> float | None:
-    """The ``solve-cpu`` of a ``Server-Timing`` header [s] (the new route's), else None."""
+def _timing(response: httpx.Response) -> dict[str, float]:
+    """The ``Server-Timing`` entries of an answer [s] (the new route's; none from the old one)."""
+    out = {}
     for item in response.headers.get("server-timing", "").split(","):
         name, _, value = item.strip().partition(";dur=")
-        if name == "solve-cpu":
-            return float(value) / 1e3
-    return None
+        if value:
+            out[name] = float(value) / 1e3
+    return out
 
 
-def http_rows(tree: Path, label: str, cases: dict[str, Any], repeats: int) -> Iterator[str]:
-    """Part 2: per model and format, wall, server CPU and overhead [ms], through ``swivel serve`` of ``tree``."""
-    with serve(tree) as (url, process), httpx.Client(base_url=url, timeout=600) as client:
-        for model_id, (body, solve) in cases.items():
+def _post(client: httpx.Client, process: psutil.Process, model_id: str, body: bytes, media: tuple[str, str]):  # type: ignore[no-untyped-def]
+    """One batch call: (wall [s], server process CPU [s], Server-Timing entries [s])."""
+    query = f"?model={model_id}" if media[0] == "application/x-npy" else ""
+    cpu, wall = _cpu(process), time.perf_counter()
+    response = client.post(f"/v1/ik/batch{query}", content=body, headers={"content-type": media[0], "accept": media[1]})
+    wall, cpu = time.perf_counter() - wall, _cpu(process) - cpu
+    assert response.status_code == 200, response.text[:300]
+    return wall, cpu, _timing(response)
+
+
+def http_rows(trees: dict[str, Path], cases: dict[str, dict[str, bytes]], repeats: int) -> Iterator[str]:
+    """Part 2: the old and the new server side by side, their calls alternating (so the machine's load falls on
+    both alike); per model and format the medians of wall, server CPU and the new route's parse + shape CPU."""
+    with serve(trees["old"]) as old, serve(trees["new"]) as new:
+        clients = {"old": (httpx.Client(base_url=old[0], timeout=600), old[1])}
+        clients["new"] = (httpx.Client(base_url=new[0], timeout=600), new[1])
+        for model_id, body in cases.items():
             for name, request_type, answer_type in FORMATS:
-                query = f"?model={model_id}" if request_type == "application/x-npy" else ""
-                walls, cpus, overheads = [], [], []
+                runs: dict[str, list[tuple[float, float, dict[str, float]]]] = {"old": [], "new": []}
                 for _ in range(repeats):
-                    cpu, wall = _cpu(process), time.perf_counter()
-                    response = client.post(
-                        f"/v1/ik/batch{query}",
-                        content=body[request_type],
-                        headers={"content-type": request_type, "accept": answer_type},
-                    )
-                    walls.append(time.perf_counter() - wall)
-                    cpus.append(_cpu(process) - cpu)
-                    assert response.status_code == 200, response.text[:300]
-                    overheads.append(cpus[-1] - (_solve_cpu(response) or solve))
-                wall, cpu, overhead = (1e3 * float(np.median(v)) for v in (walls, cpus, overheads))
+                    for label, (client, process) in clients.items():
+                        runs[label].append(
+                            _post(client, process, model_id, body[request_type], (request_type, answer_type))
+                        )
+                wall = {k: 1e3 * float(np.median([r[0] for r in v])) for k, v in runs.items()}
+                cpu = {k: 1e3 * float(np.median([r[1] for r in v])) for k, v in runs.items()}
+                stages = [r[2] for r in runs["new"]]
+                overhead = 1e3 * float(np.median([t["parse-cpu"] + t["shape-cpu"] for t in stages]))
+                solve = 1e3 * float(np.median([t["solve-cpu"] for t in stages]))
                 yield (
-                    f"  {label:3s} {model_id:15s} {name:17s} wall {wall:6.0f} ms, server CPU {cpu:6.0f} ms, "
-                    f"overhead (server CPU - solve) {overhead:6.1f} ms"
+                    f"  {model_id:15s} {name:17s} wall {wall['old']:6.0f} -> {wall['new']:6.0f} ms, server CPU "
+                    f"{cpu['old']:6.0f} -> {cpu['new']:6.0f} ms (saved {cpu['old'] - cpu['new']:5.0f}); new: solve "
+                    f"{solve:5.0f} ms CPU, parse + shape {overhead:5.1f} ms CPU (Server-Timing)"
                 )
 
 
@@ -241,15 +257,10 @@ def main() -> None:
             print(line, flush=True)
     if args.no_http:
         return
-    cases = {}
-    for model_id in MODELS:
-        model, poses = load_model(model_id), poses_of(model_id, args.poses)
-        solve = median_cpu(lambda m=model, p=poses: solve_ik_batch(m, p), args.repeats)  # type: ignore[misc]
-        cases[model_id] = (bodies(model_id, poses), solve)
+    cases = {model_id: bodies(model_id, poses_of(model_id, args.poses)) for model_id in MODELS}
     print(f"part 2, end to end (swivel serve, uvicorn, loopback, httpx): {args.poses} poses, medians of {args.repeats}")
-    for tree, label in ((_old_tree(), "old"), (ROOT, "new")):
-        for line in http_rows(tree, label, cases, args.repeats):
-            print(line, flush=True)
+    for line in http_rows({"old": _old_tree(), "new": ROOT}, cases, args.repeats):
+        print(line, flush=True)
 
 
 if __name__ == "__main__":
