@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import io
 import json
-from collections.abc import Iterator
 from typing import Annotated, Any
 
 import numpy as np
@@ -30,21 +29,33 @@ from pydantic import TypeAdapter, ValidationError
 from starlette.exceptions import HTTPException
 
 from swivel.api import schemas
+from swivel.api.batch_codec import (
+    StageTimes,
+    columns_of,
+    decode,
+    fast_poses,
+    json_answer,
+    ndjson_chunks,
+    npy_answer,
+)
 from swivel.api.limits import check_count, max_batch_poses
 from swivel.api.poses import parse_poses
-from swivel.api.routes import ERRORS, batch_result, json_response, objective_of, resolve_model
+from swivel.api.routes import ERRORS, objective_of, resolve_model
 from swivel.api.work import BODY_MODELS, Work, _read_body, guarded
 from swivel.errors import InvalidInputError
-from swivel.ik import IKAnswer, solve_ik_batch
-from swivel.kinematics.model import ArmModel
+from swivel.ik import solve_ik_batch
 from swivel.kinematics.pose import poses_from_matrices, poses_from_positions_quaternions
 from swivel.kinematics.rotations import FloatArray
-from swivel.solvers.closed_form import BRANCHES, require_srs
+from swivel.solvers.closed_form import require_srs
 
 router = APIRouter()
 
 JSON, NDJSON, NPY = "application/json", "application/x-ndjson", "application/x-npy"
 _POSES = TypeAdapter(list[schemas.Pose])
+#: The request schema's own cap on ``poses`` (past it the schema path answers, whatever the service's cap).
+_SCHEMA_MAX_POSES = next(
+    m.max_length for m in schemas.BatchRequest.model_fields["poses"].metadata if hasattr(m, "max_length")
+)
 
 
 class BatchOptions(schemas.Strict):
@@ -74,6 +85,17 @@ def _validated(model: Any, data: Any, loc: tuple[Any, ...] = ()) -> Any:
 
 
 def _json_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    data = decode(body)
+    if isinstance(data, dict) and isinstance(poses := data.get("poses"), list):
+        check_count("poses", len(poses), max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
+        fast = _fast_batch({k: v for k, v in data.items() if k != "poses"}, poses)
+        if fast is not None:
+            return fast
+    return _json_batch_checked(request, body)
+
+
+def _json_batch_checked(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    """The schema path: every pose through its pydantic model (what bad input's problem details come from)."""
     try:
         data = json.loads(body)
     except (ValueError, RecursionError) as error:
@@ -85,11 +107,39 @@ def _json_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, Fl
     return batch, parse_poses(batch.poses, resolve_model(batch.model))
 
 
-def _ndjson_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+def _fast_batch(options: Any, poses: list[Any]) -> tuple[schemas.BatchRequest, FloatArray] | None:
+    """The bulk path (:mod:`swivel.api.batch_codec`) for options and decoded poses the schema would take as they
+    are; None sends the request down the schema path (which names what is wrong)."""
+    if len(poses) > _SCHEMA_MAX_POSES:
+        return None
+    try:
+        parsed = BatchOptions.model_validate(options)
+    except ValidationError:
+        return None
+    resolve_model(parsed.model)  # first, as on the schema path: an unknown model is named before a bad pose
+    array = fast_poses(poses)
+    if array is None:
+        return None
+    return schemas.BatchRequest.model_construct(**dict(parsed), poses=[]), array
+
+
+def _ndjson_lines_of(request: Request, body: bytes) -> list[bytes]:
     lines = [line for line in body.split(b"\n") if line.strip()]
     if len(lines) < 2:
         raise _invalid((), "an NDJSON batch is an options line, then one pose per line: got fewer than 2 lines")
     check_count("poses", len(lines) - 1, max_batch_poses(request), "SWIVEL_MAX_BATCH_POSES")
+    return lines
+
+
+def _ndjson_batch(request: Request, body: bytes) -> tuple[schemas.BatchRequest, FloatArray]:
+    lines = _ndjson_lines_of(request, body)
+    header, poses = decode(lines[0]), decode(b"[" + b",".join(lines[1:]) + b"]")
+    fast = _fast_batch(header, poses) if isinstance(header, dict) and isinstance(poses, list) else None
+    return fast if fast is not None else _ndjson_batch_checked(lines)
+
+
+def _ndjson_batch_checked(lines: list[bytes]) -> tuple[schemas.BatchRequest, FloatArray]:
+    """The schema path of an NDJSON batch (see :func:`_json_batch_checked`)."""
     try:
         header = json.loads(lines[0])
         poses = json.loads(b"[" + b",".join(lines[1:]) + b"]")
@@ -139,48 +189,23 @@ def _query_options(request: Request) -> dict[str, Any]:
 PARSERS = {JSON: _json_batch, NDJSON: _ndjson_batch, NPY: _npy_batch}
 
 
-async def batch_body(request: Request) -> tuple[schemas.BatchRequest, FloatArray]:
-    """The request's options and (N, 4, 4) poses, parsed and validated in a worker thread."""
+Parsed = tuple[schemas.BatchRequest, FloatArray, StageTimes]
+
+
+def _timed_parse(parser: Any, request: Request, body: bytes) -> Parsed:
+    times = StageTimes()
+    with times.stage("parse"):
+        options, poses = parser(request, body)
+    return options, poses, times
+
+
+async def batch_body(request: Request) -> Parsed:
+    """The request's options and (N, 4, 4) poses, parsed and validated in a worker thread (and how long it took)."""
     media_type = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
     parser = PARSERS.get(JSON if media_type.endswith("+json") else media_type)
     if parser is None:
         raise HTTPException(415, f"the body must be {', '.join(PARSERS)}, not {media_type or 'none'}")
-    return await run_in_threadpool(parser, request, await _read_body(request))
-
-
-def _results(answers: list[IKAnswer]) -> list[schemas.BatchResult]:
-    return [batch_result(answer) for answer in answers]
-
-
-def _ndjson_lines(results: list[schemas.BatchResult], per_chunk: int = 1000) -> Iterator[bytes]:
-    """One result per line, ``per_chunk`` lines per chunk (a sync iterator: Starlette runs it in a thread)."""
-    for start in range(0, len(results), per_chunk):
-        chunk = results[start : start + per_chunk]
-        yield "".join(r.model_dump_json(exclude_none=True) + "\n" for r in chunk).encode()
-
-
-def _npy_answer(model: ArmModel, answers: list[IKAnswer]) -> bytes:
-    """A structured array, one record per pose (NaN and zero branch signs where the status is not ``ok``)."""
-    dtype = [("status", "U11"), ("q", "<f8", (model.dof,)), ("phi", "<f8"), ("limit_margin", "<f8")]
-    dtype += [("position_error", "<f8"), ("orientation_error", "<f8")]
-    dtype += [("shoulder", "i1"), ("elbow", "i1"), ("wrist", "i1")]
-    out = np.zeros(len(answers), dtype=dtype)
-    out["status"] = [answer.status for answer in answers]
-    for name in ("q", "phi", "limit_margin", "position_error", "orientation_error"):
-        out[name] = np.nan
-    for row, answer in enumerate(answers):
-        if answer.status != "ok":
-            continue
-        best = answer.solutions[0]
-        out["q"][row] = best.q
-        out["phi"][row] = best.phi
-        out["limit_margin"][row] = best.limit_margin
-        out["position_error"][row] = best.position_error
-        out["orientation_error"][row] = best.orientation_error
-        out["shoulder"][row], out["elbow"][row], out["wrist"][row] = BRANCHES[best.branch]
-    buffer = io.BytesIO()
-    np.save(buffer, out, allow_pickle=False)
-    return buffer.getvalue()
+    return await run_in_threadpool(_timed_parse, parser, request, await _read_body(request))
 
 
 def wanted(request: Request) -> str:
@@ -217,6 +242,12 @@ _ANSWERS: dict[int | str, dict[str, Any]] = {
         "description": "JSON; or with Accept: application/x-ndjson one BatchResult per line (streamed); or with "
         "Accept: application/x-npy a structured array (status, q, phi, limit_margin, position_error, "
         "orientation_error, shoulder, elbow, wrist)",
+        "headers": {
+            "Server-Timing": {
+                "description": "wall and CPU ms of the stages: parse, parse-cpu, solve, solve-cpu, shape, shape-cpu",
+                "schema": {"type": "string"},
+            }
+        },
         "content": {
             NDJSON: {
                 "schema": {"type": "string"},
@@ -239,7 +270,7 @@ _ANSWERS: dict[int | str, dict[str, Any]] = {
 )
 def ik_batch(
     work: Annotated[Work, Depends(guarded("batch"))],  # first: a slot before the body is parsed
-    parsed: Annotated[tuple[schemas.BatchRequest, FloatArray], Depends(batch_body)],
+    parsed: Annotated[Parsed, Depends(batch_body)],
     http: Request,
 ) -> Response:
     """One result per pose: ``ok`` with the best solution, ``unreachable`` or ``infeasible`` with a detail.
@@ -248,18 +279,22 @@ def ik_batch(
     sequence of poses gives a continuous arm motion. At most ``SWIVEL_MAX_BATCH_POSES`` poses (default 10,000):
     more is a 413 ``too-large`` naming the cap (checked before the poses are validated). Large batches: send
     NDJSON (an options line, then a pose per line) or a ``.npy`` array (``?model=...``) and ask for NDJSON or
-    ``.npy`` back with ``Accept`` (see the request and answer media types).
+    ``.npy`` back with ``Accept`` (see the request and answer media types). The ``Server-Timing`` header gives
+    the wall and CPU milliseconds of the parse, the solve and the shaping of the answer (an NDJSON answer's lines
+    are written while it streams, after the header).
     """
-    request, poses = parsed
-    model = resolve_model(request.model)
-    require_srs(model)
-    objective = objective_of(request.objective)
-    answers = solve_ik_batch(model, poses, objective, sequence=request.sequence, deadline=work.deadline)
-    work.deadline.check()
+    request, poses, times = parsed
+    with times.stage("solve"):
+        model = resolve_model(request.model)
+        require_srs(model)
+        objective = objective_of(request.objective)
+        answers = solve_ik_batch(model, poses, objective, sequence=request.sequence, deadline=work.deadline)
+        work.deadline.check()
     answer = wanted(http)
-    if answer == NPY:
-        return Response(_npy_answer(model, answers), media_type=NPY)
-    results = _results(answers)
-    if answer == NDJSON:
-        return StreamingResponse(_ndjson_lines(results), media_type=NDJSON)
-    return json_response(schemas.BatchResponse(results=results))  # serialised here, in the worker thread
+    with times.stage("shape"):  # in the worker thread, not on the event loop
+        columns = columns_of(answers, model.dof, details=answer != NPY)
+        body = None if answer == NDJSON else npy_answer(columns) if answer == NPY else json_answer(columns)
+    headers = {"Server-Timing": times.header()}
+    if body is None:
+        return StreamingResponse(ndjson_chunks(columns), media_type=NDJSON, headers=headers)
+    return Response(body, media_type=answer, headers=headers)
