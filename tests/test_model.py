@@ -67,8 +67,9 @@ def test_a_model_is_a_chain():
 
     model = load_model("kuka-iiwa14")
     chain = model.chain
-    assert isinstance(chain, Chain) and chain is model.chain and chain.arm is model
-    assert chain.joint_names == tuple(model.joint_names) and chain.srs
+    assert isinstance(chain, Chain) and chain is model.chain and not hasattr(chain, "arm")  # no back-pointer
+    assert chain.joint_names == tuple(model.joint_names) and chain.srs is model.srs is not None
+    np.testing.assert_array_equal(chain.up, model.up)
     np.testing.assert_array_equal(chain.lower, model.lower)
     np.testing.assert_array_equal(chain.axes, np.tile([0.0, 0.0, 1.0], (7, 1)))
     q = np.array([0.3, -0.6, 0.4, -1.2, 0.5, 0.9, -0.2])

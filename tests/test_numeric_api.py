@@ -79,7 +79,7 @@ def test_franka_panda_inline_and_urdf(client):
     urdf = {"urdf": chain_urdf(chain_from_model(model)), "base_link": "base_link", "tip_link": "hand"}
     body = client.post(URL, json={"model": urdf, "pose": {"matrix": pose.tolist()}, "method": "ipopt"}).json()
     _check(model, body, pose)
-    assert body["solutions"][0]["phi"] is None
+    assert body["solutions"][0]["phi"] is not None  # a 7-joint chain has a phi, whether DH or URDF describes it
     # The closed-form routes answer the non-SRS Panda with the existing not-srs problem.
     assert_problem(
         client.post("/v1/ik", json={"model": FRANKA_PANDA_SPEC, "pose": {"matrix": pose.tolist()}}), 422, "not-srs"

@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swivel.errors import InvalidInputError
+from swivel.errors import InvalidInputError, InvalidModelError
+from swivel.kinematics.chain import Chain, as_chain
 from swivel.kinematics.kernels import forward_kinematics_batch
 from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
@@ -55,24 +56,29 @@ def _transform_points(frame: FloatArray, local: FloatArray) -> FloatArray:
     return np.asarray(frame[:, :3, :3] @ local + frame[:, :3, 3])
 
 
-def _run(model: ArmModel, q: FloatArray, frame_rows: np.ndarray) -> tuple[FloatArray, FloatArray]:
+def _run(model: ArmModel | Chain, q: FloatArray, frame_rows: np.ndarray) -> tuple[FloatArray, FloatArray]:
+    """Hand poses and the z-form joint frames ``frame_rows`` (coupled joints follow their couplings)."""
+    chain = as_chain(model)
     poses = np.empty((q.shape[0], 4, 4))
     frames = np.empty((q.shape[0], frame_rows.shape[0], 4, 4))
-    forward_kinematics_batch(
-        np.ascontiguousarray(q), model.fused_transforms, model.theta_offsets, frame_rows, poses, frames
-    )
+    q = np.ascontiguousarray(chain.driven(q))
+    forward_kinematics_batch(q, np.ascontiguousarray(chain.z_form), chain.offsets, frame_rows, poses, frames)
     return poses, frames
 
 
-def forward_kinematics(model: ArmModel, q: object) -> FKResult:
-    """Hand pose, arm points and swivel angle for joint values ``q`` [rad], shape (7,) or (N, 7)."""
-    configurations = as_configurations(q, model.dof)
-    pose, frames = _run(model, configurations, _POINT_FRAMES)
-    points = model.points
+def forward_kinematics(model: ArmModel | Chain, q: object) -> FKResult:
+    """Hand pose, arm points and swivel angle for joint values ``q`` [rad], shape (7,) or (N, 7), of a DH model or
+    any 7-joint chain."""
+    chain = as_chain(model)
+    points = chain.points
+    if points is None:
+        raise InvalidModelError(f"arm points and the swivel angle need a 7-joint chain, this one has {chain.dof}")
+    configurations = as_configurations(q, chain.dof)
+    pose, frames = _run(chain, configurations, _POINT_FRAMES)
     shoulder = _transform_points(frames[:, 0], points.shoulder_in_j2)
     elbow = _transform_points(frames[:, 1], points.elbow_in_j4)
     wrist = _transform_points(frames[:, 2], points.wrist_in_j6)
-    phi, defined, fallback = swivel_angle(shoulder, elbow, wrist, model.up, points.fallback)
+    phi, defined, fallback = swivel_angle(shoulder, elbow, wrist, chain.up, points.fallback)
     return FKResult(
         pose=pose,
         shoulder=shoulder,
@@ -85,7 +91,8 @@ def forward_kinematics(model: ArmModel, q: object) -> FKResult:
     )
 
 
-def joint_frames(model: ArmModel, q: object) -> FloatArray:
+def joint_frames(model: ArmModel | Chain, q: object) -> FloatArray:
     """Every joint frame ``transform_joint_i_to_world`` (z: joint i's axis) for joint values ``q`` [rad], shape (n,)
     or (N, n). Returns shape (N, n, 4, 4) [m]."""
-    return _run(model, as_configurations(q, model.dof), np.arange(model.dof, dtype=np.int64))[1]
+    chain = as_chain(model)
+    return _run(chain, as_configurations(q, chain.dof), np.arange(chain.dof, dtype=np.int64))[1]

@@ -190,28 +190,22 @@ class ArmModel:
 
         return chain_of(self)
 
-    @cached_property
+    @property
     def points(self) -> ChainPoints:
-        """Where the reported shoulder, elbow and wrist points sit in the chain."""
-        from swivel.kinematics.srs import chain_points
+        """Where the reported shoulder, elbow and wrist points sit: those of :attr:`chain` (7 joints)."""
+        points = self.chain.points
+        assert points is not None
+        return points
 
-        return chain_points(self)
-
-    @cached_property
+    @property
     def srs(self) -> SRSGeometry | None:
-        """Spherical-revolute-spherical geometry, or None if the chain is not SRS (see ``srs_problem``)."""
-        from swivel.kinematics.srs import srs_geometry
+        """The SRS geometry detected from :attr:`chain`'s axes, or None if it is not SRS (see ``srs_problem``)."""
+        return self.chain.srs
 
-        geometry, _ = srs_geometry(self)
-        return geometry
-
-    @cached_property
+    @property
     def srs_problem(self) -> str | None:
         """Why the chain is not SRS (None if it is)."""
-        from swivel.kinematics.srs import srs_geometry
-
-        _, problem = srs_geometry(self)
-        return problem
+        return self.chain.srs_problem
 
     def within_limits(self, q: FloatArray, tolerance: float = 0.0) -> np.ndarray:
         """Boolean mask (...,) of configurations inside every position and coupled limit (``tolerance`` [rad])."""

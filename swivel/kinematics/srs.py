@@ -1,5 +1,6 @@
-"""Geometry derived once per model: the shoulder, elbow and wrist points and, for SRS chains, the constants
-of the closed-form solver.
+"""Geometry derived once per chain (``swivel.kinematics.chain.Chain``) from its joint axes, whatever described
+it (DH rows or URDF): the shoulder, elbow and wrist points of a 7-joint chain and, for SRS chains, the
+constants of the closed-form solver. Everything is computed on the chain's ``z_form`` (every axis on +z).
 
 An SRS chain has joint axes 1-3 meeting in one point (the shoulder S) and axes 5-7 meeting in one point (the
 wrist W). The elbow point E is the foot of the perpendicular from S to joint axis 4. For such a chain the
@@ -20,7 +21,7 @@ from swivel.kinematics.rotations import FloatArray
 from swivel.kinematics.swivel_angle import fallback_reference
 
 if TYPE_CHECKING:
-    from swivel.kinematics.model import ArmModel
+    from swivel.kinematics.chain import Chain
 
 #: Relative tolerance (to the chain's size) for axes meeting and for non-degenerate geometry.
 RELATIVE_TOLERANCE = 1e-9
@@ -55,7 +56,9 @@ class ChainPoints:
 
 @dataclass(frozen=True)
 class SRSGeometry:
-    """Constants of the closed-form IK of an SRS chain (all positions in m)."""
+    """Constants of the closed-form IK of an SRS chain (all positions in m), a value the chain carries
+    (``chain.srs``): S, E, W in its frames, the segment lengths ``upper_arm`` and ``forearm``, the swivel
+    reference ``up`` and its fallback, and the z-form transforms ``fused`` the constants refer to."""
 
     shoulder: FloatArray  # S in the world
     shoulder_in_j3: FloatArray
@@ -74,6 +77,10 @@ class SRSGeometry:
     wrist_triple: TripleConstants
     f3: FloatArray  # fused transform between joint frames 3 and 4 (before Rz(t4))
     f7_inverse: FloatArray  # inverse of the last fused transform (hand -> joint frame 7)
+    fused: FloatArray  # the chain's z-form transforms G_0..G_7 (shape (8, 4, 4))
+    offsets: FloatArray  # joint offsets [rad], shape (7,)
+    up: FloatArray  # swivel reference direction (world, unit)
+    fallback: FloatArray  # reference used when SW is parallel to up (world, unit)
 
     @property
     def reach_rho(self) -> float:
@@ -109,9 +116,22 @@ def _nearest_point(origins: FloatArray, directions: FloatArray) -> tuple[FloatAr
     return point, float(max(distances))
 
 
-def _chain_scale(model: ArmModel) -> float:
-    lengths = [abs(j.a) + abs(j.d) for j in model.joints] + [float(np.linalg.norm(model.tool[:3, 3]))]
-    return max(sum(lengths), 1e-3)
+def _chain_scale(chain: Chain) -> float:
+    """Length scale [m] of the chain: the summed link offsets after the base (tolerances are relative to it)."""
+    return max(float(np.abs(chain.z_form[1:, :3, 3]).sum()), 1e-3)
+
+
+def frames_at_zero(chain: Chain) -> FloatArray:
+    """Joint frames (n, 4, 4) of the z-form at q = 0 (z: each joint's axis), by numpy products."""
+    fused, offsets = chain.z_form, chain.offsets
+    frames = np.empty((chain.dof, 4, 4))
+    transform = fused[0]
+    for i in range(chain.dof):
+        c, s = np.cos(offsets[i]), np.sin(offsets[i])
+        rz = np.array([[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+        frames[i] = transform @ rz
+        transform = frames[i] @ fused[i + 1]
+    return frames
 
 
 def _inverse(transform: FloatArray) -> FloatArray:
@@ -129,9 +149,9 @@ def _branch_sign(base: float, offset: float) -> float:
     return 1.0 if np.cos(base - offset) >= 0 else -1.0
 
 
-def chain_points(model: ArmModel) -> ChainPoints:
-    """Reported-point placement for any chain (see module docstring)."""
-    frames = model.joint_frames_at(np.zeros(model.dof))
+def chain_points(chain: Chain) -> ChainPoints:
+    """Reported-point placement for any 7-joint chain (see module docstring), in the z-form's joint frames."""
+    frames = frames_at_zero(chain)
     origins, axes = frames[:, :3, 3], frames[:, :3, 2]
     shoulder, _ = _nearest_point(origins[0:3], axes[0:3])
     wrist, _ = _nearest_point(origins[4:7], axes[4:7])
@@ -140,11 +160,11 @@ def chain_points(model: ArmModel) -> ChainPoints:
         shoulder_in_j2=_to_local(frames[1], shoulder),
         elbow_in_j4=_to_local(frames[3], elbow),
         wrist_in_j6=_to_local(frames[5], wrist),
-        fallback=fallback_reference(model.up),
+        fallback=fallback_reference(chain.up),
     )
 
 
-def _triple(model: ArmModel, first: int, fused: FloatArray, tol: float) -> TripleConstants | str:
+def _triple(chain: Chain, first: int, fused: FloatArray, tol: float) -> TripleConstants | str:
     """Constants of joints first..first+2 (0-based), or the reason they are not a spherical triple."""
     p0 = fused[first][:3, :3]
     p1 = fused[first + 1][:3, :3]
@@ -164,15 +184,19 @@ def _triple(model: ArmModel, first: int, fused: FloatArray, tol: float) -> Tripl
         rho=rho,
         base=base,
         delta=float(w[2] * v[2]),
-        branch_sign=_branch_sign(base, model.joints[first + 1].theta_offset),
+        branch_sign=_branch_sign(base, float(chain.offsets[first + 1])),
     )
 
 
-def srs_geometry(model: ArmModel) -> tuple[SRSGeometry | None, str | None]:
-    """SRS constants of ``model``, or ``(None, reason)`` if the chain is not SRS."""
-    scale = _chain_scale(model)
+def srs_geometry(chain: Chain) -> tuple[SRSGeometry | None, str | None]:
+    """SRS constants of ``chain``, or ``(None, reason)`` if the chain is not SRS."""
+    if chain.dof != 7:
+        return None, f"an SRS chain has 7 joints, this one has {chain.dof}"
+    if chain.couplings:
+        return None, "the chain has coupled joints"
+    scale = _chain_scale(chain)
     tol = RELATIVE_TOLERANCE * scale
-    frames = model.joint_frames_at(np.zeros(model.dof))
+    frames = frames_at_zero(chain)
     origins, axes = frames[:, :3, 3], frames[:, :3, 2]
     shoulder, shoulder_miss = _nearest_point(origins[0:3], axes[0:3])
     if shoulder_miss > tol:
@@ -180,9 +204,9 @@ def srs_geometry(model: ArmModel) -> tuple[SRSGeometry | None, str | None]:
     wrist, wrist_miss = _nearest_point(origins[4:7], axes[4:7])
     if wrist_miss > tol:
         return None, f"wrist axes 5-7 do not meet in a point (closest approach {wrist_miss:.3g} m)"
-    fused = model.fused_transforms
-    shoulder_triple = _triple(model, 0, fused, RELATIVE_TOLERANCE)
-    wrist_triple = _triple(model, 4, fused, RELATIVE_TOLERANCE)
+    fused = chain.z_form
+    shoulder_triple = _triple(chain, 0, fused, RELATIVE_TOLERANCE)
+    wrist_triple = _triple(chain, 4, fused, RELATIVE_TOLERANCE)
     for triple in (shoulder_triple, wrist_triple):
         if isinstance(triple, str):
             return None, triple
@@ -208,7 +232,7 @@ def srs_geometry(model: ArmModel) -> tuple[SRSGeometry | None, str | None]:
     if np.hypot(reach_b, reach_c) < tol * scale:
         return None, "the elbow joint does not change the shoulder-wrist distance"
     reach_base = float(np.arctan2(reach_c, reach_b))
-    elbow_branch_sign = _branch_sign(reach_base, model.joints[3].theta_offset)
+    elbow_branch_sign = _branch_sign(reach_base, float(chain.offsets[3]))
 
     # Orientation of the SEW plane normal relative to axis 4 on the +elbow branch (used when SEW is flat).
     t4 = reach_base + elbow_branch_sign * 0.5
@@ -235,5 +259,9 @@ def srs_geometry(model: ArmModel) -> tuple[SRSGeometry | None, str | None]:
         wrist_triple=wrist_triple,
         f3=f3,
         f7_inverse=_inverse(fused[7]),
+        fused=fused,
+        offsets=chain.offsets,
+        up=chain.up,
+        fallback=fallback_reference(chain.up),
     )
     return geometry, None

@@ -24,6 +24,7 @@ import numpy as np
 
 from swivel.errors import InvalidInputError, NotSRSError, UnreachableError
 from swivel.kinematics.angles import LIMIT_TOLERANCE, half_ranges, limit_centres, wrap_to_pi
+from swivel.kinematics.chain import Chain, as_chain
 from swivel.kinematics.model import ArmModel, coupled_inside
 from swivel.kinematics.rotations import FloatArray
 from swivel.kinematics.srs import SRSGeometry
@@ -71,9 +72,9 @@ class ClosedFormIK:
     phi: FloatArray
 
 
-def require_srs(model: ArmModel) -> SRSGeometry:
-    """The model's SRS geometry, or NotSRSError saying why the closed form does not apply."""
-    geometry = model.srs
+def require_srs(model: ArmModel | Chain) -> SRSGeometry:
+    """The model's SRS geometry (detected from its chain), or NotSRSError saying why the closed form does not apply."""
+    geometry = as_chain(model).srs
     if geometry is None:
         raise NotSRSError(
             f"model {model.name!r} is not spherical-revolute-spherical ({model.srs_problem}); "
@@ -82,7 +83,7 @@ def require_srs(model: ArmModel) -> SRSGeometry:
     return geometry
 
 
-def _limit_centres(model: ArmModel) -> tuple[FloatArray, FloatArray]:
+def _limit_centres(model: Chain) -> tuple[FloatArray, FloatArray]:
     """Centre and half-width [rad] of each joint's limits; unlimited joints count as a full circle."""
     return limit_centres(model.lower, model.upper), half_ranges(model.lower, model.upper)
 
@@ -90,9 +91,13 @@ def _limit_centres(model: ArmModel) -> tuple[FloatArray, FloatArray]:
 KernelModel = tuple[FloatArray, ...]
 
 
+def kernel_constants(model: ArmModel | Chain) -> KernelModel:
+    """Pack ``model``'s SRS geometry for the compiled kernels (once per chain; layout in ``closed_form_kernel``)."""
+    return _kernel_constants(as_chain(model))
+
+
 @lru_cache(maxsize=512)
-def kernel_constants(model: ArmModel) -> KernelModel:
-    """Pack ``model``'s SRS geometry for the compiled kernels (once per model; layout in ``closed_form_kernel``)."""
+def _kernel_constants(model: Chain) -> KernelModel:
     g = require_srs(model)
     centre, half = _limit_centres(model)
     triples = (g.shoulder_triple, g.wrist_triple)
@@ -105,17 +110,17 @@ def kernel_constants(model: ArmModel) -> KernelModel:
                 g.axis4_in_j3,
                 g.wrist_in_j4,
                 g.wrist_in_j7,
-                model.up,
-                model.points.fallback,
+                g.up,
+                g.fallback,
             ]
         ),
         np.ascontiguousarray(g.f3),
         np.ascontiguousarray(g.f7_inverse),
-        np.ascontiguousarray(model.fused_transforms),
+        np.ascontiguousarray(g.fused),
         np.stack([np.stack([t.p0, t.p1, t.p2]) for t in triples]),
         np.array([g.reach_a, g.reach_b, g.reach_c, g.elbow_branch_sign, g.elbow_normal_sign]),
         np.array([[t.rho, t.base, t.delta, t.branch_sign, np.cos(t.base), np.sin(t.base)] for t in triples]),
-        np.stack([model.theta_offsets, model.lower, model.upper, centre, half]),
+        np.stack([g.offsets, model.lower, model.upper, centre, half]),
         np.array(
             [
                 REACH_TOLERANCE,
@@ -129,7 +134,7 @@ def kernel_constants(model: ArmModel) -> KernelModel:
     )
 
 
-def solve_at_phi(model: ArmModel, poses: FloatArray, phi: FloatArray) -> ClosedFormIK:
+def solve_at_phi(model: ArmModel | Chain, poses: FloatArray, phi: FloatArray) -> ClosedFormIK:
     """All eight closed-form solutions for hand poses (N, 4, 4) at swivel angles ``phi`` (N,) [rad].
 
     Poses are ``transform_hand_to_world`` with exact rotations (see :func:`swivel.pose_from_matrix`).
@@ -192,7 +197,7 @@ class ReachResult(Protocol):
     def reach_excess(self) -> FloatArray: ...
 
 
-def check_reachable(model: ArmModel, result: ReachResult, row: int = 0) -> None:
+def check_reachable(model: ArmModel | Chain, result: ReachResult, row: int = 0) -> None:
     """Raise UnreachableError (with the distance [m] outside the workspace) if pose ``row`` is unreachable."""
     if result.reachable[row]:
         return

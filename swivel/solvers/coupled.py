@@ -27,6 +27,7 @@ import numpy as np
 
 from swivel.errors import InvalidModelError
 from swivel.kinematics.angles import LIMIT_TOLERANCE
+from swivel.kinematics.chain import Chain, as_chain
 from swivel.kinematics.model import ArmModel, CoupledLimit, coupled_inside
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.closed_form import require_srs
@@ -81,7 +82,7 @@ def _rot_z(t: FloatArray) -> FloatArray:
     return out
 
 
-def _form(model: ArmModel, limit: CoupledLimit) -> CoupledForm:
+def _form(model: ArmModel | Chain, limit: CoupledLimit) -> CoupledForm:
     c = np.asarray(limit.coefficients, dtype=float)
     used = np.flatnonzero(c)
     supported = [(0, 2), (4, 6)]
@@ -92,11 +93,11 @@ def _form(model: ArmModel, limit: CoupledLimit) -> CoupledForm:
             f"joints 5 and 7 (the outer joints of a spherical triple), got {c.tolist()}"
         )
     for j in pair:
-        joint = model.joints[j]
-        if not (np.isfinite(joint.lower) and np.isfinite(joint.upper) and joint.upper - joint.lower <= 2 * np.pi):
+        lower, upper = float(model.lower[j]), float(model.upper[j])
+        if not (np.isfinite(lower) and np.isfinite(upper) and upper - lower <= 2 * np.pi):
             raise InvalidModelError(
-                f"coupled limit {limit.name!r}: joint {j + 1} ({joint.name}) needs finite limits at most a turn "
-                "apart (they fix which value of the angle the combination adds)"
+                f"coupled limit {limit.name!r}: joint {j + 1} ({model.joint_names[j]}) needs finite limits at most a "
+                "turn apart (they fix which value of the angle the combination adds)"
             )
     geometry = require_srs(model)
     triple = 0 if pair[0] == 0 else 1
@@ -116,13 +117,13 @@ def _form(model: ArmModel, limit: CoupledLimit) -> CoupledForm:
 
 
 @lru_cache(maxsize=512)
-def coupled_forms(model: ArmModel) -> tuple[CoupledForm, ...]:
+def coupled_forms(model: ArmModel | Chain) -> tuple[CoupledForm, ...]:
     """The exact forms of ``model``'s coupled limits (InvalidModelError for a combination without one)."""
     return tuple(_form(model, limit) for limit in model.coupled_limits)
 
 
 @lru_cache(maxsize=512)
-def coupled_table(model: ArmModel) -> FloatArray:
+def coupled_table(model: ArmModel | Chain) -> FloatArray:
     """The kernels' table of ``model``'s coupled limits, shape (L, COUPLED_COLUMNS) (layout in ``coupled_kernel``).
 
     Raises:
@@ -131,7 +132,7 @@ def coupled_table(model: ArmModel) -> FloatArray:
     table = np.zeros((len(model.coupled_limits), COUPLED_COLUMNS))
     for k, form in enumerate(coupled_forms(model)):
         table[k, C_TRIPLE], table[k, C_FIRST_SIGN], table[k, C_PAIR_SIGN] = form.triple, form.c1, form.sign
-        table[k, C_PHASE] = form.phase_at(0.0, model.theta_offsets)
+        table[k, C_PHASE] = form.phase_at(0.0, as_chain(model).offsets)
         table[k, C_LOWER], table[k, C_UPPER], table[k, C_HALF] = form.limit.lower, form.limit.upper, form.limit.half
     table.flags.writeable = False
     return table

@@ -28,6 +28,7 @@ import numpy as np
 
 from swivel.deadline import Deadline, check
 from swivel.errors import InvalidInputError
+from swivel.kinematics.chain import Chain
 from swivel.kinematics.limit_check import describe, violations
 from swivel.kinematics.model import MAX_ANGLE, ArmModel
 from swivel.kinematics.pose import MAX_POSITION
@@ -170,7 +171,7 @@ _TERM_CODES = (OBJECTIVE_MAX_MARGIN, OBJECTIVE_CLOSEST_PHI, OBJECTIVE_CLOSEST_Q)
 
 
 def _kernel_objective(
-    model: ArmModel, poses: FloatArray, objective: Objective
+    model: ArmModel | Chain, poses: FloatArray, objective: Objective
 ) -> tuple[int, FloatArray, FloatArray, FloatArray, FloatArray]:
     """The kernels' objective code, term weights (3,), phi0 (N,), q_ref (N, 7) and q_weights (7,).
 
@@ -187,6 +188,8 @@ def _kernel_objective(
     code = _TERM_CODES[terms[0]] if len(terms) == 1 else OBJECTIVE_WEIGHTED
     phi0 = np.zeros(n)
     if objective.kind == "natural" or (objective.kind == "weighted" and objective.natural):
+        if isinstance(model, Chain):
+            raise InvalidInputError("the natural objective needs a DH arm model (its id names the arm's side)")
         phi0 = natural_phi(model, poses, objective.head)
     elif objective.phi is not None:
         phi0 = np.full(n, float(objective.phi))
@@ -200,7 +203,7 @@ RESOLVE_CHUNK = 256
 
 
 def resolve(
-    model: ArmModel,
+    model: ArmModel | Chain,
     poses: FloatArray,
     objective: Objective | None = None,
     sequence: bool = False,
@@ -241,7 +244,7 @@ def resolve(
 
 
 def _resolve(
-    model: ArmModel, poses: FloatArray, objective: Objective, sequence: bool, previous: FloatArray | None
+    model: ArmModel | Chain, poses: FloatArray, objective: Objective, sequence: bool, previous: FloatArray | None
 ) -> Resolution:
     """One kernel call; ``previous``: the answer before these poses in a sequence (None: none)."""
     constants = (*kernel_constants(model), coupled_table(model))
@@ -302,7 +305,7 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees:
     """Why pose ``row`` is infeasible: the joints whose limits exclude every phi, and the closest alternative
     (its phi in degrees if ``degrees``, else radians)."""
     blocked = [j for j in range(model.dof) if not resolution.joint_ever_within[row, j]]
-    names = [f"joint {j + 1} ({model.joints[j].name})" for j in blocked]
+    names = [f"joint {j + 1} ({model.joint_names[j]})" for j in blocked]
     if resolution.coupled_ever_within is not None:
         names += [
             f"coupled limit {limit.name} ({_combination(limit.coefficients)})"

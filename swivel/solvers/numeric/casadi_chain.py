@@ -13,6 +13,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
+from swivel.kinematics.chain import axis_frames, require_uncoupled
 from swivel.kinematics.rotations import axis_rotation_entries
 from swivel.solvers.numeric.chain import Chain
 
@@ -26,7 +27,7 @@ class CasadiChain:
         jacobian: ``q -> J (6 x n)``: rows 0-2 map joint rates to the hand's linear velocity [m/s], rows 3-5 to
             its angular velocity [rad/s], both in the world frame.
         fk_jacobian: ``q -> (transform_hand_to_world, J)`` in one call (one Python round trip per Newton step).
-        arm_points: For DH models, ``q -> (shoulder, elbow, wrist)`` [m] in the world (the points the swivel
+        arm_points: For 7-joint chains, ``q -> (shoulder, elbow, wrist)`` [m] in the world (the points the swivel
             angle is defined by, see ``swivel.kinematics.srs``); None for other chains.
     """
 
@@ -89,7 +90,8 @@ def symbolic_rotation_vector(rotation: ca.SX) -> ca.SX:
 
 @lru_cache(maxsize=128)
 def casadi_chain(chain: Chain) -> CasadiChain:
-    """Build (once per chain) the FK, Jacobian and arm-point functions."""
+    """Build (once per chain) the FK, Jacobian and arm-point functions (InvalidModelError for coupled joints)."""
+    require_uncoupled(chain, "numeric (IPOPT, Newton)")
     q = ca.SX.sym("q", chain.dof)
     frames, hand = symbolic_frames(chain, q)
     fk = ca.Function("fk", [q], [hand], ["q"], ["transform_hand_to_world"])
@@ -101,19 +103,22 @@ def casadi_chain(chain: Chain) -> CasadiChain:
     jacobian = ca.Function("jacobian", [q], [ca.horzcat(*columns)], ["q"], ["J"])
     fk_jacobian = ca.Function("fk_jacobian", [q], [hand, ca.horzcat(*columns)], ["q"], ["transform_hand_to_world", "J"])
     arm_points = None
-    if chain.arm is not None:
-        points = chain.arm.points
+    points = chain.points
+    if points is not None:
+        # The points are placed in the z-form's joint frames, which are the chain's frames times A_i.
+        z_frames = axis_frames(chain.axes)
 
-        def world(frame: ca.SX, local: np.ndarray) -> ca.SX:
+        def world(frame: ca.SX, joint: int, local: np.ndarray) -> ca.SX:
+            local = local if z_frames is None else z_frames[joint] @ local
             return frame[:3, :3] @ ca.DM(local) + frame[:3, 3]
 
         arm_points = ca.Function(
             "arm_points",
             [q],
             [
-                world(frames[1], points.shoulder_in_j2),
-                world(frames[3], points.elbow_in_j4),
-                world(frames[5], points.wrist_in_j6),
+                world(frames[1], 1, points.shoulder_in_j2),
+                world(frames[3], 3, points.elbow_in_j4),
+                world(frames[5], 5, points.wrist_in_j6),
             ],
             ["q"],
             ["shoulder", "elbow", "wrist"],

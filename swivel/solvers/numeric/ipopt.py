@@ -108,17 +108,17 @@ def prepare(chain: Chain) -> None:
     problem(chain, "axis")
     seeds = np.tile(chain.centre(), (2, 1))  # compiles (or loads) the Newton kernel
     damped_newton_batch(chain, chain_forward(chain, seeds[0]), seeds, 1.0, 1.0, 1e-6, 1e-6)
-    if chain.arm is not None:
-        forward_kinematics(chain.arm, chain.centre())
-        if chain.srs:
+    if chain.points is not None:
+        forward_kinematics(chain, chain.centre())
+        if chain.srs is not None:
             problem(chain, "phi")
             problem(chain, "axis_phi")
             from swivel.solvers.closed_form import solve_at_phi
             from swivel.solvers.redundancy import resolve
 
-            pose = forward_kinematics(chain.arm, chain.centre()).pose
-            solve_at_phi(chain.arm, pose, np.zeros(1))
-            resolve(chain.arm, pose)
+            pose = forward_kinematics(chain, chain.centre()).pose
+            solve_at_phi(chain, pose, np.zeros(1))
+            resolve(chain, pose)
 
 
 def warm_up(chain: Chain) -> None:
@@ -142,11 +142,11 @@ def _phi_ok(phi: float | None, spec: IpoptIKInput) -> bool:
 
 
 def _reached(chain: Chain, q: FloatArray) -> tuple[FloatArray, float | None]:
-    """The hand pose at ``q`` from Swivel's own FK (compiled DH FK, which also gives phi; numpy for URDF chains),
-    independent of the CasADi graph that produced ``q``."""
-    if chain.arm is None:
+    """The hand pose at ``q`` from Swivel's own FK (the compiled FK, which also gives phi, for 7-joint chains; numpy
+    for the others), independent of the CasADi graph that produced ``q``."""
+    if chain.points is None:
         return chain_forward(chain, q), None
-    fk = forward_kinematics(chain.arm, q)
+    fk = forward_kinematics(chain, q)
     return fk.pose[0], (float(fk.phi[0]) if fk.phi_defined[0] else None)
 
 

@@ -126,7 +126,7 @@ class IpoptIKInput:
         reference = None if self.reference_q is None else validated_q(chain, self.reference_q, "reference_q")
         if self.reference_weight > 0 and reference is None and q0 is None:
             raise InvalidInputError("reference_weight needs reference_q (or q0)")
-        if (self.phi is not None or self.phi_interval is not None) and not chain.srs:
+        if (self.phi is not None or self.phi_interval is not None) and chain.srs is None:
             raise NotSRSError(f"chain {chain.name!r} is not SRS: a swivel-angle target does not apply")
         if self.phi is not None and self.phi_interval is not None:
             raise InvalidInputError("give phi or phi_interval, not both")

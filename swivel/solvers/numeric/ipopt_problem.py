@@ -134,11 +134,11 @@ def _phi_constraint(chain: Chain, q: ca.SX, fields: dict[str, ca.SX]) -> ca.SX:
     """sin and cos of (phi - phi_c), phi as in ``swivel.kinematics.swivel_angle`` (without its fallback
     reference for SW parallel to up: such solutions are checked afterwards with the exact convention)."""
     points = casadi_chain(chain).arm_points
-    assert chain.arm is not None and points is not None
+    assert points is not None
     shoulder, elbow, wrist = points(q)
     m = wrist - shoulder
     m = m / ca.norm_2(m)
-    up = ca.DM(chain.arm.up)
+    up = ca.DM(chain.up)
     k = up - ca.dot(m, up) * m
     se = elbow - shoulder
     perpendicular = se - ca.dot(se, m) * m

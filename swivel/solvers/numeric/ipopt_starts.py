@@ -25,16 +25,14 @@ def _closed_form_starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) ->
     from swivel.solvers.closed_form import solve_at_phi
     from swivel.solvers.redundancy import resolve
 
-    arm = chain.arm
-    assert arm is not None
     phi = spec.phi
     if phi is None and spec.phi_interval is not None:
         phi = 0.5 * (spec.phi_interval[0] + spec.phi_interval[1])
     if phi is not None:
-        result = solve_at_phi(arm, target[None], np.array([phi]))
+        result = solve_at_phi(chain, target[None], np.array([phi]))
         order = np.argsort(~result.within_limits[0], kind="stable")  # branches inside the limits first
         return [result.q[0, b] for b in order]
-    resolution = resolve(arm, target[None])
+    resolution = resolve(chain, target[None])
     ranked = resolution.ranked_branches(0)
     if ranked:
         return [resolution.best_q[0, b] for b in ranked]
@@ -48,7 +46,7 @@ def starts(chain: Chain, target: FloatArray, spec: IpoptIKInput) -> Iterator[tup
     def all_starts() -> Iterator[tuple[StartKind, FloatArray]]:
         if spec.q0 is not None:
             yield "q0", spec.q0
-        if chain.srs and spec.closed_form_start:
+        if chain.srs is not None and spec.closed_form_start:
             closed_q = _closed_form_starts(chain, target, spec)
             closed = list(wrap_into_limits(chain, np.array(closed_q))) if closed_q else []
             q0 = spec.q0

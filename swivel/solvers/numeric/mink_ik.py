@@ -248,9 +248,9 @@ def solve_mink(
 
 
 def _phi(chain: Chain, q: FloatArray) -> float | None:
-    if chain.arm is None:
+    if chain.points is None:
         return None
     from swivel.kinematics.fk import forward_kinematics
 
-    fk = forward_kinematics(chain.arm, q)
+    fk = forward_kinematics(chain, q)
     return float(fk.phi[0]) if fk.phi_defined[0] else None

@@ -13,6 +13,7 @@ from functools import lru_cache
 import mujoco
 import numpy as np
 
+from swivel.kinematics.chain import require_uncoupled
 from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
 from swivel.solvers.numeric.chain import Chain, axis_rotation
 
@@ -61,6 +62,7 @@ def chain_mjcf(chain: Chain) -> str:
 @lru_cache(maxsize=128)
 def mujoco_model(chain: Chain) -> mujoco.MjModel:
     """The compiled MuJoCo model of ``chain`` (once per chain; read-only, shared across threads)."""
+    require_uncoupled(chain, "mink")
     return mujoco.MjModel.from_xml_string(chain_mjcf(chain))
 
 

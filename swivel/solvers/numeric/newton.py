@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from swivel.kinematics.chain import require_uncoupled
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.casadi_chain import casadi_chain
 from swivel.solvers.numeric.chain import Chain, rotation_vector
@@ -93,6 +94,7 @@ def damped_newton_batch(
         step when that helped; starts after the winner are not stepped and come back clipped into the limits);
         the steps taken on the winner.
     """
+    require_uncoupled(chain, "Newton")
     seeds = np.ascontiguousarray(q0, dtype=float)
     best_q = np.clip(seeds, chain.lower, chain.upper)  # seeds after the winner are not visited: they stay as given
     index, steps = newton_batch(
