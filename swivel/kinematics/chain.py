@@ -265,9 +265,9 @@ def chain_forward_batch(chain: Chain, q: FloatArray) -> FloatArray:
     """``transform_hand_to_world`` (N, 4, 4) [m] for configurations ``q`` (N, n) [rad].
 
     The one definition of forward kinematics, ``F_0 R(a_1, q_1 + o_1) F_1 ... R(a_n, q_n + o_n) F_n``; the
-    compiled kernels (``swivel.kinematics.kernels.chain_pose`` for DH chains, the Newton kernel) and the CasADi
-    graph (``swivel.solvers.numeric.casadi_chain``) are tested against it (``tests/test_fk_forms.py``). Coupled
-    joints follow their couplings."""
+    compiled kernels (``swivel.kinematics.kernels.chain_pose`` on any chain's :attr:`Chain.z_form`, the Newton
+    kernel) and the CasADi graph (``swivel.solvers.numeric.casadi_chain``) are tested against it
+    (``tests/test_fk_forms.py``). Coupled joints follow their couplings."""
     q = chain.driven(q)
     transform = np.broadcast_to(chain.fixed[0], (q.shape[0], 4, 4))
     for i in range(chain.dof):

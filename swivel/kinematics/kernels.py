@@ -11,10 +11,12 @@ import math
 import numpy as np
 from numba import njit
 
-from swivel.kinematics.rotations import axis_rotation_entries
+from swivel.kinematics.rotations import axis_rotation_entries, rotation_angle_of_parts
 
 #: Rodrigues' formula compiled (the definition is ``swivel.kinematics.rotations.axis_rotation_entries``).
 axis_rotation_kernel = njit(cache=True, inline="always")(axis_rotation_entries)
+#: The rotation angle compiled (the definition is ``swivel.kinematics.rotations.rotation_angle_of_parts``).
+rotation_angle_kernel = njit(cache=True, inline="always")(rotation_angle_of_parts)
 
 # ----------------------------------------------------------------------------------------- 3-vectors
 
@@ -132,10 +134,6 @@ def forward_kinematics_batch(q, fused, offsets, frame_rows, poses, frames):
 
 @njit(cache=True, inline="always")
 def rotation_angle(a, b, r):
-    """Angle [rad] of a^T b for 3x3 rotations (atan2 of the skew part and the trace: accurate near 0).
-
-    ``r`` is a 3x3 work buffer.
-    """
+    """Angle [rad] of a^T b for 3x3 rotations (``rotation_angle_of_parts``). ``r`` is a 3x3 work buffer."""
     matmul3_tn(a, b, r)
-    sx, sy, sz = r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]
-    return math.atan2(0.5 * math.sqrt(sx * sx + sy * sy + sz * sz), 0.5 * (r[0, 0] + r[1, 1] + r[2, 2] - 1.0))
+    return rotation_angle_kernel(r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1], r[0, 0] + r[1, 1] + r[2, 2])

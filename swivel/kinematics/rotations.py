@@ -79,14 +79,22 @@ def matrix_to_quaternion(rotation: FloatArray) -> FloatArray:
     return q.reshape(*r.shape[:-2], 4)
 
 
+def rotation_angle_of_parts(sx: Any, sy: Any, sz: Any, trace: Any) -> Any:
+    """The angle [rad] of a rotation R from its skew part ``(R21 - R12, R02 - R20, R10 - R01)`` and its trace:
+    ``atan2(|s| / 2, (trace - 1) / 2)``, accurate near 0 and pi (arccos of the trace alone loses half the digits
+    near 0). The one definition of a rotation angle: numpy arrays give batches (:func:`rotation_angle`) and
+    ``swivel.kinematics.kernels`` compiles it for the numba kernels."""
+    return np.arctan2(0.5 * np.sqrt(sx * sx + sy * sy + sz * sz), 0.5 * (trace - 1.0))
+
+
 def rotation_angle(start: FloatArray, end: FloatArray) -> FloatArray:
-    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3): atan2 of the sine and cosine
-    parts, accurate near 0 and pi (arccos of the trace alone loses half the digits near 0)."""
-    relative = np.einsum("...ji,...jk->...ik", start, end)
-    cosine = (np.trace(relative, axis1=-2, axis2=-1) - 1) / 2
-    skew = relative - np.swapaxes(relative, -1, -2)
-    sine = np.sqrt(skew[..., 0, 1] ** 2 + skew[..., 0, 2] ** 2 + skew[..., 1, 2] ** 2) / 2
-    angle: FloatArray = np.arctan2(sine, cosine)
+    """Angle [rad] of the rotation from each ``start`` to each ``end`` (..., 3, 3), in [0, pi]: the angle of
+    ``start^T end`` (:func:`rotation_angle_of_parts`)."""
+    r = np.einsum("...ji,...jk->...ik", start, end)
+    trace = r[..., 0, 0] + r[..., 1, 1] + r[..., 2, 2]
+    angle: FloatArray = rotation_angle_of_parts(
+        r[..., 2, 1] - r[..., 1, 2], r[..., 0, 2] - r[..., 2, 0], r[..., 1, 0] - r[..., 0, 1], trace
+    )
     return angle
 
 

@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from swivel.errors import InvalidInputError
-from swivel.kinematics.rotations import FloatArray
+from swivel.kinematics.rotations import FloatArray, rotation_angle
 
 
 @dataclass(frozen=True)
@@ -126,9 +126,7 @@ def angle_step_pairs(rotation: FloatArray, min_angle: float, step: int | None = 
     pairs = []
     i = 0
     while i < frames - 1:
-        relative = rotation[i + 1 :] @ rotation[i].T
-        cosine = np.clip((np.trace(relative, axis1=1, axis2=2) - 1) / 2, -1, 1)
-        far = np.flatnonzero(np.arccos(cosine) >= min_angle)
+        far = np.flatnonzero(rotation_angle(rotation[i], rotation[i + 1 :]) >= min_angle)
         if far.size == 0:
             break
         j = i + 1 + int(far[0])

@@ -10,7 +10,7 @@ import math
 import numpy as np
 from numba import njit
 
-from swivel.kinematics.kernels import axis_rotation_kernel
+from swivel.kinematics.kernels import axis_rotation_kernel, rotation_angle_kernel
 
 
 @njit(cache=True, nogil=True)
@@ -74,7 +74,7 @@ def _rotation_error(target, transform, out):
     sz = 0.5 * (m[1, 0] - m[0, 1])
     sine = math.sqrt(sx * sx + sy * sy + sz * sz)
     cosine = 0.5 * (m[0, 0] + m[1, 1] + m[2, 2] - 1.0)
-    angle = math.atan2(sine, cosine)
+    angle = rotation_angle_kernel(m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1], m[0, 0] + m[1, 1] + m[2, 2])
     if sine >= 1e-9:
         factor = angle / sine
         out[0], out[1], out[2] = sx * factor, sy * factor, sz * factor
