@@ -43,7 +43,7 @@ def test_position_only_and_unreachable():
     model = load_model("kuka-iiwa14")
     chain = chain_from_model(model)
     pose = forward_kinematics(model, np.full(7, 0.3)).pose[0]
-    result = solve_mink(chain, pose, MinkIKInput(orientation_cost=0.0))
+    result = solve_mink(chain, pose, MinkIKInput(orientation_weight=0.0))
     assert result.converged and result.solutions[0].position_error <= 1e-6
     far = np.eye(4)
     far[:3, 3] = [2.0, 0.0, 0.4]

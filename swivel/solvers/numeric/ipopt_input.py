@@ -11,6 +11,7 @@ import numpy as np
 from swivel.errors import InvalidInputError, NotSRSError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain, validated_q
+from swivel.solvers.numeric.options import PoseOptions, check_non_negative, check_positive
 from swivel.solvers.numeric.result import AxisFrame
 
 #: Which NLP a request needs: the full pose or per-axis boxes, each with or without a swivel-angle constraint.
@@ -56,21 +57,17 @@ class AxisTolerance:
 
 
 @dataclass(frozen=True)
-class IpoptIKInput:
+class IpoptIKInput(PoseOptions):
     """What to solve for (all optional but the target, which is passed separately).
 
     Attributes:
-        q0: Initial guess [rad], tried first.
-        position_weight: w_p [1/m^2].
-        orientation_weight: w_o; 0 means position only (orientation is then neither optimised nor checked).
+        q0, position_weight, orientation_weight, position_tolerance, orientation_tolerance, max_time: As in
+            :class:`~swivel.solvers.numeric.options.PoseOptions` (max_time: all starts).
         reference_q: q_ref [rad] of the reference term.
         reference_weight: w_ref [1/rad^2] (0: off).
         margin_weight: w_margin (0: off): pulls joints toward the middle of their limits.
         phi: Swivel-angle target [rad] (SRS models only), honoured as an equality constraint.
         phi_interval: ``(lo, hi)`` [rad], lo <= hi, hi - lo <= 2 pi: phi must lie in it (SRS models only).
-        position_tolerance: Success threshold on |p - p*| [m].
-        orientation_tolerance: Success threshold on the rotation angle [rad] (and on the phi error [rad]).
-        max_time: Deadline for the whole solve [s] (all starts).
         starts: Largest number of starts (q0 and closed-form starts included).
         seed: Seed of the random starts (deterministic for a given seed).
         all_solutions: Run every start and return every distinct solution instead of the first.
@@ -82,17 +79,11 @@ class IpoptIKInput:
             full-pose tolerance then do not apply (the scalar tolerances are the boxes' defaults).
     """
 
-    q0: FloatArray | None = None
-    position_weight: float = 1.0
-    orientation_weight: float = 1.0
     reference_q: FloatArray | None = None
     reference_weight: float = 0.0
     margin_weight: float = 0.0
     phi: float | None = None
     phi_interval: tuple[float, float] | None = None
-    position_tolerance: float = 1e-6
-    orientation_tolerance: float = 1e-6
-    max_time: float = 1.0
     starts: int = 32
     seed: int = 0
     all_solutions: bool = False
@@ -102,24 +93,10 @@ class IpoptIKInput:
 
     def validated(self, chain: Chain) -> IpoptIKInput:
         """This input checked against ``chain`` (InvalidInputError / NotSRSError with a precise message)."""
-        scalars = {
-            "position_weight": self.position_weight,
-            "orientation_weight": self.orientation_weight,
-            "reference_weight": self.reference_weight,
-            "margin_weight": self.margin_weight,
-        }
-        for name, value in scalars.items():
-            if not (np.isfinite(value) and value >= 0):
-                raise InvalidInputError(f"{name} must be finite and >= 0, got {value}")
+        check_non_negative(self, ("position_weight", "orientation_weight", "reference_weight", "margin_weight"))
         if self.position_weight + self.orientation_weight == 0:
             raise InvalidInputError("position_weight and orientation_weight cannot both be 0")
-        for name, value in (
-            ("position_tolerance", self.position_tolerance),
-            ("orientation_tolerance", self.orientation_tolerance),
-            ("max_time", self.max_time),
-        ):
-            if not (np.isfinite(value) and value > 0):
-                raise InvalidInputError(f"{name} must be finite and > 0, got {value}")
+        check_positive(self, ("position_tolerance", "orientation_tolerance", "max_time"))
         if self.starts < 1:
             raise InvalidInputError(f"starts must be >= 1, got {self.starts}")
         q0 = None if self.q0 is None else validated_q(chain, self.q0, "q0")

@@ -27,6 +27,7 @@ from swivel.errors import InvalidInputError, NotConvergedError
 from swivel.kinematics.rotations import FloatArray
 from swivel.solvers.numeric.chain import Chain, chain_forward, pose_errors, validated_q
 from swivel.solvers.numeric.mujoco_model import HAND_SITE, mujoco_joint_name, mujoco_model
+from swivel.solvers.numeric.options import PoseOptions, check_non_negative, check_positive
 from swivel.solvers.numeric.result import NumericIKResult, NumericSolution, StartKind
 
 #: Combined hand error (position [m] + orientation [rad]) below which the posture task is dropped.
@@ -38,41 +39,28 @@ DAMPING = 1e-9
 
 
 @dataclass(frozen=True)
-class MinkIKInput:
+class MinkIKInput(PoseOptions):
     """Options of the iterated differential IK.
 
     Attributes:
-        q0: Start [rad] (default: the limits' centre); also the posture target.
-        position_cost, orientation_cost: Frame-task costs (orientation 0: position only).
-        posture_cost: Posture-task cost (0: off).
+        q0, position_weight, orientation_weight, position_tolerance, orientation_tolerance, max_time: As in
+            :class:`~swivel.solvers.numeric.options.PoseOptions` (q0, default the limits' centre, is the start
+            and the posture target; the weights are the frame task's costs).
+        posture_weight: Posture-task cost (0: off).
         dt: Integration step [s]; with the velocity limits it bounds each step to ``v_max dt`` (the default,
             0.5 s, lets a solve take large steps; tracking uses the control period in :func:`differential_step`).
         max_iterations: Steps at most.
-        position_tolerance [m], orientation_tolerance [rad]: Convergence thresholds.
-        max_time: Deadline [s].
     """
 
-    q0: FloatArray | None = None
-    position_cost: float = 1.0
-    orientation_cost: float = 1.0
-    posture_cost: float = 1e-3
+    posture_weight: float = 1e-3
     dt: float = 0.5
     max_iterations: int = 1000
-    position_tolerance: float = 1e-6
-    orientation_tolerance: float = 1e-6
-    max_time: float = 1.0
 
     def validated(self, chain: Chain) -> MinkIKInput:
-        for name in ("position_cost", "orientation_cost", "posture_cost"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value >= 0):
-                raise InvalidInputError(f"{name} must be finite and >= 0, got {value}")
-        if self.position_cost == 0:
-            raise InvalidInputError("position_cost must be > 0")
-        for name in ("dt", "position_tolerance", "orientation_tolerance", "max_time"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise InvalidInputError(f"{name} must be finite and > 0, got {value}")
+        check_non_negative(self, ("position_weight", "orientation_weight", "posture_weight"))
+        if self.position_weight == 0:
+            raise InvalidInputError("position_weight must be > 0")
+        check_positive(self, ("dt", "position_tolerance", "orientation_tolerance", "max_time"))
         if self.max_iterations < 1:
             raise InvalidInputError("max_iterations must be >= 1")
         if self.q0 is not None:
@@ -89,8 +77,8 @@ def _limits(chain: Chain) -> list[mink.Limit]:
     return [mink.ConfigurationLimit(model), mink.VelocityLimit(model, velocities)]
 
 
-def _frame_task(target: FloatArray, position_cost: float, orientation_cost: float) -> mink.FrameTask:
-    task = mink.FrameTask(HAND_SITE, "site", position_cost=position_cost, orientation_cost=orientation_cost)
+def _frame_task(target: FloatArray, position_weight: float, orientation_weight: float) -> mink.FrameTask:
+    task = mink.FrameTask(HAND_SITE, "site", position_cost=position_weight, orientation_cost=orientation_weight)
     task.set_target(mink.SE3.from_matrix(target))
     return task
 
@@ -118,9 +106,9 @@ def differential_step(
     transform_hand_to_world: FloatArray,
     dt: float,
     posture_q: FloatArray | None = None,
-    posture_cost: float = 1e-3,
-    position_cost: float = 1.0,
-    orientation_cost: float = 1.0,
+    posture_weight: float = 1e-3,
+    position_weight: float = 1.0,
+    orientation_weight: float = 1.0,
 ) -> FloatArray:
     """One differential-IK step toward a target hand pose.
 
@@ -130,7 +118,7 @@ def differential_step(
         transform_hand_to_world: Target pose (4, 4) [m].
         dt: Control period [s].
         posture_q: Posture target [rad] (default: ``q``, i.e. damp motion away from the current posture).
-        posture_cost, position_cost, orientation_cost: Task costs.
+        posture_weight, position_weight, orientation_weight: Task costs (mink's ``cost``).
 
     Returns:
         ``q_next`` [rad], inside the position limits, reached with joint speeds within the velocity limits.
@@ -139,9 +127,9 @@ def differential_step(
     if not (np.isfinite(dt) and dt > 0):
         raise InvalidInputError(f"dt must be finite and > 0, got {dt}")
     configuration = mink.Configuration(mujoco_model(chain), q=np.clip(q, chain.lower, chain.upper))
-    tasks: list[mink.Task] = [_frame_task(transform_hand_to_world, position_cost, orientation_cost)]
-    if posture_cost > 0:
-        posture = mink.PostureTask(mujoco_model(chain), cost=posture_cost)
+    tasks: list[mink.Task] = [_frame_task(transform_hand_to_world, position_weight, orientation_weight)]
+    if posture_weight > 0:
+        posture = mink.PostureTask(mujoco_model(chain), cost=posture_weight)
         posture.set_target(q if posture_q is None else validated_q(chain, posture_q, "posture_q"))
         tasks.append(posture)
     return _step(chain, configuration, tasks, dt)
@@ -181,12 +169,12 @@ def solve_mink(
     q = chain.centre() if spec.q0 is None else np.clip(np.asarray(spec.q0, dtype=float), chain.lower, chain.upper)
     model = mujoco_model(chain)
     configuration = mink.Configuration(model, q=q)
-    scale = max(spec.position_cost, spec.orientation_cost, spec.posture_cost)
-    frame = _frame_task(target, spec.position_cost / scale, spec.orientation_cost / scale)
-    posture = mink.PostureTask(model, cost=spec.posture_cost / scale) if spec.posture_cost > 0 else None
+    scale = max(spec.position_weight, spec.orientation_weight, spec.posture_weight)
+    frame = _frame_task(target, spec.position_weight / scale, spec.orientation_weight / scale)
+    posture = mink.PostureTask(model, cost=spec.posture_weight / scale) if spec.posture_weight > 0 else None
     if posture is not None:
         posture.set_target(q)
-    position_only = spec.orientation_cost == 0
+    position_only = spec.orientation_weight == 0
 
     def errors(q: FloatArray) -> tuple[float, float]:
         return pose_errors(chain_forward(chain, q), target)
