@@ -1,5 +1,8 @@
 """Redundancy resolution: exact feasible phi intervals against a dense grid, the objectives, infeasibility."""
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -105,19 +108,19 @@ def _grid_margins(model, pose):
     return np.where(grid.within_limits, margins, -np.inf)
 
 
-# Poses (rows of 4,000 configurations drawn with seed 7) whose cell of the former coarse grid held two local
-# maxima: a local refinement ended on the lower one, up to 0.047 below the best.
-HARD_IIWA_ROWS = [1578, 1768, 2495, 3079]
+# Hard cases stored as poses (q of a model; how each was found is in the file): max_margin poses whose cell of the
+# former coarse grid held two local maxima (a local refinement ended on the lower one, up to 0.047 below the best),
+# and closest_q cases whose optimum sits at an end of a feasible interval.
+HARD_CASES = json.loads((Path(__file__).parent / "data" / "redundancy_hard_cases.json").read_text())
+HARD_MAX_MARGIN = [(HARD_CASES["model"], None, case["q"]) for case in HARD_CASES["max_margin"]]
 
 
 @pytest.mark.parametrize(
-    ("spec", "seed", "row"),
-    [(spec, seed, 0) for spec in MODELS for seed in range(3)] + [("kuka-iiwa14", 7, row) for row in HARD_IIWA_ROWS],
+    ("spec", "seed", "stored_q"), [(spec, seed, None) for spec in MODELS for seed in range(3)] + HARD_MAX_MARGIN
 )
-def test_max_margin_of_every_branch_beats_every_grid_point(spec, seed, row):
+def test_max_margin_of_every_branch_beats_every_grid_point(spec, seed, stored_q):
     model = load_model(spec)
-    rng = np.random.default_rng(seed)
-    q = rng.uniform(model.lower, model.upper, (max(row + 1, 1), 7))[row]
+    q = np.random.default_rng(seed).uniform(model.lower, model.upper, (1, 7))[0] if stored_q is None else stored_q
     pose = forward_kinematics(model, q).pose
     resolution = resolve(model, pose)
     margins = _grid_margins(model, pose)
@@ -150,17 +153,15 @@ def test_max_margin_is_global_under_random_limits(seed):
             assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-9, branch
 
 
-# Poses (rows of configurations and references drawn in turn with seed 5) whose closest_q optimum sits at an end
-# of a feasible interval (the reference lies outside): a grid without the ends missed it by up to 3 rad^2.
-BOUNDARY_ROWS = [27, 32, 33, 48, 72, 78, 83]
+# closest_q cases (stored, see HARD_CASES): the reference lies outside, and a grid without the ends missed the
+# optimum by up to 3 rad^2.
+BOUNDARY_CASES = [(case["q"], case["reference"]) for case in HARD_CASES["closest_q"]]
 
 
-@pytest.mark.parametrize("row", BOUNDARY_ROWS)
-def test_closest_q_finds_optima_at_interval_ends(row):
-    model = load_model("kuka-iiwa14")
-    rng = np.random.default_rng(5)
-    for _ in range(row + 1):
-        q, reference = rng.uniform(model.lower, model.upper), rng.uniform(model.lower, model.upper)
+@pytest.mark.parametrize(("q", "reference"), BOUNDARY_CASES)
+def test_closest_q_finds_optima_at_interval_ends(q, reference):
+    model = load_model(HARD_CASES["model"])
+    reference = np.asarray(reference)
     pose = forward_kinematics(model, q).pose
     resolution = resolve(model, pose, Objective("closest_q", q=tuple(reference)))
     grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
