@@ -36,6 +36,7 @@ _KERNELS = (
     "solvers/closed_form_kernel.py",
     "solvers/redundancy_kernel.py",
     "solvers/coupled_kernel.py",
+    "solvers/wrist_kernel.py",
     "solvers/branch_kernel.py",
     "solvers/interval_kernel.py",
     "solvers/brent_kernel.py",

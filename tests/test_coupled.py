@@ -111,7 +111,8 @@ def test_pose_infeasible_only_through_the_coupled_limit_names_it():
     assert resolve(replace(model, coupled_limits=()), pose).status == ["ok"]
     resolution = resolve(model, pose)
     assert resolution.status == ["infeasible"]
-    assert resolution.coupled_ever_within[0].tolist() == [True]  # it holds somewhere, never with the boxes
+    # it holds somewhere, never with the boxes (the second row: the wrist region)
+    assert resolution.coupled_ever_within[0].tolist()[0] is True
     message = blocking_message(model, resolution, 0)
     assert "humeral_rotation = " in message  # the closest configuration breaks it
     assert resolution.closest_violation[0] > 0

@@ -117,3 +117,10 @@ def test_elbow_hyperextension_is_outside_the_limits(side):
     q = np.radians([0, 60, 0, -15, 0, 0, 0])
     assert not model.within_limits(q)
     assert [v.name for v in violations(model, q)] == ["elbow_flexion"]
+
+
+@pytest.mark.parametrize("side", ARMS)
+def test_wrist_bent_back_names_the_wrist_region(side):
+    model = load_model(f"human-arm-{side}")
+    resolution = resolve(model, pose_of(model, side, "wrist bent back past extension"))
+    assert "wrist region wrist_region (joints 6 and 7)" in blocking_message(model, resolution, 0)

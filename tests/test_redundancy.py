@@ -354,6 +354,7 @@ KERNEL_MODULES = (
     "swivel.kinematics.rotation_kernel",
     "swivel.solvers.closed_form_kernel",
     "swivel.solvers.coupled_kernel",
+    "swivel.solvers.wrist_kernel",
     "swivel.solvers.branch_kernel",
     "swivel.solvers.interval_kernel",
     "swivel.solvers.brent_kernel",

@@ -113,12 +113,27 @@ class CoupledLimitIn(Strict):
     upper: float = Field(ge=-MAX_ANGLE, le=MAX_ANGLE, description="[rad], less than a turn above lower")
 
 
+class WristRegionIn(Strict):
+    name: str = Field("wrist_region", min_length=1, max_length=64)
+    flexion: tuple[float, float] = Field(
+        description="q6 bounds on its axis [rad]: lower in (-pi/2, 0), upper in (0, pi/2)", examples=[[-1.22, 1.4]]
+    )
+    deviation: tuple[float, float] = Field(
+        description="q7 bounds on its axis [rad], likewise", examples=[[-0.35, 0.52]]
+    )
+
+
 class InlineModel(Strict):
     name: str = Field("inline model", max_length=128)
     dh_convention: Literal["modified", "standard"]
     joints: Annotated[list[InlineJoint], Field(min_length=7, max_length=7)]
     coupled_limits: Annotated[list[CoupledLimitIn], Field(max_length=8)] | None = Field(
         None, description="limits on linear combinations of joints (the combination compared modulo 2 pi)"
+    )
+    wrist_region: WristRegionIn | None = Field(
+        None,
+        description="a quarter-ellipse region of the forearm axis seen from the hand instead of the corners of "
+        "the q6 x q7 box (docs/human-arm.md); needs joints 6, 7 perpendicular to each other and to joint 5",
     )
     base: MatrixPose | None = Field(None, description="transform_chain_base_to_world")
     tool: MatrixPose | None = Field(None, description="transform_hand_to_last_DH_frame")

@@ -49,6 +49,13 @@ def violations(model: ArmModel, q: FloatArray, tolerance: float = 1e-10) -> list
             # report the wrap of the value nearer the bounds: below lower rather than far above upper
             nearer = value - 2 * np.pi if value - limit.upper > limit.lower + 2 * np.pi - value else value
             out.append(Violation(limit.name, None, nearer, limit.lower, limit.upper))
+    if model.wrist_region is not None:
+        from swivel.solvers.wrist import region_tilt, region_within
+
+        if not region_within(model, q, tolerance):
+            # the wrist's tilt from neutral against the region's boundary in that direction
+            tilt, boundary = region_tilt(model, q)
+            out.append(Violation(model.wrist_region.name, None, tilt, 0.0, boundary))
     return out
 
 

@@ -34,4 +34,5 @@ def mirror_model(model: ArmModel, name: str, model_id: str | None, description: 
         id=model_id,
         description=description,
         coupled_limits=model.coupled_limits,
+        wrist_region=model.wrist_region,
     )

@@ -95,6 +95,36 @@ class CoupledLimit:
         return float(half_ranges(np.array(self.lower), np.array(self.upper)))
 
 
+@dataclass(frozen=True)
+class WristRegion:
+    """A limit on the wrist's tilt: a region of the forearm's long axis seen from the hand (joints 6 and 7).
+
+    ``v``, the axis of joint 5 (the forearm's long axis) in the frame of joint 7, depends on q6 and q7 only. In
+    the region frame (z: v at q6 = q7 = 0; x: where +q6 tilts it; y: where +q7 tilts it) the region is four
+    quarter-ellipse cones: in the quadrant (sign v_x, sign v_y), inside means
+    ``(v_x / tan F)^2 + (v_y / tan D)^2 <= v_z^2`` and ``v_z > 0``, with F the q6 bound and D the q7 bound of
+    that side. On the axes it is the box [flexion_lower, flexion_upper] x [deviation_lower, deviation_upper];
+    off them it is smaller (combined flexion and deviation). The exact solver and the margin:
+    ``swivel.solvers.wrist``.
+
+    Attributes:
+        name: e.g. ``wrist_region``.
+        flexion_lower, flexion_upper: Bounds of q6 on its axis [rad], in (-pi/2, 0) and (0, pi/2).
+        deviation_lower, deviation_upper: Bounds of q7 on its axis [rad], likewise.
+    """
+
+    name: str
+    flexion_lower: float
+    flexion_upper: float
+    deviation_lower: float
+    deviation_upper: float
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(flexion_lower, flexion_upper, deviation_lower, deviation_upper) [rad]."""
+        return (self.flexion_lower, self.flexion_upper, self.deviation_lower, self.deviation_upper)
+
+
 @dataclass(frozen=True, eq=False)
 class ArmModel:
     """A serial revolute chain, validated on construction.
@@ -109,6 +139,7 @@ class ArmModel:
         id: Built-in id, if the model came from one.
         description: Free text.
         coupled_limits: Limits on linear combinations of joints (:class:`CoupledLimit`), besides the boxes.
+        wrist_region: A region of the wrist's tilt (:class:`WristRegion`) besides the boxes of joints 6 and 7.
     """
 
     name: str
@@ -120,6 +151,7 @@ class ArmModel:
     id: str | None = None
     description: str = ""
     coupled_limits: tuple[CoupledLimit, ...] = ()
+    wrist_region: WristRegion | None = None
 
     def __post_init__(self) -> None:
         _validate(self)
@@ -219,6 +251,10 @@ class ArmModel:
         inside = np.all((q >= self.lower - tolerance) & (q <= self.upper + tolerance), axis=-1)
         for limit in self.coupled_limits:
             inside &= coupled_inside(limit, q, tolerance)
+        if self.wrist_region is not None:
+            from swivel.solvers.wrist import region_within
+
+            inside &= region_within(self, q, tolerance)
         return np.asarray(inside)
 
 
@@ -273,6 +309,7 @@ def _validate(model: ArmModel) -> None:
         except InvalidInputError as exc:
             raise InvalidModelError(str(exc)) from exc
     _validate_coupled(model)
+    _validate_region(model)
     up = np.asarray(model.up, dtype=float)
     if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) < 1e-12:
         raise InvalidModelError(f"up must be a finite non-zero 3-vector, got {up.tolist()}")
@@ -308,3 +345,18 @@ def _validate_coupled(model: ArmModel) -> None:
                     "which value of the angle the combination adds); give an inline model without the coupled limit "
                     "for wider joint limits"
                 )
+
+
+def _validate_region(model: ArmModel) -> None:
+    region = model.wrist_region
+    if region is None:
+        return
+    label = f"wrist region {region.name!r}"
+    if not region.name or region.name in {c.name for c in model.coupled_limits}:
+        raise InvalidModelError(f"{label}: needs a non-empty name distinct from the coupled limits' names")
+    for attr in ("flexion_lower", "deviation_lower"):
+        if not -np.pi / 2 < getattr(region, attr) < 0.0:
+            raise InvalidModelError(f"{label}: {attr} must lie in (-pi/2, 0) rad, got {getattr(region, attr)!r}")
+    for attr in ("flexion_upper", "deviation_upper"):
+        if not 0.0 < getattr(region, attr) < np.pi / 2:
+            raise InvalidModelError(f"{label}: {attr} must lie in (0, pi/2) rad, got {getattr(region, attr)!r}")

@@ -20,7 +20,7 @@ import numpy as np
 
 from swivel.errors import InvalidModelError
 from swivel.kinematics.mirror import mirror_model
-from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
+from swivel.kinematics.model import ArmModel, CoupledLimit, Joint, WristRegion
 from swivel.kinematics.rotations import homogeneous
 
 #: Default stature [m]: 50th-percentile adult male (Huston 2009).
@@ -55,6 +55,9 @@ LIMITS_DEG = (
 #: Humeral axial rotation q1 + q3 (MoBL-ARMS shoulder_rot: the rotation with the plane of elevation undone)
 #: [deg]: external 90 (-) .. internal 70 (+) (AAOS).
 HUMERAL_ROTATION_DEG = (-90.0, 70.0)
+#: The wrist region [deg]: extension 70 (-) .. flexion 80 (+), radial 20 (-) .. ulnar 30 (+) deviation on the
+#: axes (AAOS), quarter-ellipse cones between them (``swivel.solvers.wrist``); the box above is its outer bound.
+WRIST_REGION_DEG = (-70.0, 80.0, -20.0, 30.0)
 
 # The left chain (modified DH): alpha_{i-1} [deg], theta offset [deg], and which segment is d_i.
 _ANATOMICAL_ALPHAS_DEG = (0.0, 90.0, -90.0, 90.0, -90.0, 90.0, 90.0)
@@ -106,6 +109,12 @@ def humeral_rotation_limit() -> CoupledLimit:
     return CoupledLimit("humeral_rotation", (1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0), float(lo), float(hi))
 
 
+def wrist_region() -> WristRegion:
+    """The wrist flexion/deviation region [rad] (AAOS ranges on the axes, elliptic between them)."""
+    f_lo, f_hi, d_lo, d_hi = (float(v) for v in np.radians(WRIST_REGION_DEG))
+    return WristRegion("wrist_region", f_lo, f_hi, d_lo, d_hi)
+
+
 def _describe(side: str, lengths: tuple[float, float, float]) -> str:
     upper_arm, forearm, hand = lengths
     return (
@@ -154,6 +163,7 @@ def human_arm(
         id="human-arm-left",
         description=_describe("left", segments),
         coupled_limits=(humeral_rotation_limit(),),
+        wrist_region=wrist_region(),
     )
     if side == "left":
         return left

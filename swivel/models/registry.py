@@ -7,7 +7,8 @@ A specification is plain data, as it arrives from JSON:
   ``{"id": ..., "limits": [[lower, upper], ...7]}`` [m, rad]
 * ``{"name": ..., "dh_convention": "modified" | "standard", "joints": [{"name", "a", "alpha", "d",
   "theta_offset", "lower", "upper"}, ...7], "base": {"matrix": 4x4}, "tool": {"matrix": 4x4}, "up": [3],
-  "coupled_limits": [{"name", "coefficients": [7], "lower", "upper"}]}``
+  "coupled_limits": [{"name", "coefficients": [7], "lower", "upper"}],
+  "wrist_region": {"name", "flexion": [lower, upper], "deviation": [lower, upper]}}`` (joints 6, 7)
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from swivel.errors import InvalidModelError, UnknownModelError
-from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
+from swivel.kinematics.model import ArmModel, CoupledLimit, Joint, WristRegion
 from swivel.models.human_arm import human_arm, seed_arm
 from swivel.models.kuka import KUKA_IDS, kuka_iiwa
 
@@ -111,6 +112,7 @@ def inline_model(spec: dict[str, Any]) -> ArmModel:
     except (KeyError, TypeError, ValueError) as exc:
         raise InvalidModelError(f"inline model joints are malformed: {exc}") from exc
     coupled = _coupled_limits(spec.get("coupled_limits") or [])
+    region = _wrist_region(spec.get("wrist_region"))
     base = _matrix(spec["base"], "base") if spec.get("base") is not None else np.eye(4)
     tool = _matrix(spec["tool"], "tool") if spec.get("tool") is not None else np.eye(4)
     up = np.asarray(spec["up"], dtype=float) if spec.get("up") is not None else np.array([0.0, 0.0, 1.0])
@@ -122,7 +124,21 @@ def inline_model(spec: dict[str, Any]) -> ArmModel:
         tool=tool,
         up=up,
         coupled_limits=coupled,
+        wrist_region=region,
     )
+
+
+def _wrist_region(spec: Any) -> WristRegion | None:
+    """A wrist region from ``{"name", "flexion": [lower, upper], "deviation": [lower, upper]}`` [rad]."""
+    if spec is None:
+        return None
+    try:
+        (f_lo, f_hi), (d_lo, d_hi) = spec["flexion"], spec["deviation"]
+        return WristRegion(str(spec.get("name") or "wrist_region"), float(f_lo), float(f_hi), float(d_lo), float(d_hi))
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise InvalidModelError(
+            f"wrist_region is malformed (need flexion and deviation [lower, upper]): {exc}"
+        ) from exc
 
 
 def _coupled_limits(specs: Any) -> tuple[CoupledLimit, ...]:

@@ -179,6 +179,10 @@ def solve_at_phi(model: ArmModel, poses: FloatArray, phi: FloatArray) -> ClosedF
     )
     for limit in model.coupled_limits:  # the kernel checks the per-joint limits
         result.within_limits[...] &= coupled_inside(limit, result.q, LIMIT_TOLERANCE)
+    if model.wrist_region is not None:
+        from swivel.solvers.wrist import region_within
+
+        result.within_limits[...] &= region_within(model, result.q, LIMIT_TOLERANCE)
     return result
 
 

@@ -33,13 +33,24 @@ from swivel.solvers.closed_form import require_srs
 from swivel.solvers.coupled_kernel import (
     C_FIRST_SIGN,
     C_HALF,
+    C_KIND,
     C_LOWER,
     C_PAIR_SIGN,
     C_PHASE,
     C_TRIPLE,
     C_UPPER,
     COUPLED_COLUMNS,
+    KIND_REGION,
 )
+from swivel.solvers.interval_kernel import (
+    COMBINATION_CUTS,
+    END_CUTS,
+    JOINT_CUTS,
+    MAX_BREAKPOINTS,
+    MAX_INTERVALS,
+)
+from swivel.solvers.wrist import region_margins, region_row, region_within
+from swivel.solvers.wrist_kernel import REGION_CUTS
 
 #: The elbow joint (0-based), left out of the margin that max_margin maximises (its angle is fixed by the pose).
 ELBOW = 3
@@ -123,38 +134,78 @@ def coupled_forms(model: ArmModel) -> tuple[CoupledForm, ...]:
 
 @lru_cache(maxsize=512)
 def coupled_table(model: ArmModel) -> FloatArray:
-    """The kernels' table of ``model``'s coupled limits, shape (L, COUPLED_COLUMNS) (layout in ``coupled_kernel``).
+    """The kernels' table of ``model``'s coupled limits and then its wrist region, shape (L, COUPLED_COLUMNS)
+    (layout in ``coupled_kernel``).
 
     Raises:
-        InvalidModelError: a combination without an exact form (see :func:`coupled_forms`).
+        InvalidModelError: a combination without an exact form (see :func:`coupled_forms`), a wrist region on
+            a wrist it does not fit (``swivel.solvers.wrist.region_frame``), or more limits than the kernels'
+            buffers hold (:func:`check_capacity`).
     """
-    table = np.zeros((len(model.coupled_limits), COUPLED_COLUMNS))
+    rows = len(model.coupled_limits) + (model.wrist_region is not None)
+    table = np.zeros((rows, COUPLED_COLUMNS))
     for k, form in enumerate(coupled_forms(model)):
         table[k, C_TRIPLE], table[k, C_FIRST_SIGN], table[k, C_PAIR_SIGN] = form.triple, form.c1, form.sign
         table[k, C_PHASE] = form.phase_at(0.0, model.theta_offsets)
         table[k, C_LOWER], table[k, C_UPPER], table[k, C_HALF] = form.limit.lower, form.limit.upper, form.limit.half
+    if model.wrist_region is not None:
+        table[-1] = region_row(model)
+        table[-1, C_TRIPLE], table[-1, C_KIND], table[-1, C_HALF] = 1.0, KIND_REGION, 1.0  # bound: the level
+    check_capacity(table)
     table.flags.writeable = False
     return table
 
 
+def limit_names(model: ArmModel) -> list[str]:
+    """Names of the coupled table's rows: the coupled limits with their combination, then the wrist region."""
+    names = [f"coupled limit {c.name} ({combination_text(c.coefficients)})" for c in model.coupled_limits]
+    if model.wrist_region is not None:
+        names.append(f"wrist region {model.wrist_region.name} (joints 6 and 7)")
+    return names
+
+
+def check_capacity(table: FloatArray) -> None:
+    """Raise InvalidModelError when a table's crossings or intervals could overflow the kernels' buffers.
+
+    A triple with c cut points has at most ceil((c - 1) / 2) feasible intervals per root; a branch at most the
+    sum over its two triples minus one; an elbow branch's breakpoint list holds both triples' cuts. With these
+    bounds inside ``MAX_INTERVALS`` and ``MAX_BREAKPOINTS`` no interval is ever dropped.
+    """
+    cuts = [JOINT_CUTS + END_CUTS, JOINT_CUTS + END_CUTS]
+    for row in table:
+        cuts[int(row[C_TRIPLE])] += REGION_CUTS if row[C_KIND] == KIND_REGION else COMBINATION_CUTS
+    per_root = [(c - 1 + 1) // 2 for c in cuts]
+    if per_root[0] + per_root[1] - 1 > MAX_INTERVALS or sum(cuts) - END_CUTS > MAX_BREAKPOINTS:
+        raise InvalidModelError(
+            f"too many coupled limits: {len(table)} rows need up to {per_root[0] + per_root[1] - 1} feasible "
+            f"intervals per branch and {sum(cuts) - END_CUTS} crossings; the solver holds {MAX_INTERVALS} and "
+            f"{MAX_BREAKPOINTS}"
+        )
+
+
 def coupled_within(model: ArmModel, q: FloatArray, tolerance: float = LIMIT_TOLERANCE) -> np.ndarray:
-    """Whether configurations q (..., 7) satisfy every coupled limit."""
+    """Whether configurations q (..., 7) satisfy every coupled limit and the wrist region."""
     inside = np.ones(np.shape(q)[:-1], dtype=bool)
     for limit in model.coupled_limits:
         inside &= coupled_inside(limit, q, tolerance)
+    if model.wrist_region is not None:
+        inside &= region_within(model, q, tolerance)
     return inside
 
 
 def coupled_margins(model: ArmModel, q: FloatArray) -> FloatArray:
-    """Normalised margins (..., L) of the coupled limits (1 = centred, 0 = at a bound, < 0 outside)."""
+    """Normalised margins (..., L) of the coupled limits and then the wrist region (1 = centred, 0 = at a
+    bound, < 0 outside)."""
     q = np.asarray(q, dtype=float)
-    out = np.empty((*q.shape[:-1], len(model.coupled_limits)))
+    out = np.empty((*q.shape[:-1], len(model.coupled_limits) + (model.wrist_region is not None)))
     for k, limit in enumerate(model.coupled_limits):
         value = limit.value(q)
         inside = np.minimum(value - limit.lower, limit.upper - value)
         # outside: the distance to the nearer bound around the circle, negative
         outside = -np.minimum(value - limit.upper, limit.lower + 2 * np.pi - value)
         out[..., k] = np.where(value <= limit.upper, inside, outside) / limit.half
+    if model.wrist_region is not None:
+        out[..., -1] = region_margins(model, q)
     return out
 
 
@@ -175,6 +226,17 @@ def box_margin(model: ArmModel, q: FloatArray, skip_elbow: bool) -> FloatArray:
 def total_margin(model: ArmModel, q: FloatArray, skip_elbow: bool) -> FloatArray:
     """Smallest normalised margin of the per-joint and the coupled limits of configurations q (..., 7)."""
     margin = box_margin(model, q, skip_elbow)
-    if model.coupled_limits:
+    if model.coupled_limits or model.wrist_region is not None:
         margin = np.minimum(margin, coupled_margins(model, q).min(axis=-1))
     return margin
+
+
+def combination_text(coefficients: tuple[float, ...]) -> str:
+    """``q1 + q3`` for coefficients (1, 0, 1, 0, 0, 0, 0)."""
+    terms = [(c, j + 1) for j, c in enumerate(coefficients) if c != 0]
+    text = ""
+    for k, (c, j) in enumerate(terms):
+        sign = "-" if c < 0 else ("+" if k else "")
+        size = "" if abs(c) == 1 else f"{abs(c):g} "
+        text += f"{' ' if k else ''}{sign}{' ' if k else ''}{size}q{j}"
+    return text.strip()

@@ -8,23 +8,40 @@ the self-motion M is affine in (sin phi, cos phi), so that condition is ``a sin(
 ``coupled`` is a table (L, ``COUPLED_COLUMNS``), one row per limit, columns named below; it is the last entry
 of the redundancy kernels' model tuple (:data:`COUPLED`). Bounds arrays of the interval kernels hold the
 seven joints' bounds and then the L combinations' bounds: combination k is entry ``DOF + k``.
+
+A row of kind ``KIND_REGION`` is a wrist region (``wrist_kernel``) instead: its "bound" ``lower[DOF + k]`` is
+the margin level (0: the region itself; ``C_LOWER`` 0 and ``C_HALF`` 1, so the margin level sets move it like a
+combination's bound), and every function below dispatches on the kind.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 from swivel.solvers.closed_form_kernel import TWO_PI, add_roots, first_joint
+from swivel.solvers.wrist_kernel import (
+    REGION_COLUMNS,
+    region_crossings,
+    region_direction,
+    region_frame,
+    region_margin,
+    region_margin_slope,
+)
 
 #: Joints of a chain the closed form solves; combination k's bounds follow the joints' in a bounds array.
 DOF = 7
 #: Entry of the redundancy kernels' model tuple (after ``closed_form_kernel``'s nine) holding the table.
 COUPLED = 9
 # Columns of the ``coupled`` table.
-C_TRIPLE, C_FIRST_SIGN, C_PAIR_SIGN, C_PHASE, C_LOWER, C_UPPER, C_HALF = range(7)
-COUPLED_COLUMNS = 7
+C_TRIPLE, C_FIRST_SIGN, C_PAIR_SIGN, C_PHASE, C_LOWER, C_UPPER, C_HALF, C_KIND = range(8)
+COUPLED_COLUMNS = REGION_COLUMNS
+#: Kinds of row (column ``C_KIND``): a combination of two outer joints, or a wrist region (``wrist_kernel``).
+KIND_COMBINATION, KIND_REGION = 0, 1
+#: The joints (0-based) a wrist region depends on.
+REGION_JOINTS = (5, 6)
 
 
 @njit(cache=True, inline="always")
@@ -60,10 +77,45 @@ def coupled_margin(q, coupled):
     """Smallest normalised margin of configuration q (7,) to the coupled limits (1 when there are none)."""
     margin = 1.0
     for k in range(coupled.shape[0]):
-        a, c = outer_joints(coupled, k)
-        raw = combination_raw(q[a], q[c], coupled, k)
-        margin = min(margin, raw_margin(raw, coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF]))
+        margin = min(margin, row_margin(q, coupled, k))
     return margin
+
+
+@njit(cache=True, inline="always")
+def row_margin(q, coupled, k):
+    """Normalised margin of configuration q (7,) to row k of the table (a combination or a region)."""
+    if coupled[k, C_KIND] == KIND_REGION:
+        x, y, z = region_direction(q[REGION_JOINTS[0]], q[REGION_JOINTS[1]], coupled[k])
+        return region_margin(x, y, z, coupled[k])
+    a, c = outer_joints(coupled, k)
+    raw = combination_raw(q[a], q[c], coupled, k)
+    return raw_margin(raw, coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF])
+
+
+@njit(cache=True, inline="always")
+def row_inside(q, coupled, k, lower, upper, tolerance):
+    """Whether q (7,) satisfies row k with its bounds at ``lower[DOF + k]``, ``upper[DOF + k]`` (a region: its
+    margin is at least the level ``lower[DOF + k]``)."""
+    if coupled[k, C_KIND] == KIND_REGION:
+        return row_margin(q, coupled, k) >= lower[DOF + k] - tolerance
+    a, c = outer_joints(coupled, k)
+    return raw_inside(combination_raw(q[a], q[c], coupled, k), lower[DOF + k], upper[DOF + k], tolerance)
+
+
+@njit(cache=True, inline="always")
+def row_margin_slope(q, rates, m, m_rate, coupled, k):
+    """Row k's margin at one branch and its phi-derivative: q, rates: the joints and their phi-rates; m,
+    m_rate: the wrist triple's M and its phi-rate (a region reads v from M's third row)."""
+    if coupled[k, C_KIND] == KIND_REGION:
+        x, y, z = region_frame(m[2, 0], m[2, 1], m[2, 2], coupled[k])
+        dx, dy, dz = region_frame(m_rate[2, 0], m_rate[2, 1], m_rate[2, 2], coupled[k])
+        return region_margin_slope(x, y, z, dx, dy, dz, coupled[k])
+    a, c = outer_joints(coupled, k)
+    raw = combination_raw(q[a], q[c], coupled, k)
+    lower, upper, half = coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF]
+    rate = combination_raw(rates[a], rates[c], coupled, k)
+    value = lower + (raw - lower) % TWO_PI
+    return raw_margin(raw, lower, upper, half), (rate if value - lower <= upper - value else -rate) / half
 
 
 @njit(cache=True, inline="always")
@@ -82,11 +134,16 @@ def triple_has_coupled(coupled, triple):
 
 
 @njit(cache=True, inline="always")
-def triple_coupled_inside(v1, v3, coupled, triple, lower, upper, tolerance):
-    """Whether the outer joint values v1, v3 of triple ``triple`` satisfy its coupled limits, with the bounds of
-    combination k at ``lower[DOF + k]``, ``upper[DOF + k]``."""
+def triple_coupled_inside(v1, v3, m, coupled, triple, lower, upper, tolerance):
+    """Whether the outer joint values v1, v3 of triple ``triple`` (M: m) satisfy its coupled limits, with the
+    bounds of row k at ``lower[DOF + k]``, ``upper[DOF + k]``."""
     for k in range(coupled.shape[0]):
         if int(coupled[k, C_TRIPLE]) != triple:
+            continue
+        if coupled[k, C_KIND] == KIND_REGION:
+            x, y, z = region_frame(m[2, 0], m[2, 1], m[2, 2], coupled[k])
+            if region_margin(x, y, z, coupled[k]) < lower[DOF + k] - tolerance:
+                return False
             continue
         if not raw_inside(combination_raw(v1, v3, coupled, k), lower[DOF + k], upper[DOF + k], tolerance):
             return False
@@ -98,9 +155,15 @@ def coupled_crossings(affine, coupled, triple, lower, upper, out, count):
     """Append every phi at which a coupled combination of triple ``triple`` meets one of its bounds
     (``lower[DOF + k]``, ``upper[DOF + k]``); ``affine[triple]``: the sin, cos and constant terms of M(phi).
     Returns the new count. Each bound gives the roots of one ``a sin + b cos + c = 0`` (both roots of the
-    triple have the same M, so the same roots)."""
+    triple have the same M, so the same roots). A region row adds its crossings at its level instead."""
+    scratch = np.empty((0, 0))
     for k in range(coupled.shape[0]):
         if int(coupled[k, C_TRIPLE]) != triple:
+            continue
+        if coupled[k, C_KIND] == KIND_REGION:
+            if scratch.shape[0] == 0:
+                scratch = np.empty((9, 8))
+            count = region_crossings(affine[triple], coupled[k], lower[DOF + k], scratch, out, count)
             continue
         sign = coupled[k, C_PAIR_SIGN]
         for end in range(2):

@@ -52,12 +52,15 @@ from swivel.solvers.coupled_kernel import (
     triple_has_coupled,
 )
 
-#: Capacity of the interval list per branch and of the breakpoint list per elbow branch.
-#: A triple has at most 16 cut points of its joints (2 gimbal candidates, 2 roots of each of 6 limit equations)
-#: and 4 per coupled limit, and +-pi: with one coupled limit 21 arcs, at most 11 intervals per root. Lists are
-#: filled up to the capacity.
-MAX_INTERVALS = 16
-MAX_BREAKPOINTS = 80
+#: Cut points of one triple's own joints (2 gimbal candidates, 2 roots of each of 6 limit equations), of one
+#: coupled combination, and the two ends +-pi; a wrist region adds ``wrist_kernel.REGION_CUTS``.
+JOINT_CUTS, COMBINATION_CUTS, END_CUTS = 14, 4, 2
+#: Capacity of the interval list per branch and of the breakpoint list per elbow branch. A model's table must
+#: fit (``swivel.solvers.coupled.check_capacity`` raises InvalidModelError otherwise), so no crossing and no
+#: interval is ever dropped: a triple with c cuts has at most ceil((c - 1) / 2) intervals per root, a branch
+#: at most the sum of its two roots' counts minus one. The human arms (one combination, one region) need 27.
+MAX_INTERVALS = 32
+MAX_BREAKPOINTS = 96
 
 
 # nogil (here and below): no Python objects inside, so a worker thread running a large batch releases the
@@ -226,7 +229,7 @@ def triple_coupled_within(m, model, triple, root, lower, upper, work):
     v1, _, v3, _, _, _ = root_values(
         m, model[TRIPLE_P], model[TRIPLE_SCALARS], model[JOINTS], model[TOLERANCES], triple, root, work
     )
-    return triple_coupled_inside(v1, v3, model[COUPLED], triple, lower, upper, model[TOLERANCES][LIMIT_TOL])
+    return triple_coupled_inside(v1, v3, m, model[COUPLED], triple, lower, upper, model[TOLERANCES][LIMIT_TOL])
 
 
 @njit(cache=True, inline="always")

@@ -32,7 +32,6 @@ from swivel.solvers.closed_form_kernel import (
     TOLERANCES,
     TRIPLE_P,
     TRIPLE_SCALARS,
-    TWO_PI,
     UPPER,
     affine_at,
     affine_rate_at,
@@ -47,9 +46,7 @@ from swivel.solvers.coupled_kernel import (
     C_UPPER,
     COUPLED,
     DOF,
-    combination_raw,
-    outer_joints,
-    raw_margin,
+    row_margin_slope,
 )
 from swivel.solvers.interval_kernel import (
     intersect,
@@ -116,14 +113,8 @@ def margin_slopes(
             else:
                 g[j], slope[j] = math.inf, 0.0
     g[ELBOW], slope[ELBOW] = math.inf, 0.0
-    for k in range(coupled.shape[0]):
-        a, c = outer_joints(coupled, k)
-        raw = combination_raw(q[a], q[c], coupled, k)
-        lower, upper, half = coupled[k, C_LOWER], coupled[k, C_UPPER], coupled[k, C_HALF]
-        g[DOF + k] = raw_margin(raw, lower, upper, half)
-        rate = combination_raw(rates[a], rates[c], coupled, k)
-        value = lower + (raw - lower) % TWO_PI
-        slope[DOF + k] = (rate if value - lower <= upper - value else -rate) / half
+    for k in range(coupled.shape[0]):  # m, m_rate: the wrist triple's (the loop's last)
+        g[DOF + k], slope[DOF + k] = row_margin_slope(q, rates, m, m_rate, coupled, k)
     active, smallest = -1, math.inf
     for j in range(g.shape[0]):
         if g[j] < smallest:

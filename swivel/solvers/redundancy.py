@@ -39,7 +39,7 @@ from swivel.solvers.branch_kernel import (
     OBJECTIVE_WEIGHTED,
 )
 from swivel.solvers.closed_form import kernel_constants
-from swivel.solvers.coupled import coupled_table
+from swivel.solvers.coupled import coupled_table, limit_names
 from swivel.solvers.interval_kernel import MAX_INTERVALS
 from swivel.solvers.natural import natural_phi
 from swivel.solvers.redundancy_kernel import best_of, resolve_batch
@@ -253,7 +253,7 @@ def _resolve(
     best_branch = np.full(n, -1, dtype=np.int64)
     reachable, excess = np.zeros(n, dtype=bool), np.zeros(n)
     ever_within = np.zeros((n, 7), dtype=bool)
-    coupled_ever_within = np.zeros((n, len(model.coupled_limits)), dtype=bool)
+    coupled_ever_within = np.zeros((n, constants[-1].shape[0]), dtype=bool)
     closest_q, closest_phi, closest_violation = np.zeros((n, 7)), np.zeros(n), np.zeros(n)
     resolve_batch(
         poses,
@@ -294,7 +294,7 @@ def _resolve(
         closest_q=closest_q,
         closest_phi=closest_phi,
         closest_violation=closest_violation,
-        coupled_ever_within=coupled_ever_within if model.coupled_limits else None,
+        coupled_ever_within=coupled_ever_within if constants[-1].shape[0] else None,
     )
 
 
@@ -304,11 +304,8 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees:
     blocked = [j for j in range(model.dof) if not resolution.joint_ever_within[row, j]]
     names = [f"joint {j + 1} ({model.joints[j].name})" for j in blocked]
     if resolution.coupled_ever_within is not None:
-        names += [
-            f"coupled limit {limit.name} ({_combination(limit.coefficients)})"
-            for limit, ever in zip(model.coupled_limits, resolution.coupled_ever_within[row].tolist(), strict=True)
-            if not ever
-        ]
+        rows = zip(limit_names(model), resolution.coupled_ever_within[row].tolist(), strict=True)
+        names += [name for name, ever in rows if not ever]
     if len(names) == 1:
         reason = f"{names[0]} limits exclude every phi on every branch"
     elif names:
@@ -322,14 +319,3 @@ def blocking_message(model: ArmModel, resolution: Resolution, row: int, degrees:
         f"of a half-range at phi = {np.degrees(phi) if degrees else phi:.6g} {'deg' if degrees else 'rad'}"
         + (f": {describe(outside, degrees)}" if outside else "")
     )
-
-
-def _combination(coefficients: tuple[float, ...]) -> str:
-    """``q1 + q3`` for coefficients (1, 0, 1, 0, 0, 0, 0)."""
-    terms = [(c, j + 1) for j, c in enumerate(coefficients) if c != 0]
-    text = ""
-    for k, (c, j) in enumerate(terms):
-        sign = "-" if c < 0 else ("+" if k else "")
-        size = "" if abs(c) == 1 else f"{abs(c):g} "
-        text += f"{' ' if k else ''}{sign}{' ' if k else ''}{size}q{j}"
-    return text.strip()

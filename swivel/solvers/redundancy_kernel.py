@@ -60,11 +60,9 @@ from swivel.solvers.closed_form_kernel import (
 from swivel.solvers.coupled_kernel import (
     COUPLED,
     DOF,
-    combination_raw,
     coupled_crossings,
     coupled_violation,
-    outer_joints,
-    raw_inside,
+    row_inside,
 )
 from swivel.solvers.interval_kernel import (
     MAX_BREAKPOINTS,
@@ -127,9 +125,7 @@ def diagnose(
                         if joints[LOWER, j] <= q[j] <= joints[UPPER, j]:
                             joint_ever_within_out[n, j] = True
                     for k in range(coupled.shape[0]):
-                        a, c = outer_joints(coupled, k)
-                        raw = combination_raw(q[a], q[c], coupled, k)
-                        if raw_inside(raw, lower[DOF + k], upper[DOF + k], tolerance):
+                        if row_inside(q, coupled, k, lower, upper, tolerance):
                             coupled_ever_within_out[n, k] = True
                     violation = max(limit_violation(q, joints), coupled_violation(q, coupled))
                     if violation < closest_violation_out[n]:

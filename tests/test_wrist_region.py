@@ -1,0 +1,242 @@
+"""The wrist region (quarter-ellipse cones of the forearm axis seen from the hand): its predicate against an
+independent one from FK, the AAOS ranges on its axes, exact intervals against a dense grid refined to 1e-9,
+the max-margin optimum, the infeasible wrist postures it names, inline models, the mirror, the quartic."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from swivel import InvalidModelError, forward_kinematics, load_model, solve_at_phi
+from swivel.kinematics.limit_check import violations
+from swivel.solvers.coupled import total_margin
+from swivel.solvers.redundancy import blocking_message, resolve
+from swivel.solvers.wrist import region_margins, region_within
+from swivel.solvers.wrist_kernel import quartic_real_roots
+
+LEFT, RIGHT = load_model("human-arm-left"), load_model("human-arm-right")
+#: AAOS [deg]: flexion 80, extension 70, ulnar deviation 30, radial deviation 20 (q6 +, q6 -, q7 +, q7 -).
+FLEX, EXT, ULNAR, RADIAL = 80.0, 70.0, 30.0, 20.0
+GRID = np.arange(-np.pi, np.pi, 2e-4)
+
+
+def _forearm_axis_in_hand(model, q):
+    """The axis of joint 5 in joint frame 7, from the FK joint frames (independent of the kernels)."""
+    frames = model.joint_frames_at(q)
+    return frames[6, :3, :3].T @ frames[4, :3, 2]
+
+
+def _reference_frame(model):
+    """Region frame by finite differences of the FK direction at q6 = q7 = 0: z neutral, x along +q6, y +q7."""
+    q, h = np.zeros(7), 1e-6
+    z = _forearm_axis_in_hand(model, q)
+    x = (_forearm_axis_in_hand(model, q + h * np.eye(7)[5]) - z) / h
+    y = (_forearm_axis_in_hand(model, q + h * np.eye(7)[6]) - z) / h
+    return np.stack([x / np.linalg.norm(x), y / np.linalg.norm(y), z])
+
+
+def _reference_inside(model, q):
+    """The region predicate of the issue: (x / tan F)^2 + (y / tan D)^2 <= z^2 with z > 0; also the form's
+    value (its distance from the boundary)."""
+    x, y, z = _reference_frame(model) @ _forearm_axis_in_hand(model, q)
+    f = np.radians(FLEX if x >= 0 else EXT)
+    d = np.radians(ULNAR if y >= 0 else RADIAL)
+    value = (x / np.tan(f)) ** 2 + (y / np.tan(d)) ** 2 - z**2
+    return bool(value <= 0 and z > 0), value
+
+
+def _in_box(model):
+    lower, upper = np.maximum(model.lower, -3.0), np.minimum(model.upper, 3.0)
+    return st.lists(st.floats(0.0, 1.0), min_size=7, max_size=7).map(lambda u: lower + np.asarray(u) * (upper - lower))
+
+
+@settings(max_examples=150, deadline=None)
+@given(q=_in_box(LEFT), side=st.sampled_from(["left", "right"]))
+def test_region_predicate_agrees_with_the_fk_direction(q, side):
+    model = LEFT if side == "left" else RIGHT
+    inside, value = _reference_inside(model, q)
+    if abs(value) > 1e-9:
+        assert bool(region_within(model, q)) == inside
+        assert (region_margins(model, q) > 0) == inside
+
+
+@pytest.mark.parametrize(
+    ("joint", "bound_deg"), [(5, FLEX), (5, -EXT), (6, ULNAR), (6, -RADIAL)], ids=["flex", "ext", "ulnar", "radial"]
+)
+def test_on_the_axes_the_region_is_the_aaos_range(joint, bound_deg):
+    for fraction in (0.0, 0.25, 0.5, 0.9, 1.0, 1.05):
+        q = np.zeros(7)
+        q[joint] = np.radians(bound_deg * fraction)
+        # the margin is the angle over its range: 1 - f / F
+        assert region_margins(LEFT, q) == pytest.approx(1.0 - fraction, abs=1e-12)
+    q = np.zeros(7)
+    q[joint] = np.radians(bound_deg)
+    assert region_within(LEFT, q, tolerance=1e-12)  # a pure flexion of 80 deg is on the boundary
+
+
+def test_combined_flexion_and_ulnar_deviation_inside_the_box_outside_the_region_is_refused():
+    q = np.radians([40.0, 30.0, 0.0, 90.0, 0.0, 70.0, 28.0])  # inside the q6, q7 box (80, 30)
+    assert np.all((q >= LEFT.lower) & (q <= LEFT.upper))
+    assert not _reference_inside(LEFT, q)[0]
+    assert not LEFT.within_limits(q)
+    assert [v.name for v in violations(LEFT, q)] == ["wrist_region"]
+    pose = forward_kinematics(LEFT, q).pose
+    resolution = resolve(LEFT, pose)
+    assert resolution.status == ["infeasible"]
+    assert "wrist region wrist_region" in blocking_message(LEFT, resolution, 0)
+    # without the region (the box only) the same hand pose is feasible
+    assert resolve(replace(LEFT, wrist_region=None), pose).status == ["ok"]
+
+
+@pytest.mark.parametrize("model", [LEFT, RIGHT], ids=["left", "right"])
+def test_wrist_bent_back_past_extension_is_infeasible_naming_the_region(model):
+    q = np.radians([30.0, 40.0, 0.0, 90.0, 0.0, -85.0, 0.0])  # extension 85 (AAOS 70)
+    resolution = resolve(model, forward_kinematics(model, q).pose)
+    assert resolution.status == ["infeasible"]
+    message = blocking_message(model, resolution, 0)
+    assert "wrist region wrist_region" in message and "wrist_flexion" in message
+
+
+def _crossings(model, pose, branch, inside):
+    """The phi where the grid's membership changes, refined by bisection on the exact predicate to 1e-12."""
+    out = []
+    for k in np.flatnonzero(inside[1:] != inside[:-1]):
+        lo, hi, state = GRID[k], GRID[k + 1], inside[k]
+        while hi - lo > 1e-12:
+            mid = 0.5 * (lo + hi)
+            if bool(solve_at_phi(model, pose, np.array([mid])).within_limits[0, branch]) == state:
+                lo = mid
+            else:
+                hi = mid
+        out.append(0.5 * (lo + hi))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("model", [LEFT, RIGHT], ids=["left", "right"])
+@pytest.mark.parametrize("seed", range(4))
+def test_intervals_equal_a_refined_dense_grid(model, seed):
+    rng = np.random.default_rng(700 + seed)
+    q = rng.uniform(model.lower, model.upper)
+    q[5:7] = np.radians([60.0, 18.0]) * rng.choice([-1, 1], 2) * [0.9 if rng.random() < 0.5 else 1.1, 1.0]
+    pose = forward_kinematics(model, q).pose
+    resolution = resolve(model, pose)
+    grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
+    for branch in range(8):
+        inside = grid.within_limits[:, branch]
+        ends = np.sort([e for lo, hi in resolution.intervals_of(0)[branch] for e in (lo, hi) if -np.pi < e < np.pi])
+        found = _crossings(model, pose, branch, inside)
+        assert found.size == ends.size, (branch, found, ends)
+        assert np.max(np.abs(found - ends), initial=0.0) < 1e-9
+
+
+def test_the_wrist_region_does_cut_intervals():
+    """Some pose whose feasible set the region narrows compared with the box alone."""
+    boxed = replace(LEFT, wrist_region=None)
+    rng = np.random.default_rng(5)
+    narrowed = 0
+    for _ in range(20):
+        q = rng.uniform(LEFT.lower, LEFT.upper)
+        q[5:7] = np.radians([65.0, 22.0])
+        pose = forward_kinematics(LEFT, q).pose
+        width = sum(hi - lo for row in resolve(LEFT, pose).intervals_of(0) for lo, hi in row)
+        width_box = sum(hi - lo for row in resolve(boxed, pose).intervals_of(0) for lo, hi in row)
+        narrowed += width < width_box - 1e-6
+    assert narrowed > 0
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_max_margin_optimum_is_inside_and_beats_the_grid(seed):
+    rng = np.random.default_rng(800 + seed)
+    q = rng.uniform(LEFT.lower, LEFT.upper)
+    while not LEFT.within_limits(q):
+        q = rng.uniform(LEFT.lower, LEFT.upper)
+    pose = forward_kinematics(LEFT, q).pose
+    resolution = resolve(LEFT, pose)
+    grid = solve_at_phi(LEFT, np.repeat(pose, GRID.size, 0), GRID)
+    margins = np.where(grid.within_limits, total_margin(LEFT, grid.q, skip_elbow=True), -np.inf)
+    for branch in resolution.ranked_branches(0):
+        best_q = resolution.best_q[0, branch]
+        assert LEFT.within_limits(best_q) and region_within(LEFT, best_q)
+        assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-7
+        assert -resolution.best_cost[0, branch] == pytest.approx(float(total_margin(LEFT, best_q, True)), abs=1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(q=_in_box(LEFT))
+def test_mirror_identity_holds_with_the_region(q):
+    assert region_margins(RIGHT, q) == pytest.approx(region_margins(LEFT, q), abs=1e-12)
+    assert bool(RIGHT.within_limits(q)) == bool(LEFT.within_limits(q))
+
+
+def _inline_iiwa_with_region():
+    base = load_model("kuka-iiwa14")
+    joints = [
+        {"name": j.name, "a": j.a, "alpha": j.alpha, "d": j.d, "theta_offset": j.theta_offset}
+        | {"lower": j.lower, "upper": j.upper}
+        for j in base.joints
+    ]
+    return {
+        "name": "iiwa with a wrist region",
+        "dh_convention": base.dh_convention,
+        "joints": joints,
+        "base": {"matrix": base.base.tolist()},
+        "tool": {"matrix": base.tool.tolist()},
+        "wrist_region": {"name": "tilt", "flexion": [-1.2, 1.0], "deviation": [-0.5, 0.7]},
+    }
+
+
+def test_inline_model_declares_a_wrist_region_and_its_intervals_are_exact():
+    model = load_model(_inline_iiwa_with_region())
+    assert model.wrist_region is not None and model.wrist_region.name == "tilt"
+    q = np.array([0.2, 0.4, -0.3, -1.2, 0.5, 0.9, 0.6])  # q6, q7 within their own boxes, outside the region
+    assert not model.within_limits(q)
+    assert model.within_limits(q * [1, 1, 1, 1, 1, 0.3, 0.3])
+    rng = np.random.default_rng(3)
+    for _ in range(2):
+        q = rng.uniform(np.maximum(model.lower, -2), np.minimum(model.upper, 2))
+        pose = forward_kinematics(model, q).pose
+        resolution = resolve(model, pose)
+        grid = solve_at_phi(model, np.repeat(pose, GRID.size, 0), GRID)
+        for branch in range(8):
+            inside = np.zeros(GRID.size, dtype=bool)
+            for lo, hi in resolution.intervals_of(0)[branch]:
+                inside |= ((lo <= GRID) & (hi >= GRID)) | ((lo <= GRID + 2 * np.pi) & (hi >= GRID + 2 * np.pi))
+            disagree = inside != grid.within_limits[:, branch]
+            assert disagree.sum() <= 2 * len(resolution.intervals_of(0)[branch])  # only at the ends
+
+
+def test_a_region_on_a_wrist_it_does_not_fit_is_refused():
+    spec = _inline_iiwa_with_region()
+    spec["joints"][5]["theta_offset"] = 0.4  # joint 7 no longer perpendicular to joint 5 at q6 = 0
+    model = load_model(spec)
+    with pytest.raises(InvalidModelError, match="perpendicular"):
+        resolve(model, forward_kinematics(model, np.zeros(7)).pose)
+
+
+@pytest.mark.parametrize("bad", [[-1.2, 1.6], [0.1, 1.0], [-1.2, 0.0]])
+def test_region_bounds_outside_a_quarter_turn_are_refused(bad):
+    spec = _inline_iiwa_with_region()
+    spec["wrist_region"]["flexion"] = bad
+    with pytest.raises(InvalidModelError, match="flexion"):
+        load_model(spec)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    roots=st.lists(st.floats(-50, 50), min_size=4, max_size=4),
+    lead=st.floats(0.01, 100) | st.floats(-100, -0.01),
+)
+def test_quartic_roots_are_the_real_roots(roots, lead):
+    r = np.sort(roots)
+    coefficients = lead * np.poly(r)[::-1]  # c[i]: of t^i
+    out, scratch = np.empty(4), np.empty((9, 8))
+    n = quartic_real_roots(np.ascontiguousarray(coefficients), out, scratch)
+    found = np.sort(out[:n])
+    # every simple root is found (double roots: at least once); nothing else
+    for root in r:
+        if np.min(np.abs(r[r != root] - root), initial=np.inf) > 1e-3:
+            assert np.min(np.abs(found - root)) < 1e-8 * max(1.0, abs(root))
+    for value in found:
+        assert np.min(np.abs(r - value)) < 1e-4 * max(1.0, abs(value))
