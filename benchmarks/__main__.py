@@ -15,7 +15,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from benchmarks import coupled, motion, trajectories  # noqa: E402
+from benchmarks import coupled, motion, trajectories, wrist_region  # noqa: E402
 from benchmarks.maps import map_rows  # noqa: E402
 from benchmarks.numeric_ik import HEADER as NUMERIC_HEADER  # noqa: E402
 from benchmarks.numeric_ik import numeric_rows  # noqa: E402
@@ -203,6 +203,7 @@ def main() -> None:
     _print(closed_form_rows(), ("closed-form IK at a given phi", "time", "rate / p99", "check / ratio"))
     _print(redundancy_rows(), ("IK with phi optimised (no phi given)", "time", "p99 / rate", "success"))
     _print(coupled.coupled_rows(), coupled.HEADER)  # coupled limits in the kernel vs the old Python path
+    _print(wrist_region.wrist_rows(), wrist_region.HEADER)  # the wrist region vs the box (6f8fbfd)
     trajectory_rows = (
         trajectories.waypoint_rows()
         + trajectories.toppra_rows()

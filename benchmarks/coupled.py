@@ -110,7 +110,7 @@ def coupled_rows() -> list[tuple[str, str, str, str]]:
     singles = int(os.environ.get("SWIVEL_BENCH_COUPLED_POSES", "200"))
     rows: list[tuple[str, str, str, str]] = []
     for model_id in ("human-arm-left", "human-arm-right"):
-        model = load_model(model_id)
+        model = replace(load_model(model_id), wrist_region=None)  # 0a1914b had no wrist region
         boxed_model = replace(model, coupled_limits=())
         rng = np.random.default_rng(SEED)
         q = rng.uniform(model.lower, model.upper, (max(singles, 1000), 7))

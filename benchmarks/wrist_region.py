@@ -18,7 +18,7 @@ from pathlib import Path
 
 OLD_COMMIT = "6f8fbfd"
 ROOT = Path(__file__).resolve().parent.parent
-HEADER = ("wrist region, resolve (max_margin)", f"new (region)", f"old (box, {OLD_COMMIT})", "ratio new / old")
+HEADER = ("wrist region, resolve (max_margin)", "new (region)", f"old (box, {OLD_COMMIT})", "ratio new / old")
 
 _CHILD = r"""
 import json, statistics, sys, time

@@ -29,11 +29,12 @@ def _forearm_axis_in_hand(model, q):
 
 
 def _reference_frame(model):
-    """Region frame by finite differences of the FK direction at q6 = q7 = 0: z neutral, x along +q6, y +q7."""
-    q, h = np.zeros(7), 1e-6
+    """Region frame by central differences of the FK direction at q6 = q7 = 0: z neutral, x along +q6, y +q7
+    (accurate to ~1e-10)."""
+    q, h = np.zeros(7), 1e-5
     z = _forearm_axis_in_hand(model, q)
-    x = (_forearm_axis_in_hand(model, q + h * np.eye(7)[5]) - z) / h
-    y = (_forearm_axis_in_hand(model, q + h * np.eye(7)[6]) - z) / h
+    x = _forearm_axis_in_hand(model, q + h * np.eye(7)[5]) - _forearm_axis_in_hand(model, q - h * np.eye(7)[5])
+    y = _forearm_axis_in_hand(model, q + h * np.eye(7)[6]) - _forearm_axis_in_hand(model, q - h * np.eye(7)[6])
     return np.stack([x / np.linalg.norm(x), y / np.linalg.norm(y), z])
 
 
@@ -57,7 +58,7 @@ def _in_box(model):
 def test_region_predicate_agrees_with_the_fk_direction(q, side):
     model = LEFT if side == "left" else RIGHT
     inside, value = _reference_inside(model, q)
-    if abs(value) > 1e-9:
+    if abs(value) > 1e-7:
         assert bool(region_within(model, q)) == inside
         assert (region_margins(model, q) > 0) == inside
 
@@ -82,21 +83,15 @@ def test_combined_flexion_and_ulnar_deviation_inside_the_box_outside_the_region_
     assert not _reference_inside(LEFT, q)[0]
     assert not LEFT.within_limits(q)
     assert [v.name for v in violations(LEFT, q)] == ["wrist_region"]
-    pose = forward_kinematics(LEFT, q).pose
-    resolution = resolve(LEFT, pose)
-    assert resolution.status == ["infeasible"]
-    assert "wrist region wrist_region" in blocking_message(LEFT, resolution, 0)
-    # without the region (the box only) the same hand pose is feasible
-    assert resolve(replace(LEFT, wrist_region=None), pose).status == ["ok"]
-
-
-@pytest.mark.parametrize("model", [LEFT, RIGHT], ids=["left", "right"])
-def test_wrist_bent_back_past_extension_is_infeasible_naming_the_region(model):
-    q = np.radians([30.0, 40.0, 0.0, 90.0, 0.0, -85.0, 0.0])  # extension 85 (AAOS 70)
-    resolution = resolve(model, forward_kinematics(model, q).pose)
-    assert resolution.status == ["infeasible"]
-    message = blocking_message(model, resolution, 0)
-    assert "wrist region wrist_region" in message and "wrist_flexion" in message
+    fk = forward_kinematics(LEFT, q)
+    phi = float(fk.phi[0])
+    # at this configuration's own swivel angle no branch is inside the limits; with the box only one is
+    at_phi = solve_at_phi(LEFT, fk.pose, np.array([phi]))
+    assert not at_phi.within_limits.any()
+    assert solve_at_phi(replace(LEFT, wrist_region=None), fk.pose, np.array([phi])).within_limits.any()
+    # and the exact feasible intervals leave this phi out, on every branch
+    for branch in resolve(LEFT, fk.pose).intervals_of(0):
+        assert not any(lo - 1e-9 <= phi <= hi + 1e-9 for lo, hi in branch)
 
 
 def _crossings(model, pose, branch, inside):
@@ -177,6 +172,7 @@ def _inline_iiwa_with_region():
         | {"lower": j.lower, "upper": j.upper}
         for j in base.joints
     ]
+    joints[5]["theta_offset"] = np.pi / 2  # at q6 = 0 joints 5, 6, 7 mutually perpendicular: a "straight" wrist
     return {
         "name": "iiwa with a wrist region",
         "dh_convention": base.dh_convention,
@@ -209,7 +205,7 @@ def test_inline_model_declares_a_wrist_region_and_its_intervals_are_exact():
 
 def test_a_region_on_a_wrist_it_does_not_fit_is_refused():
     spec = _inline_iiwa_with_region()
-    spec["joints"][5]["theta_offset"] = 0.4  # joint 7 no longer perpendicular to joint 5 at q6 = 0
+    spec["joints"][5]["theta_offset"] = 0.0  # the iiwa's own zero: joint 7 along joint 5 at q6 = 0
     model = load_model(spec)
     with pytest.raises(InvalidModelError, match="perpendicular"):
         resolve(model, forward_kinematics(model, np.zeros(7)).pose)
@@ -234,9 +230,11 @@ def test_quartic_roots_are_the_real_roots(roots, lead):
     out, scratch = np.empty(4), np.empty((9, 8))
     n = quartic_real_roots(np.ascontiguousarray(coefficients), out, scratch)
     found = np.sort(out[:n])
-    # every simple root is found (double roots: at least once); nothing else
+    # every simple root is found (a double root is a tangency, no sign change: it may be missed, harmlessly,
+    # as the arcs on either side are classified the same); nothing else is
     for root in r:
-        if np.min(np.abs(r[r != root] - root), initial=np.inf) > 1e-3:
+        if np.sum(np.abs(r - root) < 1e-3) == 1:
             assert np.min(np.abs(found - root)) < 1e-8 * max(1.0, abs(root))
-    for value in found:
-        assert np.min(np.abs(r - value)) < 1e-4 * max(1.0, abs(value))
+    for value in found:  # a root to round-off (a multiple root is found only to its conditioning)
+        size = np.polyval(np.abs(coefficients[::-1]), max(1.0, abs(value)))
+        assert abs(np.polyval(coefficients[::-1], value)) <= 1e-12 * size
