@@ -167,3 +167,21 @@ def test_sequence_under_coupled_limits_is_continuous():
     chosen = resolution.best_q[np.arange(12), resolution.best_branch]
     assert model.within_limits(chosen).all()
     assert np.abs(np.diff(chosen, axis=0)).max() < 0.05  # 5 mm steps: small joint steps, no branch jumps
+
+
+def test_limits_beyond_the_interval_buffers_are_refused_not_cut():
+    # ten combinations on the shoulder triple could make 35 intervals on a branch (the buffers hold 32): the
+    # model is refused before solving instead of losing intervals silently; eight still fit
+    from swivel.solvers.coupled import coupled_table
+
+    def limits(n):
+        return [
+            {"name": f"c{i}", "coefficients": [1, 0, 1, 0, 0, 0, 0], "lower": -0.4 - 0.01 * i, "upper": 0.5}
+            for i in range(n)
+        ]
+
+    assert coupled_table(load_model(_iiwa_inline(limits(8)))).shape[0] == 8
+    assert coupled_table(load_model("human-arm-left")).shape[0] == 2  # humeral rotation, wrist region
+    too_many = load_model(_iiwa_inline(limits(10)))
+    with pytest.raises(InvalidModelError, match="too many coupled limits: 10 rows need up to 35 feasible intervals"):
+        resolve(too_many, forward_kinematics(too_many, np.zeros(7)).pose)

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from swivel import InvalidModelError, forward_kinematics, load_model, solve_at_phi
 from swivel.kinematics.limit_check import violations
 from swivel.solvers.coupled import total_margin
-from swivel.solvers.redundancy import blocking_message, resolve
+from swivel.solvers.redundancy import resolve
 from swivel.solvers.wrist import region_margins, region_within
 from swivel.solvers.wrist_kernel import quartic_real_roots
 
