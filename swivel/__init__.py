@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # the same names, for type checkers and readers
     )
     from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
     from swivel.kinematics.fk import FKResult, forward_kinematics
-    from swivel.kinematics.model import ArmModel, CoupledLimit, Joint
+    from swivel.kinematics.model import ArmModel, CoupledLimit, Joint, WristRegion
     from swivel.kinematics.pose import pose_from_matrix, pose_from_position_quaternion
     from swivel.kinematics.swivel_angle import swivel_angle
     from swivel.models import BUILTIN_MODEL_IDS, builtin_model, human_arm, kuka_iiwa, load_model, seed_arm
@@ -61,6 +61,7 @@ _EXPORTS = {
     "forward_kinematics": "swivel.kinematics.fk",
     "ArmModel": "swivel.kinematics.model",
     "CoupledLimit": "swivel.kinematics.model",
+    "WristRegion": "swivel.kinematics.model",
     "Joint": "swivel.kinematics.model",
     "pose_from_matrix": "swivel.kinematics.pose",
     "pose_from_position_quaternion": "swivel.kinematics.pose",
@@ -133,6 +134,7 @@ __all__ = [
     "SwivelError",
     "UnknownModelError",
     "UnreachableError",
+    "WristRegion",
     "anatomical_angles",
     "builtin_model",
     "configuration_from_angles",
