@@ -238,3 +238,15 @@ def test_quartic_roots_are_the_real_roots(roots, lead):
     for value in found:  # a root to round-off (a multiple root is found only to its conditioning)
         size = np.polyval(np.abs(coefficients[::-1]), max(1.0, abs(value)))
         assert abs(np.polyval(coefficients[::-1], value)) <= 1e-12 * size
+
+
+def test_the_api_takes_an_inline_wrist_region_and_refuses_a_bad_one(client):
+    spec = _inline_iiwa_with_region()
+    q = [0.2, 0.4, -0.3, -1.2, 0.5, 0.9, 0.6]  # outside the region, inside the boxes
+    body = client.post("/v1/fk", json={"model": spec, "q": q}).json()
+    assert body["within_limits"] is False
+    assert [v["name"] for v in body["outside"]] == ["tilt"]
+    spec["wrist_region"]["flexion"] = [0.1, 1.0]
+    response = client.post("/v1/fk", json={"model": spec, "q": q})
+    assert response.status_code == 422
+    assert "flexion" in response.json()["detail"]
