@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from swivel.errors import InvalidInputError, InvalidModelError
-from swivel.kinematics.model import MAX_ANGLE, ArmModel, CoupledLimit
+from swivel.kinematics.model import MAX_ANGLE, ArmModel, CoupledLimit, WristRegion
 from swivel.kinematics.pose import MAX_POSITION
 from swivel.kinematics.rotations import FloatArray, axis_rotation_entries
 
@@ -78,6 +78,7 @@ class Chain:
         up: Swivel-angle reference direction in the world frame (unit vector; see ``swivel_angle``).
         coupled_limits: Limits on linear combinations of joints (``swivel.kinematics.model.CoupledLimit``).
         couplings: Coupled joints (:class:`Coupling`), at most one per driven joint.
+        wrist_region: A region of the wrist's tilt (``swivel.kinematics.model.WristRegion``) besides the boxes.
     """
 
     name: str
@@ -91,6 +92,7 @@ class Chain:
     up: FloatArray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
     coupled_limits: tuple[CoupledLimit, ...] = ()
     couplings: tuple[Coupling, ...] = ()
+    wrist_region: WristRegion | None = None
 
     def __post_init__(self) -> None:
         self._validate_shapes()
@@ -309,4 +311,5 @@ def chain_of(model: ArmModel) -> Chain:
         velocity=velocity,
         up=model.up,
         coupled_limits=model.coupled_limits,
+        wrist_region=model.wrist_region,
     )
