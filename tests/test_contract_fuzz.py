@@ -7,11 +7,14 @@ Checks: no 5xx, the response valid against its documented schema, a documented s
 import collections
 import json
 import os
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, given, seed, settings
+from prometheus_client.parser import text_string_to_metric_families
 from schemathesis import GenerationMode
 from schemathesis.checks import not_a_server_error
 from schemathesis.specs.openapi.checks import (
@@ -20,9 +23,19 @@ from schemathesis.specs.openapi.checks import (
     status_code_conformance,
 )
 
+from swivel.api.numeric_schemas import NumericIKResponse
 from swivel.service import create_app
+from tests.numeric_bodies import numeric_bodies
 
 EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_EXAMPLES", "12"))
+#: Phase 2: passes of random generation (derandomize off), each with its own hypothesis seed SEED + i: the fixed
+#: phase 1 runs out of new cases per operation (hypothesis stops when a small input space is exhausted), and each
+#: seed reaches other cases. ``make fuzz`` draws SEED from the clock; it is printed and recorded for a rerun.
+SEED_PASSES = int(os.environ.get("SWIVEL_FUZZ_SEED_PASSES", "1"))
+SEED_EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_SEED_EXAMPLES", str(max(1, EXAMPLES // 2))))
+SEED = int(os.environ.get("SWIVEL_FUZZ_SEED", "1"))
+#: Phase 3: /v1/ik/numeric bodies from tests/numeric_bodies.py (URDF chains, fixed joints, mink, huge weights).
+NUMERIC_EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_NUMERIC", "40"))
 CHECKS = [not_a_server_error, response_schema_conformance, status_code_conformance, content_type_conformance]
 
 
@@ -42,37 +55,99 @@ def _npy(ctx, value) -> bytes:  # type: ignore[no-untyped-def]
 # test_the_live_server_serves_this_document checks it is byte for byte what the live server serves, and every
 # case is sent to the live server.
 DOCUMENT = create_app().openapi()
-_config = schemathesis.Config()
-_config.projects.default.generation.update(
-    modes=[GenerationMode.POSITIVE, GenerationMode.NEGATIVE], max_examples=EXAMPLES, deterministic=True
-)
-schema = schemathesis.openapi.from_dict(DOCUMENT, config=_config)
+MODES = [GenerationMode.POSITIVE, GenerationMode.NEGATIVE]
 
 
-#: Statuses answered per operation in this run, printed and written to SWIVEL_FUZZ_RECORD (``make fuzz``): the
-#: number of requests sent and that none was a 5xx are visible, not only implied by a passing test.
-COUNTS: collections.Counter[tuple[str, int]] = collections.Counter()
+def _schema(seed: int | None = None):  # type: ignore[no-untyped-def]
+    config = schemathesis.Config(seed=seed)
+    examples = EXAMPLES if seed is None else SEED_EXAMPLES
+    config.projects.default.generation.update(modes=MODES, max_examples=examples, deterministic=seed is None)
+    return schemathesis.openapi.from_dict(DOCUMENT, config=config)
+
+
+schema = _schema()
+
+
+#: Requests sent in this run by (phase, operation, status), printed and written to SWIVEL_FUZZ_RECORD (``make
+#: fuzz``) with the server's own count (its /metrics request counter before and after): the number of requests
+#: sent and that none was a 5xx are visible, not only implied by a passing test.
+COUNTS: collections.Counter[tuple[str, str, int]] = collections.Counter()
+#: Phase 3's answers by status and problem type (or "ok").
+NUMERIC_OUTCOMES: collections.Counter[str] = collections.Counter()
+
+
+def _server_counts(client) -> collections.Counter[tuple[str, str, int]]:  # type: ignore[no-untyped-def]
+    """swivel_http_requests_total by (method, route template, status), as the live server counted them."""
+    counts: collections.Counter[tuple[str, str, int]] = collections.Counter()
+    for family in text_string_to_metric_families(client.get("/metrics").text):
+        if family.name == "swivel_http_requests":
+            for sample in family.samples:
+                if sample.name.endswith("_total"):
+                    labels = sample.labels
+                    counts[(labels["method"], labels["route"], int(labels["status"]))] += int(sample.value)
+    return counts
+
+
+def _summary(counts: collections.Counter[tuple[str, str, int]]) -> tuple[int, dict[int, int]]:
+    by_status: collections.Counter[int] = collections.Counter()
+    for (*_, status), n in counts.items():
+        by_status[status] += n
+    return sum(counts.values()), dict(sorted(by_status.items()))
 
 
 @pytest.fixture(scope="module", autouse=True)
-def _record_counts():
+def _record_counts(client):  # type: ignore[no-untyped-def]
+    before, started = _server_counts(client), time.monotonic()
     yield
-    total = sum(COUNTS.values())
-    by_status = collections.Counter()
-    for (_, status), n in COUNTS.items():
-        by_status[status] += n
-    print(f"\nschemathesis: {total} requests, statuses {dict(sorted(by_status.items()))}")
+    wall = time.monotonic() - started
+    served = _server_counts(client)
+    served.subtract(before)
+    served = collections.Counter({key: n for key, n in served.items() if n > 0 and key[1] != "/metrics"})
+    total, statuses = _summary(COUNTS)
+    served_total, served_statuses = _summary(served)
+    phases = collections.defaultdict(collections.Counter)
+    per_operation: dict[str, dict[str, int]] = collections.defaultdict(dict)
+    for (phase, operation, status), n in sorted(COUNTS.items()):
+        phases[phase][status] += n
+        per_operation[operation][str(status)] = per_operation[operation].get(str(status), 0) + n
+    print(f"\nschemathesis + numeric fuzz: {total} requests in {wall:.0f} s, statuses {statuses}")
+    for phase, counts in sorted(phases.items()):
+        print(f"  {phase}: {sum(counts.values())} requests, statuses {dict(sorted(counts.items()))}")
+    print(f"  numeric outcomes: {dict(NUMERIC_OUTCOMES.most_common())}")
+    print(f"  the server counted {served_total} requests (besides /metrics), statuses {served_statuses}")
     record = os.environ.get("SWIVEL_FUZZ_RECORD")
     if record:
-        per_operation = collections.defaultdict(dict)
-        for (operation, status), n in sorted(COUNTS.items()):
-            per_operation[operation][str(status)] = n
-        body = {"examples": EXAMPLES, "requests": total, "statuses": by_status, "operations": per_operation}
-        Path(record).write_text(json.dumps(body, indent=1, default=dict) + "\n")
+        body = {
+            "settings": {
+                "examples": EXAMPLES,
+                "seed": SEED,
+                "seed_passes": SEED_PASSES,
+                "seed_examples": SEED_EXAMPLES,
+                "numeric_examples": NUMERIC_EXAMPLES,
+            },
+            "wall_seconds": round(wall, 1),
+            "requests": total,
+            "statuses": statuses,
+            "phases": {phase: dict(sorted(counts.items())) for phase, counts in sorted(phases.items())},
+            "operations": per_operation,
+            "numeric_outcomes": dict(NUMERIC_OUTCOMES.most_common()),
+            "server": {
+                "requests": served_total,
+                "statuses": served_statuses,
+                "routes": {f"{m} {r} {s}": n for (m, r, s), n in sorted(served.items())},
+            },
+        }
+        Path(record).write_text(json.dumps(body, indent=1) + "\n")
 
 
 def test_the_live_server_serves_this_document(client):
     assert client.get("/openapi.json").json() == DOCUMENT
+
+
+def _send(case, server_url: str, phase: str) -> None:  # type: ignore[no-untyped-def]
+    response = case.call(base_url=server_url, timeout=60)
+    COUNTS[(phase, f"{case.method.upper()} {case.path}", response.status_code)] += 1
+    case.validate_response(response, checks=CHECKS)
 
 
 @schema.parametrize()
@@ -84,6 +159,45 @@ def test_the_live_server_serves_this_document(client):
     suppress_health_check=list(HealthCheck),
 )
 def test_every_operation_honours_its_contract(case, server_url):
-    response = case.call(base_url=server_url, timeout=60)
-    COUNTS[(f"{case.method.upper()} {case.path}", response.status_code)] += 1
-    case.validate_response(response, checks=CHECKS)
+    _send(case, server_url, "1 schemathesis fixed")
+
+
+def _seeded_pass(seed: int):  # type: ignore[no-untyped-def]
+    """Phase 2, one pass: random generation only (the explicit examples and coverage cases are phase 1's), with
+    hypothesis seeded by ``seed`` (schemathesis applies the config's seed when derandomize is off)."""
+
+    @_schema(seed).parametrize()
+    @settings(
+        max_examples=SEED_EXAMPLES,
+        deadline=None,
+        derandomize=False,
+        database=None,
+        phases=[Phase.generate, Phase.shrink],
+        suppress_health_check=list(HealthCheck),
+    )
+    def test_seeded_pass(case, server_url):  # type: ignore[no-untyped-def]
+        _send(case, server_url, f"2 schemathesis seed {seed}")
+
+    return test_seeded_pass
+
+
+for _i in range(SEED_PASSES):
+    globals()[f"test_every_operation_with_seed_{SEED + _i}"] = _seeded_pass(SEED + _i)
+
+
+@seed(SEED)
+@settings(max_examples=NUMERIC_EXAMPLES, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+@given(body=numeric_bodies())
+def test_numeric_ik_over_urdf_mink_and_edge_options_never_answers_5xx(body, client):
+    """Phase 3: every answer is a 200 with the documented body or a 4xx problem; never a 5xx."""
+    response = client.post("/v1/ik/numeric", json=body, timeout=60)
+    COUNTS[("3 numeric bodies", "POST /v1/ik/numeric", response.status_code)] += 1
+    outcome = "ok" if response.status_code == 200 else response.json().get("type", "?").removeprefix("/problems/")
+    NUMERIC_OUTCOMES[f"{response.status_code} {outcome}"] += 1
+    assert response.status_code < 500, response.text
+    if response.status_code == 200:
+        answer = NumericIKResponse.model_validate(response.json())
+        for solution in answer.solutions:
+            assert np.all(np.isfinite(solution.q)) and solution.position_error < 0.1
+    else:
+        assert response.headers["content-type"].startswith("application/problem+json"), response.text

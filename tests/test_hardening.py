@@ -7,6 +7,7 @@ unknown problem types, long ids, 499). The fault and slow-client tests are in te
 
 from __future__ import annotations
 
+import contextlib
 import os
 import socket
 import subprocess
@@ -26,7 +27,14 @@ IIWA14_UPPER = [2.967, 2.094, 2.967, 2.094, 2.967, 2.094, 3.054]
 
 
 def rss(server) -> int:  # type: ignore[no-untyped-def]
-    return int(psutil.Process(server.process.pid).memory_info().rss)
+    """Resident memory [bytes] of the server and all its descendants: the worker processes that run the expensive
+    routes (and the forkserver that starts them) count, not only the process that parses the requests."""
+    process = psutil.Process(server.process.pid)
+    total = process.memory_info().rss
+    for child in process.children(recursive=True):
+        with contextlib.suppress(psutil.NoSuchProcess):  # a worker replaced during the measurement
+            total += child.memory_info().rss
+    return int(total)
 
 
 def bounded(client, server, method, path, **kwargs):  # type: ignore[no-untyped-def]
@@ -52,6 +60,15 @@ def test_the_337_byte_trajectory_of_499900_samples_is_a_413_naming_its_budget(cl
         problem = assert_problem(response, 413, "too-large")
         assert "SWIVEL_MAX_ANSWER_VALUES" in problem["detail"] and "per sample" in problem["detail"]
         assert elapsed < 5 and growth < 200 * MIB  # was 11.8 s, 179 MB of JSON and +1.2 GiB
+
+
+def test_999_equal_waypoints_to_stretch_are_a_quick_422(client, server):
+    """Found by the contract fuzz (a 504 after 31 s): the plan's segment loop rebuilt the (M, dof) state arrays
+    per segment (quadratic in the waypoints) and the waypoint search checked its time only after a full pass."""
+    body = {"model": "kuka-iiwa14", "waypoints": [[0.0] * 7] * 999, "optimise": True, "duration": 5e-324}
+    response, elapsed, growth = bounded(client, server, "POST", "/v1/trajectories/joint", json=body)
+    assert_problem(response, 422, "invalid-input")
+    assert elapsed < 10 and growth < 200 * MIB  # was 39 s of CPU
 
 
 def test_a_trajectory_within_the_budget_is_answered_and_phi_is_null_where_undefined(client, server):

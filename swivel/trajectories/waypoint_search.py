@@ -205,12 +205,12 @@ def descend(
     stop = time.perf_counter() + search_time
     steps: dict[tuple[int, int, int], float] = {}
     while True:
-        if deadline is not None:
-            deadline.check()
-        if time.perf_counter() > stop:
-            return
         active = False
         for i in range(1, len(search.points) - 1):
+            if deadline is not None:  # per waypoint: one pass over 1000 waypoints takes seconds
+                deadline.check()
+            if time.perf_counter() > stop:
+                return
             for joint in search.candidates(i):
                 if (i, joint) in frozen:
                     continue

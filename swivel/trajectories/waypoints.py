@@ -123,9 +123,10 @@ def plan_states(
     while True:
         segments: list[Segment] = []
         failed: list[tuple[int, list[int]]] = []
+        velocity, acceleration = search.velocity, search.acceleration  # built once: each is (M, dof) from lists
         for i in range(count - 1):
-            state = (points[i], search.velocity[i], search.acceleration[i])
-            target = (points[i + 1], search.velocity[i + 1], search.acceleration[i + 1])
+            state = (points[i], velocity[i], acceleration[i])
+            target = (points[i + 1], velocity[i + 1], acceleration[i + 1])
             try:
                 segments.append(planner.segment(state, target))
             except PositionLimitError as error:
