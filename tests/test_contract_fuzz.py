@@ -32,7 +32,7 @@ EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_EXAMPLES", "12"))
 #: phase 1 runs out of new cases per operation (hypothesis stops when a small input space is exhausted), and each
 #: seed reaches other cases. ``make fuzz`` draws SEED from the clock; it is printed and recorded for a rerun.
 SEED_PASSES = int(os.environ.get("SWIVEL_FUZZ_SEED_PASSES", "1"))
-SEED_EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_SEED_EXAMPLES", str(max(1, EXAMPLES // 2))))
+SEED_EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_SEED_EXAMPLES", "6"))
 SEED = int(os.environ.get("SWIVEL_FUZZ_SEED", "1"))
 #: Phase 3: /v1/ik/numeric bodies from tests/numeric_bodies.py (URDF chains, fixed joints, mink, huge weights).
 NUMERIC_EXAMPLES = int(os.environ.get("SWIVEL_FUZZ_NUMERIC", "40"))
@@ -102,7 +102,8 @@ def _record_counts(client):  # type: ignore[no-untyped-def]
     wall = time.monotonic() - started
     served = _server_counts(client)
     served.subtract(before)
-    served = collections.Counter({key: n for key, n in served.items() if n > 0 and key[1] != "/metrics"})
+    served[("GET", "/metrics", 200)] -= 1  # the scrape before the run, counted after its answer
+    served = collections.Counter({key: n for key, n in served.items() if n > 0})
     total, statuses = _summary(COUNTS)
     served_total, served_statuses = _summary(served)
     phases = collections.defaultdict(collections.Counter)
@@ -114,7 +115,7 @@ def _record_counts(client):  # type: ignore[no-untyped-def]
     for phase, counts in sorted(phases.items()):
         print(f"  {phase}: {sum(counts.values())} requests, statuses {dict(sorted(counts.items()))}")
     print(f"  numeric outcomes: {dict(NUMERIC_OUTCOMES.most_common())}")
-    print(f"  the server counted {served_total} requests (besides /metrics), statuses {served_statuses}")
+    print(f"  the server counted {served_total} requests, statuses {served_statuses}")
     record = os.environ.get("SWIVEL_FUZZ_RECORD")
     if record:
         body = {
@@ -138,10 +139,14 @@ def _record_counts(client):  # type: ignore[no-untyped-def]
             },
         }
         Path(record).write_text(json.dumps(body, indent=1) + "\n")
+    # Every request counted here reached the server and was answered (its access counter says the same).
+    assert (served_total, served_statuses) == (total, statuses)
 
 
 def test_the_live_server_serves_this_document(client):
-    assert client.get("/openapi.json").json() == DOCUMENT
+    response = client.get("/openapi.json")
+    COUNTS[("0 document", "GET /openapi.json", response.status_code)] += 1
+    assert response.json() == DOCUMENT
 
 
 def _send(case, server_url: str, phase: str) -> None:  # type: ignore[no-untyped-def]

@@ -23,6 +23,7 @@ import psutil
 import pytest
 
 from tests.conftest import Server
+from tests.process_memory import tree_pss
 
 MIB = 1024 * 1024
 IIWA_POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
@@ -206,23 +207,24 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(fresh_se
 
     sender = threading.Thread(target=huge_header)
     sender.start()
-    latencies, memory = [], []
+    latencies, memory, tree = [], [], []  # the server's RSS; its and its workers' summed PSS
     end = time.monotonic() + 2.0
     while time.monotonic() < end or sender.is_alive():
         start = time.perf_counter()
         assert httpx.get(f"{fresh_server.url}/healthz", timeout=5).status_code == 200
         latencies.append(time.perf_counter() - start)
         memory.append(process.memory_info().rss)
+        tree.append(tree_pss(fresh_server.process.pid))
         time.sleep(0.05)
     sender.join()
     p50, p99 = np.percentile(latencies, [50, 99])
     print(
         f"healthz: {len(latencies)} requests, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms, max"
         f" {1000 * max(latencies):.1f} ms (slowest at {int(np.argmax(latencies))}); server RSS max"
-        f" {max(memory) / MIB:.0f} MiB"
+        f" {max(memory) / MIB:.0f} MiB, with its worker processes (summed PSS) max {max(tree) / MIB:.0f} MiB"
     )
     assert max(latencies) < 0.5
-    assert max(memory) < 500 * MIB
+    assert max(memory) < 500 * MIB and max(tree) < 500 * MIB
     # A 431 (or, when the close beat the client's reads, a reset): refused, not parsed.
     assert big_answer and (big_answer[0].startswith(b"HTTP/1.1 431") or big_answer[0] == b""), big_answer
     # The header timeout (3 s here) closes the half-open ones, with a 408.

@@ -7,7 +7,6 @@ unknown problem types, long ids, 499). The fault and slow-client tests are in te
 
 from __future__ import annotations
 
-import contextlib
 import os
 import socket
 import subprocess
@@ -16,10 +15,10 @@ import time
 
 import httpx
 import numpy as np
-import psutil
 import pytest
 
 from tests.conftest import assert_problem
+from tests.process_memory import tree_rss
 
 MIB = 1024 * 1024
 IIWA14_LOWER = [-2.967, -2.094, -2.967, -2.094, -2.967, -2.094, -3.054]
@@ -27,14 +26,8 @@ IIWA14_UPPER = [2.967, 2.094, 2.967, 2.094, 2.967, 2.094, 3.054]
 
 
 def rss(server) -> int:  # type: ignore[no-untyped-def]
-    """Resident memory [bytes] of the server and all its descendants: the worker processes that run the expensive
-    routes (and the forkserver that starts them) count, not only the process that parses the requests."""
-    process = psutil.Process(server.process.pid)
-    total = process.memory_info().rss
-    for child in process.children(recursive=True):
-        with contextlib.suppress(psutil.NoSuchProcess):  # a worker replaced during the measurement
-            total += child.memory_info().rss
-    return int(total)
+    """Resident memory [bytes] of the server and its worker processes (and the forkserver that starts them)."""
+    return tree_rss(server.process.pid)
 
 
 def bounded(client, server, method, path, **kwargs):  # type: ignore[no-untyped-def]
@@ -65,9 +58,10 @@ def test_the_337_byte_trajectory_of_499900_samples_is_a_413_naming_its_budget(cl
 def test_999_equal_waypoints_to_stretch_are_a_quick_422(client, server):
     """Found by the contract fuzz (a 504 after 31 s): the plan's segment loop rebuilt the (M, dof) state arrays
     per segment (quadratic in the waypoints) and the waypoint search checked its time only after a full pass."""
-    body = {"model": "kuka-iiwa14", "waypoints": [[0.0] * 7] * 999, "optimise": True, "duration": 5e-324}
+    limits = {"acceleration": [5] * 7, "jerk": [50] * 7, "velocity": [1.48, 1.48, 1.75, 1.31, 2.27, 2.36, 2.36]}
+    body = {"model": "kuka-iiwa14", "waypoints": [[0.0] * 7] * 999, "limits": limits, "duration": 5e-324}
     response, elapsed, growth = bounded(client, server, "POST", "/v1/trajectories/joint", json=body)
-    assert_problem(response, 422, "invalid-input")
+    assert "no motion" in assert_problem(response, 422, "validation")["detail"]
     assert elapsed < 10 and growth < 200 * MIB  # was 39 s of CPU
 
 
