@@ -206,17 +206,25 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(fresh_se
                 big_answer.append(b"")
 
     sender = threading.Thread(target=huge_header)
-    sender.start()
     latencies, memory, tree = [], [], []  # the server's RSS; its and its workers' summed PSS
+    measuring = threading.Event()
+
+    def measure_tree() -> None:  # reading every process's smaps takes a while: beside the /healthz loop, not in it
+        while not measuring.wait(0.2):
+            tree.append(tree_pss(fresh_server.process.pid))
+
+    sampler = threading.Thread(target=measure_tree)
+    sender.start(), sampler.start()
     end = time.monotonic() + 2.0
     while time.monotonic() < end or sender.is_alive():
         start = time.perf_counter()
         assert httpx.get(f"{fresh_server.url}/healthz", timeout=5).status_code == 200
         latencies.append(time.perf_counter() - start)
         memory.append(process.memory_info().rss)
-        tree.append(tree_pss(fresh_server.process.pid))
         time.sleep(0.05)
     sender.join()
+    measuring.set(), sampler.join()
+    tree.append(tree_pss(fresh_server.process.pid))
     p50, p99 = np.percentile(latencies, [50, 99])
     print(
         f"healthz: {len(latencies)} requests, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms, max"
