@@ -203,6 +203,8 @@ def test_numeric_ik_over_urdf_mink_and_edge_options_never_answers_5xx(body, clie
     if response.status_code == 200:
         answer = NumericIKResponse.model_validate(response.json())
         for solution in answer.solutions:
-            assert np.all(np.isfinite(solution.q)) and solution.position_error < 0.1
+            assert np.all(np.isfinite(solution.q))
+            if "axis_tolerance" not in body:  # per-axis boxes may leave axes free (null): any distance along them
+                assert solution.position_error <= body.get("tolerance", {}).get("position", 0.1) * 1.0001
     else:
         assert response.headers["content-type"].startswith("application/problem+json"), response.text
