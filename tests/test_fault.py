@@ -23,6 +23,7 @@ import psutil
 import pytest
 
 from tests.conftest import Server
+from tests.process_memory import tree_pss
 
 MIB = 1024 * 1024
 IIWA_POSE = {"position": [0.5, 0.1, 0.5], "quaternion": [0, 1, 0, 0]}
@@ -205,8 +206,15 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(fresh_se
                 big_answer.append(b"")
 
     sender = threading.Thread(target=huge_header)
-    sender.start()
-    latencies, memory = [], []
+    latencies, memory, tree = [], [], []  # the server's RSS; its and its workers' summed PSS
+    measuring = threading.Event()
+
+    def measure_tree() -> None:  # reading every process's smaps takes a while: beside the /healthz loop, not in it
+        while not measuring.wait(0.2):
+            tree.append(tree_pss(fresh_server.process.pid))
+
+    sampler = threading.Thread(target=measure_tree)
+    sender.start(), sampler.start()
     end = time.monotonic() + 2.0
     while time.monotonic() < end or sender.is_alive():
         start = time.perf_counter()
@@ -215,14 +223,16 @@ def test_half_open_connections_and_a_64_mib_header_do_not_stall_healthz(fresh_se
         memory.append(process.memory_info().rss)
         time.sleep(0.05)
     sender.join()
+    measuring.set(), sampler.join()
+    tree.append(tree_pss(fresh_server.process.pid))
     p50, p99 = np.percentile(latencies, [50, 99])
     print(
         f"healthz: {len(latencies)} requests, p50 {1000 * p50:.1f} ms, p99 {1000 * p99:.1f} ms, max"
         f" {1000 * max(latencies):.1f} ms (slowest at {int(np.argmax(latencies))}); server RSS max"
-        f" {max(memory) / MIB:.0f} MiB"
+        f" {max(memory) / MIB:.0f} MiB, with its worker processes (summed PSS) max {max(tree) / MIB:.0f} MiB"
     )
     assert max(latencies) < 0.5
-    assert max(memory) < 500 * MIB
+    assert max(memory) < 500 * MIB and max(tree) < 500 * MIB
     # A 431 (or, when the close beat the client's reads, a reset): refused, not parsed.
     assert big_answer and (big_answer[0].startswith(b"HTTP/1.1 431") or big_answer[0] == b""), big_answer
     # The header timeout (3 s here) closes the half-open ones, with a 408.

@@ -287,14 +287,14 @@ def descend(
     # segments' table rows and so perhaps the candidates). Skipping the others gives the same search.
     pending = [False] + [True] * interior + [False]
     while any(pending):
-        if deadline is not None:
-            deadline.check()
-        if time.perf_counter() > stop:
-            return
         following = [False] * len(pending)
         for i in range(1, interior + 1):
             if not pending[i]:
                 continue
+            if deadline is not None:  # per waypoint: one pass over 1000 waypoints takes seconds
+                deadline.check()
+            if time.perf_counter() > stop:
+                return
             active, moved = _sweep_waypoint(search, frozen, steps, i)
             following[i] = active
             if moved:
