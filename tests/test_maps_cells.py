@@ -8,6 +8,7 @@ import pytest
 from swivel import load_model, resolve, solve_at_phi
 from swivel.maps import hand_reach, map_cells, super_fibonacci
 from swivel.maps.cells import hand_poses
+from swivel.solvers.coupled import total_margin
 
 PHI_SAMPLES = 2000
 
@@ -20,10 +21,8 @@ def _cells(model):  # a few cells from the shoulder out to beyond the hand's rea
     return shoulder + reach * scales[:, None] * directions
 
 
-def _sampled_margin(model, q):  # the max_margin margin of configurations q (..., 7), the elbow left out
-    centre, half = 0.5 * (model.lower + model.upper), 0.5 * (model.upper - model.lower)
-    margin = (half - np.abs(q - centre)) / half
-    return np.delete(margin, 3, axis=-1).min(axis=-1)
+def _sampled_margin(model, q):  # the max_margin margin of configurations q (..., 7): the one margin, elbow left out
+    return total_margin(model, q, skip_elbow=True)
 
 
 @pytest.mark.parametrize("model_id", ["human-arm-left", "kuka-iiwa14"])

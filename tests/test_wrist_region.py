@@ -250,3 +250,19 @@ def test_the_api_takes_an_inline_wrist_region_and_refuses_a_bad_one(client):
     response = client.post("/v1/fk", json={"model": spec, "q": q})
     assert response.status_code == 422
     assert "flexion" in response.json()["detail"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.floats(-1.6, 1.6), min_size=2, max_size=2),
+    st.sampled_from([0.0, 0.05, 0.3]),
+    st.sampled_from(["human-arm-left", "human-arm-right"]),
+)
+def test_the_numpy_predicate_agrees_with_the_compiled_margin(wrist, tolerance, model_id):
+    # kinematics' region_inside (scaled ranges) and the kernels' margin (1 - s*) are one definition
+    model = LEFT if model_id == "human-arm-left" else RIGHT
+    q = np.zeros(7)
+    q[5:7] = wrist
+    margin = float(region_margins(model, q))
+    if abs(margin + tolerance) > 1e-9:  # away from the boundary, where round-off may decide either way
+        assert bool(region_within(model, q, tolerance)) == (margin >= -tolerance)

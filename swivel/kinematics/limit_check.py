@@ -50,9 +50,9 @@ def violations(model: ArmModel, q: FloatArray, tolerance: float = 1e-10) -> list
             nearer = value - 2 * np.pi if value - limit.upper > limit.lower + 2 * np.pi - value else value
             out.append(Violation(limit.name, None, nearer, limit.lower, limit.upper))
     if model.wrist_region is not None:
-        from swivel.solvers.wrist import region_tilt, region_within
+        from swivel.kinematics.wrist_region import region_inside, region_tilt
 
-        if not region_within(model, q, tolerance):
+        if not region_inside(model, q, tolerance):
             # the wrist's tilt from neutral against the region's boundary in that direction
             tilt, boundary = region_tilt(model, q)
             out.append(Violation(model.wrist_region.name, None, tilt, 0.0, boundary))

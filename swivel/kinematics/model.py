@@ -246,9 +246,9 @@ class ArmModel:
         for limit in self.coupled_limits:
             inside &= coupled_inside(limit, q, tolerance)
         if self.wrist_region is not None:
-            from swivel.solvers.wrist import region_within
+            from swivel.kinematics.wrist_region import region_inside
 
-            inside &= region_within(self, q, tolerance)
+            inside &= region_inside(self, q, tolerance)
         return np.asarray(inside)
 
 

@@ -23,10 +23,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from swivel.errors import InvalidModelError
 from swivel.kinematics.chain import Chain, as_chain
-from swivel.kinematics.model import ArmModel, WristRegion
+from swivel.kinematics.model import ArmModel
 from swivel.kinematics.rotations import FloatArray
+from swivel.kinematics.wrist_region import region_directions, region_frame, region_inside, region_tilt, wrist_region_of
 from swivel.solvers.closed_form import require_srs
 from swivel.solvers.wrist_kernel import (
     REGION_COLUMNS,
@@ -38,45 +38,11 @@ from swivel.solvers.wrist_kernel import (
     region_margin_batch,
 )
 
-#: The region frame must be orthonormal to this (joints 6 and 7 perpendicular to each other and to joint 5).
-FRAME_TOLERANCE = 1e-9
-
-
-def _direction_in_j7(p1: FloatArray, p2: FloatArray, t6: float, t7: float) -> FloatArray:
-    """The axis of joint 5 in the frame of joint 7: ``Rz(-t7) P2^T Rz(-t6) P1^T e_z``."""
-
-    def rz_t(t: float) -> FloatArray:
-        c, s = np.cos(t), np.sin(t)
-        return np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
-
-    return np.asarray(rz_t(t7) @ p2.T @ rz_t(t6) @ p1.T @ np.array([0.0, 0.0, 1.0]))
-
-
-def region_frame(model: ArmModel | Chain) -> FloatArray:
-    """Q (3, 3): the frame of joint 7 to the region frame (rows: the x, y, z axes in joint frame 7).
-
-    Raises:
-        InvalidModelError: joints 6 and 7 are not perpendicular to each other and to joint 5 at q6 = q7 = 0
-            (then a pure flexion would not tilt the forearm axis by its own angle).
-    """
-    triple = require_srs(model).wrist_triple
-    o6, o7 = as_chain(model).offsets[5], as_chain(model).offsets[6]
-    z = _direction_in_j7(triple.p1, triple.p2, o6, o7)
-    x = _direction_in_j7(triple.p1, triple.p2, o6 + np.pi / 2, o7)  # tilted 90 deg by +q6
-    y = _direction_in_j7(triple.p1, triple.p2, o6, o7 + np.pi / 2)  # tilted 90 deg by +q7
-    frame = np.stack([x, y, z])
-    if np.max(np.abs(frame @ frame.T - np.eye(3))) > FRAME_TOLERANCE:
-        raise InvalidModelError(
-            "a wrist region needs joints 6 and 7 perpendicular to each other and to joint 5 at q6 = q7 = 0 "
-            "(an SRS wrist with +-90 deg twists and offsets that put the wrist straight at zero)"
-        )
-    return frame
-
 
 @lru_cache(maxsize=512)
 def region_row(model: ArmModel | Chain) -> FloatArray:
     """The region's columns of its coupled-table row (layout in ``wrist_kernel``), shape (REGION_COLUMNS,)."""
-    region = _region(model)
+    region = wrist_region_of(model)
     triple = require_srs(model).wrist_triple
     row = np.zeros(REGION_COLUMNS)
     row[W_P : W_P + 3] = triple.p1.T[:, 2]
@@ -93,26 +59,6 @@ def region_row(model: ArmModel | Chain) -> FloatArray:
     return row
 
 
-def _region(model: ArmModel | Chain) -> WristRegion:
-    if model.wrist_region is None:
-        raise InvalidModelError(f"model {model.name!r} has no wrist region")
-    return model.wrist_region
-
-
-def region_directions(model: ArmModel | Chain, q: FloatArray) -> FloatArray:
-    """v, the forearm axis seen from the hand, in the region frame, for configurations q (..., 7): (..., 3)."""
-    q = np.asarray(q, dtype=float)
-    triple = require_srs(model).wrist_triple
-    t6, t7 = q[..., 5] + as_chain(model).offsets[5], q[..., 6] + as_chain(model).offsets[6]
-    a = triple.p1.T[:, 2]
-    c6, s6 = np.cos(t6), np.sin(t6)
-    a6 = np.stack([c6 * a[0] + s6 * a[1], -s6 * a[0] + c6 * a[1], np.full_like(t6, a[2])], axis=-1)
-    b = a6 @ triple.p2  # P2^T a, row vectors
-    c7, s7 = np.cos(t7), np.sin(t7)
-    w = np.stack([c7 * b[..., 0] + s7 * b[..., 1], -s7 * b[..., 0] + c7 * b[..., 1], b[..., 2]], axis=-1)
-    return np.asarray(w @ region_frame(model).T)
-
-
 def region_margins(model: ArmModel | Chain, q: FloatArray) -> FloatArray:
     """The region's normalised margins (...,) of configurations q (..., 7) (1 neutral, 0 on the boundary)."""
     q = np.asarray(q, dtype=float)
@@ -122,20 +68,6 @@ def region_margins(model: ArmModel | Chain, q: FloatArray) -> FloatArray:
     return out.reshape(q.shape[:-1])
 
 
-def region_within(model: ArmModel | Chain, q: FloatArray, tolerance: float = 0.0) -> np.ndarray:
-    """Whether configurations q (..., 7) are inside the wrist region (``tolerance``: of the normalised margin)."""
-    return np.asarray(region_margins(model, q) >= -tolerance)
-
-
-def region_tilt(model: ArmModel | Chain, q: FloatArray) -> tuple[float, float]:
-    """(tilt, boundary) [rad] of one configuration q (7,): the forearm axis's angle from neutral seen from the
-    hand, and the region's boundary angle in the same direction (for messages: inside when tilt <= boundary)."""
-    region = _region(model)
-    x, y, z = region_directions(model, q)
-    rho = float(np.hypot(x, y))
-    f = region.flexion_upper if x >= 0 else -region.flexion_lower
-    d = region.deviation_upper if y >= 0 else -region.deviation_lower
-    if rho == 0.0:
-        return float(np.arctan2(rho, z)), float(min(f, d))
-    boundary = np.arctan(1.0 / np.hypot(abs(x) / rho / np.tan(f), abs(y) / rho / np.tan(d)))
-    return float(np.arctan2(rho, z)), float(boundary)
+#: The region's predicate is defined once, in the kinematics layer (numpy); ``region_margins`` >= 0 agrees with it.
+region_within = region_inside
+__all__ = ["region_directions", "region_frame", "region_margins", "region_row", "region_tilt", "region_within"]
