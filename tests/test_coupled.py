@@ -82,10 +82,12 @@ def test_inline_model_carries_its_coupled_limits():
     assert model.within_limits(q * [1, 1, 0.5, 1, 1, 1, 1])
 
 
-@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("seed", [100, 101, 102, 800, 801, 802])
 def test_max_margin_counts_the_coupled_margins(seed):
+    # the optimum is inside every limit (within_limits counts the coupled limits and the wrist region) and at
+    # least the best of a dense phi grid, with the one margin (total_margin)
     model = load_model("human-arm-left")
-    rng = np.random.default_rng(100 + seed)
+    rng = np.random.default_rng(seed)
     q = rng.uniform(model.lower, model.upper)
     while not model.within_limits(q):
         q = rng.uniform(model.lower, model.upper)

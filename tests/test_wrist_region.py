@@ -11,7 +11,6 @@ from hypothesis import strategies as st
 
 from swivel import InvalidModelError, forward_kinematics, load_model, solve_at_phi
 from swivel.kinematics.limit_check import violations
-from swivel.solvers.coupled import total_margin
 from swivel.solvers.redundancy import resolve
 from swivel.solvers.wrist import region_margins, region_within
 from swivel.solvers.wrist_kernel import quartic_real_roots
@@ -139,23 +138,6 @@ def test_the_wrist_region_does_cut_intervals():
         width_box = sum(hi - lo for row in resolve(boxed, pose).intervals_of(0) for lo, hi in row)
         narrowed += width < width_box - 1e-6
     assert narrowed > 0
-
-
-@pytest.mark.parametrize("seed", range(3))
-def test_max_margin_optimum_is_inside_and_beats_the_grid(seed):
-    rng = np.random.default_rng(800 + seed)
-    q = rng.uniform(LEFT.lower, LEFT.upper)
-    while not LEFT.within_limits(q):
-        q = rng.uniform(LEFT.lower, LEFT.upper)
-    pose = forward_kinematics(LEFT, q).pose
-    resolution = resolve(LEFT, pose)
-    grid = solve_at_phi(LEFT, np.repeat(pose, GRID.size, 0), GRID)
-    margins = np.where(grid.within_limits, total_margin(LEFT, grid.q, skip_elbow=True), -np.inf)
-    for branch in resolution.ranked_branches(0):
-        best_q = resolution.best_q[0, branch]
-        assert LEFT.within_limits(best_q) and region_within(LEFT, best_q)
-        assert -resolution.best_cost[0, branch] >= margins[:, branch].max() - 1e-7
-        assert -resolution.best_cost[0, branch] == pytest.approx(float(total_margin(LEFT, best_q, True)), abs=1e-12)
 
 
 @settings(max_examples=60, deadline=None)
