@@ -1,5 +1,7 @@
 """``swivel plan``: a trajectory from a JSON spec (an endpoint's body plus ``"type": "joint" | "cartesian"``),
-written as CSV, JSON, OpenSim .mot or .trc, with an optional plot. It calls the use case :mod:`swivel.plan`.
+written as CSV, JSON, OpenSim .mot or .trc, with an optional plot. It reads the spec with
+:mod:`swivel.plan_spec`, calls the use case :mod:`swivel.plan` and writes the answer of :mod:`swivel.plan_answer`
+(the endpoints' answer builder too): no HTTP layer is loaded.
 """
 
 from __future__ import annotations
@@ -7,12 +9,9 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from swivel.cli_io import CLIError, read_json, write
-
-if TYPE_CHECKING:  # the planner loads when the command runs, not when the parser is built
-    from swivel.plan import CartesianPlanInput, JointPlanInput, Plan
 
 
 def add_plan_parser(sub: Any) -> None:
@@ -44,38 +43,10 @@ def add_plan_parser(sub: Any) -> None:
     plan.set_defaults(func=cmd_plan)
 
 
-def _plan_input(spec: Any) -> tuple[str, JointPlanInput | CartesianPlanInput]:
-    """The spec file's trajectory type and the use case's input (the spec is an endpoint's body: validated by
-    that endpoint's schema and translated as the route translates it)."""
-    from pydantic import ValidationError
-
-    from swivel.api import trajectory_routes as routes
-    from swivel.api import trajectory_schemas as ts
-
-    if not isinstance(spec, dict) or spec.get("type") not in ("joint", "cartesian"):
-        raise CLIError('the spec must be a JSON object with "type": "joint" or "cartesian"')
-    body = {k: v for k, v in spec.items() if k != "type"}
-    schema = ts.JointTrajectoryRequest if spec["type"] == "joint" else ts.CartesianTrajectoryRequest
-    try:
-        request = schema.model_validate(body)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(part) for part in first["loc"]) or "spec"
-        raise CLIError(f"invalid spec: {where}: {first['msg']} ({exc.error_count()} error(s))") from exc
-    if isinstance(request, ts.JointTrajectoryRequest):
-        return "joint", routes.joint_input(request)
-    return "cartesian", routes.cartesian_input(request)
-
-
-def _answer(plan: Plan) -> Any:
-    """The JSON answer of the endpoint, as the service gives it."""
-    from swivel.api.trajectory_routes import answer
-
-    return answer(plan).model_dump(exclude_none=True)
-
-
 def cmd_plan(args: argparse.Namespace) -> int:
     from swivel.plan import JointPlanInput, plan_joint, plan_path
+    from swivel.plan_answer import plan_answer, without_none
+    from swivel.plan_spec import plan_input
     from swivel.plots import PLOT_MEDIA_TYPES, trajectory_plot
     from swivel.trajectories.export import FORMATS, to_csv, to_json, to_mot
 
@@ -84,7 +55,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
         if not isinstance(spec, dict) or spec.get("type") != "joint":
             raise CLIError('--duration applies to joint plans (a spec with "type": "joint")')
         spec = {**spec, "duration": args.duration}
-    kind, plan_input = _plan_input(spec)
+    request = plan_input(spec)  # the spec's own validation, as strict as the endpoints' (one-line errors)
+    kind = "joint" if isinstance(request, JointPlanInput) else "cartesian"
     out_format = args.format or (Path(args.output).suffix.lstrip(".").lower() if args.output else "json")
     if out_format not in (*FORMATS, "trc"):
         raise CLIError(f"--format must be one of {', '.join(FORMATS)}, trc, got {out_format!r}")
@@ -104,10 +76,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.update(round(100 * fraction) - bar.n)
 
-    if isinstance(plan_input, JointPlanInput):
-        planned = plan_joint(plan_input)
-    else:
-        planned = plan_path(plan_input, progress=progress)
+    planned = plan_joint(request) if isinstance(request, JointPlanInput) else plan_path(request, progress=progress)
     progress(1.0)
     if bar is not None:
         bar.close()
@@ -122,7 +91,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     elif out_format == "trc":
         text = plan_trc(planned.model, planned.samples, Path(args.output or "motion.trc").name)
     else:
-        text = to_json(_answer(planned))
+        text = to_json(without_none(plan_answer(planned)))  # the endpoint's answer, its nulls left out
     write(args.output, text.encode())
     if image_format is not None:
         plot = trajectory_plot(names, planned.samples, planned.limits, image_format, planned.phi, planned.hand_speed)

@@ -11,14 +11,11 @@ ROOT = Path(__file__).resolve().parent.parent
 SWIVEL = ROOT / "swivel"
 CORE = ["kinematics", "models", "motion", "solvers", "trajectories", "anatomy", "osim", "maps"]
 HTTP_MODULES = ("fastapi", "starlette", "uvicorn", "pydantic", "swivel.api", "swivel.service")
-#: The use-case layer: what the API and the CLI translate to (swivel.plan joins it when it lands).
-USE_CASES = ("ik", "warm", "plan", "motion_answers")
+#: The use-case layer: what the API and the CLI translate to (plan_spec reads a plan spec, plan_answer shapes
+#: the answer both the trajectory endpoints and ``swivel plan`` give).
+USE_CASES = ("ik", "warm", "plan", "plan_spec", "plan_answer", "motion_answers")
 #: The command line: cli.py, cli_io.py and one module per command group.
 CLI = sorted(p.stem for p in SWIVEL.glob("*cli*.py"))
-#: Functions allowed to break the CLI rule, with the reason: ``swivel plan`` plans through the use case
-#: (swivel/plan.py) but still validates its spec with the trajectory endpoints' schemas and writes their JSON
-#: answer (a spec is an endpoint's body); a core spec parser would remove these two.
-CLI_EXEMPT = {"_plan_input", "_answer"}
 
 #: The layout section of the README as rules: a package may import swivel.X only for X in its set (beside
 #: itself). Lower layers first: errors and deadline < kinematics < models < solvers < the feature packages
@@ -102,7 +99,7 @@ def test_use_cases_know_no_http_and_no_command_line():
 def test_the_cli_never_imports_the_http_api():
     assert {"cli", "cli_io", "ik_cli", "numeric_cli", "anatomy_cli", "motion_cli", "maps_cli"} <= set(CLI)
     for name in CLI:
-        bad = {n for n in _swivel_imports(SWIVEL / f"{name}.py", CLI_EXEMPT) if n.startswith("swivel.api")}
+        bad = {n for n in _swivel_imports(SWIVEL / f"{name}.py") if n.startswith("swivel.api")}
         assert not bad, f"swivel/{name}.py imports {bad}"
 
 

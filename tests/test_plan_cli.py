@@ -1,5 +1,6 @@
 """``swivel plan`` (swivel.plan_cli): spec files in, CSV / .mot / JSON / plots out, one-line errors."""
 
+import copy
 import json
 
 import numpy as np
@@ -9,10 +10,15 @@ from swivel import load_model
 from tests.test_cli import swivel
 
 
-def _plan_spec(tmp_path, **changes):
-    from swivel.api.trajectory_schemas import JointTrajectoryRequest
+def _example(kind):
+    from swivel.api.trajectory_schemas import CartesianTrajectoryRequest, JointTrajectoryRequest
 
-    spec = {"type": "joint", **JointTrajectoryRequest.model_config["json_schema_extra"]["examples"][0], **changes}
+    schema = JointTrajectoryRequest if kind == "joint" else CartesianTrajectoryRequest
+    return copy.deepcopy(schema.model_config["json_schema_extra"]["examples"][0])
+
+
+def _plan_spec(tmp_path, kind="joint", **changes):
+    spec = {"type": kind, **_example(kind), **changes}
     path = tmp_path / "spec.json"
     path.write_text(json.dumps(spec))
     return spec, path
@@ -35,19 +41,93 @@ def test_plan_exports_csv_mot_json_and_plot(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.mark.parametrize(
-    ("changes", "message"),
-    [
-        ({"type": "circle"}, '"type": "joint" or "cartesian"'),
-        ({"waypoints": [[0] * 7]}, "invalid spec: waypoints"),
-        ({"waypoints": [[0] * 7, [9] + [0] * 6]}, "waypoint 1: joint 1 (A1)"),
-    ],
-)
-def test_plan_bad_spec_is_one_line_and_exit_2(tmp_path, changes, message):
-    _, path = _plan_spec(tmp_path, **changes)
+@pytest.mark.parametrize("text", ['{"type": "circle", "model": "kuka-iiwa14"}', "[1, 2]", '"joint"'])
+def test_a_spec_of_no_known_type_is_one_line_and_exit_2(tmp_path, text):
+    path = tmp_path / "spec.json"
+    path.write_text(text)
     result = swivel("plan", str(path), "-o", str(tmp_path / "out.csv"), check=False)
     assert result.returncode == 2
-    assert result.stderr.count("\n") == 1 and message in result.stderr
+    assert result.stderr.count("\n") == 1 and '"type": "joint" or "cartesian"' in result.stderr
+
+
+def _without_none(value):
+    """A JSON answer without its null fields (what ``swivel plan`` leaves out; null list items stay)."""
+    if isinstance(value, dict):
+        return {k: _without_none(v) for k, v in value.items() if v is not None}
+    return value
+
+
+@pytest.mark.parametrize(
+    ("kind", "changes"),
+    [
+        ("joint", {"include": ["phi", "hand_pose"]}),
+        ("cartesian", {}),
+        ("cartesian", {"phi_policy": {"type": "max_margin"}}),
+    ],
+    ids=["joint", "cartesian", "cartesian-max-margin"],
+)
+def test_plan_json_is_the_http_answer(client, tmp_path, kind, changes):
+    spec, path = _plan_spec(tmp_path, kind, **changes)
+    body = {k: v for k, v in spec.items() if k != "type"}
+    response = client.post(f"/v1/trajectories/{kind}", json=body)
+    assert response.status_code == 200, response.text
+    http = response.json()
+    cli = json.loads(swivel("plan", str(path), "--format", "json").stdout)
+    assert cli == _without_none(http)  # every number exactly equal (both are shortest round-trip floats)
+    assert len(cli["samples"]["t"]) > 10 and ("branch" in cli) == (kind == "cartesian")
+    if "include" in changes:
+        assert len(cli["samples"]["phi"]) == len(cli["samples"]["hand_pose"]) == len(cli["samples"]["t"])
+
+
+#: Bad specs (changes to an endpoint's example) that the endpoint refuses (422; 404 for an unknown model) and
+#: ``swivel plan`` with one line on stderr and exit status 2, and what that line says.
+BAD_SPECS = [
+    ("joint", {"waypoints": [[0] * 7]}, "invalid spec: waypoints: expected 2 to 1000 items, got 1"),
+    ("joint", {"waypoints": [[0] * 6, [0] * 7]}, "invalid spec: waypoints.0: expected 7 items, got 6"),
+    ("joint", {"waypoints": [[0] * 7, [0, True] + [0] * 5]}, "waypoints.1.1: expected a number, got boolean"),
+    ("joint", {"waypoints": [[0] * 7, ["0.1"] + [0] * 6]}, "waypoints.1.0: expected a number, got string"),
+    ("joint", {"waypoints": [[0] * 7, [float("nan")] + [0] * 6]}, "waypoints.1.0: expected a finite number"),
+    ("joint", {"speed": 3}, "invalid spec: speed: unknown field"),
+    ("joint", {"limits": {"jerk": [50] * 7}}, "invalid spec: limits.acceleration: field required"),
+    ("joint", {"limits": {"acceleration": [5] * 7, "jerk": [50] * 6 + [0]}}, "limits.jerk.6: must be greater than 0"),
+    ("joint", {"optimise": "off"}, "invalid spec: optimise: expected a boolean, got string"),
+    ("joint", {"sample_rate": 20_000}, "invalid spec: sample_rate: must be at most 10000"),
+    ("joint", {"include": ["speed"]}, "invalid spec: include.0: expected one of phi, hand_pose"),
+    ("joint", {"start": {"velocity": [0] * 8}}, "invalid spec: start.velocity: expected 7 items, got 8"),
+    ("joint", {"model": 7}, "invalid spec: model: expected a model id or an object, got number"),
+    ("joint", {"model": "no-such-arm"}, "no-such-arm"),
+    ("joint", {"waypoints": [[0] * 7, [9] + [0] * 6]}, "waypoint 1: joint 1 (A1)"),
+    ("cartesian", {"poses": [{"position": [0.3, 0, 0.2]}] * 2}, "invalid spec: poses.0.quaternion: field required"),
+    ("cartesian", {"poses": [{"matrix": [[1, 0, 0, 0]] * 3}] * 2}, "invalid spec: poses.0.matrix: expected 4 items"),
+    ("cartesian", {"phi_policy": {"type": "fixed"}}, "invalid spec: phi_policy[fixed].phi: field required"),
+    ("cartesian", {"phi_policy": {"type": "fixed", "phi": 2000}}, "phi_policy.phi: must be at most 1000"),
+    ("cartesian", {"phi_policy": {"type": "spiral"}}, "invalid spec: phi_policy: expected an object with type"),
+    ("cartesian", {"interpolation": "cubic"}, "invalid spec: interpolation: expected linear or none"),
+    ("cartesian", {"cartesian_limits": {"speed": -1}}, "cartesian_limits.speed: must be greater than 0"),
+    ("cartesian", {"q0": [0] * 3}, "invalid spec: q0: expected 7 items, got 3"),
+]
+
+
+@pytest.mark.parametrize(("kind", "changes", "message"), BAD_SPECS)
+def test_a_bad_spec_is_refused_by_the_cli_in_one_line_and_by_the_endpoint(client, tmp_path, kind, changes, message):
+    spec, path = _plan_spec(tmp_path, kind, **changes)
+    result = swivel("plan", str(path), "-o", str(tmp_path / "out.csv"), check=False)
+    assert result.returncode == 2, result.stdout
+    assert result.stderr.count("\n") == 1 and message in result.stderr, result.stderr
+    if "nan" not in json.dumps(changes).lower():  # JSON has no NaN: the HTTP client cannot send one
+        body = {k: v for k, v in spec.items() if k != "type"}
+        assert client.post(f"/v1/trajectories/{kind}", json=body).status_code in (404, 422)  # 404: unknown model
+
+
+def test_the_documented_example_specs_are_read_by_the_cli():
+    from pathlib import Path
+
+    from swivel.plan import CartesianPlanInput, JointPlanInput
+    from swivel.plan_spec import plan_input
+
+    paths = sorted(Path(__file__).parent.parent.joinpath("docs", "examples").glob("*.json"))
+    kinds = {type(plan_input(json.loads(p.read_text()))) for p in paths}
+    assert kinds == {JointPlanInput, CartesianPlanInput}
 
 
 def test_plan_duration_stretches_and_a_too_short_one_says_the_minimum(tmp_path):

@@ -5,35 +5,23 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Annotated, Any
 
-import numpy as np
 from fastapi import APIRouter, Depends, Request, Response
 
 from swivel.api import trajectory_schemas as ts
 from swivel.api.poses import parse_poses
-from swivel.api.routes import ERRORS, json_response, pose_out, resolve_model
+from swivel.api.routes import ERRORS, json_response, resolve_model
+from swivel.api.schemas import PoseOut
 from swivel.api.streaming import ndjson_rows, wants_ndjson
 from swivel.api.work import Budget, Work, fields_per_sample, guarded
 from swivel.deadline import Deadline
 from swivel.errors import TooLargeError
 from swivel.kinematics.model import ArmModel
 from swivel.plan import CartesianPlanInput, JointPlanInput, Plan, path_grid_points, plan_joint, plan_path
+from swivel.plan_answer import plan_answer
 from swivel.solvers.closed_form import require_srs
-from swivel.trajectories import CartesianLimits, KinematicLimits, PhiPolicy, Samples, limits_for
+from swivel.trajectories import CartesianLimits, KinematicLimits, PhiPolicy, limits_for
 
 router = APIRouter(tags=["trajectories"])
-
-
-def _samples_out(samples: Samples, phi: np.ndarray | None, hand: np.ndarray | None) -> ts.SamplesOut:
-    """The samples as the answer's lists, not validated again (they are ours, and this is the answer's bulk)."""
-    return ts.SamplesOut.model_construct(
-        t=samples.t.tolist(),
-        q=samples.q.tolist(),
-        qd=samples.qd.tolist(),
-        qdd=samples.qdd.tolist(),
-        qddd=samples.qddd.tolist(),
-        phi=None if phi is None else [None if np.isnan(v) else v for v in phi.tolist()],
-        hand_pose=None if hand is None else [pose_out(m) for m in hand],
-    )
 
 
 def _limits(model: ArmModel, spec: ts.JointLimitsSpec) -> KinematicLimits:
@@ -54,16 +42,14 @@ def _over_budget(error: TooLargeError, dof: int, include: Sequence[str], budget:
 
 
 def answer(plan: Plan) -> ts.TrajectoryResponse:
-    """The answer of a plan (the CLI's JSON output too)."""
-    return ts.TrajectoryResponse(
-        duration=plan.duration,
-        waypoint_times=plan.waypoint_times.tolist(),
-        joint_names=plan.model.joint_names,
-        samples=_samples_out(plan.samples, plan.sample_phi, plan.sample_hand),
-        stop_and_go_duration=plan.stop_and_go_duration,
-        minimum_duration=plan.minimum_duration,
-        branch=plan.branch,
-    )
+    """The answer of a plan, from the builder ``swivel plan`` writes its JSON with (so the two agree); not
+    validated again (the values are ours, and the samples are the answer's bulk)."""
+    body = plan_answer(plan)
+    samples = body["samples"]
+    hand = samples["hand_pose"]
+    if hand is not None:
+        samples["hand_pose"] = [PoseOut.model_construct(**pose) for pose in hand]
+    return ts.TrajectoryResponse.model_construct(**{**body, "samples": ts.SamplesOut.model_construct(**samples)})
 
 
 def joint_input(request: ts.JointTrajectoryRequest) -> JointPlanInput:
