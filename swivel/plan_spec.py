@@ -17,7 +17,7 @@ import numpy as np
 
 from swivel.errors import InvalidInputError
 from swivel.kinematics.anatomical_pose import pose_from_hand_vectors
-from swivel.kinematics.model import MAX_ANGLE, ArmModel
+from swivel.kinematics.model import MAX_ANGLE, MAX_LENGTH, ArmModel
 from swivel.kinematics.pose import poses_from_matrices, poses_from_positions_quaternions
 from swivel.kinematics.rotations import FloatArray
 from swivel.models import HUMAN_MODEL_IDS, load_model
@@ -101,9 +101,83 @@ def _joint_vector(value: object, where: str) -> list[float] | None:
     return None if value is None else _vector(value, where, JOINTS)
 
 
+_COUPLED_FIELDS = {"name", "coefficients", "lower", "upper"}
+_JOINT_NUMBERS = {"a": MAX_LENGTH, "alpha": None, "d": MAX_LENGTH, "theta_offset": None, "lower": None, "upper": None}
+
+
+def _string(value: object, where: str, longest: int) -> None:
+    if not isinstance(value, str) or not 1 <= len(value) <= longest:
+        raise _invalid(where, f"expected a string of 1 to {longest} characters, got {_type_name(value)}")
+
+
+def _matrix(value: object, where: str) -> None:
+    pose = _fields(value, where, {"matrix"}, {"matrix"})
+    for r, row in enumerate(_array(pose["matrix"], f"{where}.matrix", 4, 4)):
+        _vector(row, f"{where}.matrix.{r}", 4)
+
+
+def _inline_joint(value: object, where: str) -> None:
+    joint = _fields(value, where, {"name", "velocity", *_JOINT_NUMBERS}, {"name"})
+    _string(joint["name"], f"{where}.name", 64)
+    for key, bound in _JOINT_NUMBERS.items():
+        if joint.get(key) is not None:
+            _number(joint[key], f"{where}.{key}", bound=bound)
+    if joint.get("velocity") is not None:
+        _number(joint["velocity"], f"{where}.velocity", gt=0)
+
+
+def _inline_model(spec: Mapping[str, Any]) -> None:
+    """The structure the endpoints' inline model schema enforces (the registry checks the geometry)."""
+    keys = {"name", "dh_convention", "joints", "coupled_limits", "wrist_region", "base", "tool", "up"}
+    spec = _fields(spec, "model", keys, {"dh_convention", "joints"})
+    if "name" in spec:
+        _string(spec["name"], "model.name", 128)
+    if spec["dh_convention"] not in ("modified", "standard"):
+        raise _invalid("model.dh_convention", f"expected modified or standard, got {spec['dh_convention']!r}")
+    for i, joint in enumerate(_array(spec["joints"], "model.joints", JOINTS, JOINTS)):
+        _inline_joint(joint, f"model.joints.{i}")
+    for i, limit in enumerate(_array(spec.get("coupled_limits") or [], "model.coupled_limits", 0, 8)):
+        where = f"model.coupled_limits.{i}"
+        limit = _fields(limit, where, _COUPLED_FIELDS, _COUPLED_FIELDS)
+        _string(limit["name"], f"{where}.name", 64)
+        _vector(limit["coefficients"], f"{where}.coefficients", JOINTS)
+        _number(limit["lower"], f"{where}.lower", bound=MAX_ANGLE)
+        _number(limit["upper"], f"{where}.upper", bound=MAX_ANGLE)
+    if spec.get("wrist_region") is not None:
+        bounds = {"flexion", "deviation"}
+        region = _fields(spec["wrist_region"], "model.wrist_region", {"name", *bounds}, bounds)
+        if "name" in region:
+            _string(region["name"], "model.wrist_region.name", 64)
+        for key in ("flexion", "deviation"):
+            _vector(region[key], f"model.wrist_region.{key}", 2)
+    for key in ("base", "tool"):
+        if spec.get(key) is not None:
+            _matrix(spec[key], f"model.{key}")
+    if spec.get("up") is not None:
+        _vector(spec["up"], "model.up", 3)
+
+
+def _builtin_override(spec: Mapping[str, Any]) -> None:
+    spec = _fields(spec, "model", {"id", "height", "lengths", "limits"}, {"id"})
+    _string(spec["id"], "model.id", 1_000)
+    if spec.get("height") is not None:
+        _number(spec["height"], "model.height", gt=0)
+    if spec.get("lengths") is not None:
+        lengths = _fields(spec["lengths"], "model.lengths", {"upper_arm", "forearm", "hand"})
+        for key, value in lengths.items():
+            if value is not None:
+                _number(value, f"model.lengths.{key}", gt=0)
+    if spec.get("limits") is not None:
+        for i, pair in enumerate(_array(spec["limits"], "model.limits", JOINTS, JOINTS)):
+            _vector(pair, f"model.limits.{i}", 2)
+
+
 def _model(value: object) -> ArmModel:
-    """The model of a built-in id, a built-in with overrides or an inline definition (the registry checks it)."""
-    if not isinstance(value, str | dict):
+    """The model of a built-in id, a built-in with overrides or an inline definition: its structure checked as
+    the endpoints' schemas check it, its geometry by the registry."""
+    if isinstance(value, dict):
+        (_inline_model if "joints" in value else _builtin_override)(value)
+    elif not isinstance(value, str):
         raise _invalid("model", f"expected a model id or an object, got {_type_name(value)}")
     try:
         return load_model(value)

@@ -33,12 +33,51 @@ def _assert_same_input(ours, theirs):
                 np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
         elif isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
             np.testing.assert_array_equal(a, b)
+        elif field.name == "model" and a is not b:  # an inline model: the route's spec has its defaults filled in
+            assert (a.name, a.dh_convention, a.joints, a.coupled_limits) == (
+                b.name,
+                b.dh_convention,
+                b.joints,
+                b.coupled_limits,
+            )
+            for part in ("base", "tool", "up"):
+                np.testing.assert_array_equal(getattr(a, part), getattr(b, part))
         else:
             assert a == b, field.name
 
 
+def _inline_iiwa():
+    """The iiwa 14 as an inline definition, with every optional part of one."""
+    model = load_model("kuka-iiwa14")
+    joints = [
+        {
+            "name": j.name,
+            "a": j.a,
+            "alpha": j.alpha,
+            "d": j.d,
+            "lower": j.lower,
+            "upper": j.upper,
+            "velocity": j.velocity,
+        }
+        for j in model.joints
+    ]
+    coupled = [{"name": "sum13", "coefficients": [1, 0, 1, 0, 0, 0, 0], "lower": -3.0, "upper": 3.0}]
+    return {
+        "name": "iiwa inline",
+        "dh_convention": model.dh_convention,
+        "joints": joints,
+        "coupled_limits": coupled,
+        "base": {"matrix": model.base.tolist()},
+        "tool": {"matrix": model.tool.tolist()},
+        "up": model.up.tolist(),
+    }
+
+
 def _specs():
     bodies = [("joint", _example(ts.JointTrajectoryRequest)), ("cartesian", _example(ts.CartesianTrajectoryRequest))]
+    bodies.append(("joint", {**_example(ts.JointTrajectoryRequest), "model": _inline_iiwa()}))
+    override = {"id": "human-arm-left", "height": 1.62}
+    bodies.append(("cartesian", {**_example(ts.CartesianTrajectoryRequest), "model": override}))
     for path in sorted(EXAMPLES.glob("*.json")):
         spec = json.loads(path.read_text())
         bodies.append((spec.pop("type"), spec))
