@@ -11,13 +11,15 @@ from swivel.kinematics.rotations import FloatArray, matrix_to_quaternion
 from swivel.plan import Plan
 
 
-def pose_answer(matrix: FloatArray) -> dict[str, list[Any]]:
-    """A 4x4 ``transform_hand_to_world`` as its matrix, position [m] and quaternion [w, x, y, z]."""
-    return {
-        "matrix": matrix.tolist(),
-        "position": matrix[:3, 3].tolist(),
-        "quaternion": matrix_to_quaternion(matrix[:3, :3]).tolist(),
-    }
+def pose_answers(matrices: FloatArray) -> list[dict[str, list[Any]]]:
+    """4x4 ``transform_hand_to_world`` (N, 4, 4) as their matrix, position [m] and quaternion [w, x, y, z]
+    (converted in one batch: the answer's bulk when hand poses are included)."""
+    quaternions = matrix_to_quaternion(matrices[:, :3, :3]).tolist()
+    positions = matrices[:, :3, 3].tolist()
+    return [
+        {"matrix": m, "position": p, "quaternion": q}
+        for m, p, q in zip(matrices.tolist(), positions, quaternions, strict=True)
+    ]
 
 
 def samples_answer(plan: Plan) -> dict[str, Any]:
@@ -31,7 +33,7 @@ def samples_answer(plan: Plan) -> dict[str, Any]:
         "qdd": samples.qdd.tolist(),
         "qddd": samples.qddd.tolist(),
         "phi": None if phi is None else [None if np.isnan(v) else v for v in phi.tolist()],
-        "hand_pose": None if hand is None else [pose_answer(m) for m in hand],
+        "hand_pose": None if hand is None else pose_answers(hand),
     }
 
 
