@@ -158,3 +158,20 @@ def test_plan_cli_imports_the_use_case_not_the_routes_for_planning():
     command = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "cmd_plan")
     planned_with = {n.module for n in ast.walk(command) if isinstance(n, ast.ImportFrom)}
     assert "swivel.plan" in planned_with  # loaded when the command runs, so `swivel --help` stays fast
+
+
+def test_plan_loads_no_http_layer(tmp_path):
+    # A fresh interpreter: planning from a spec loads neither the HTTP API nor its validation library.
+    import subprocess
+    import sys
+
+    _, path = _plan_spec(tmp_path)
+    code = (
+        "import sys; from swivel.cli import main; "
+        f"sys.argv = ['swivel', 'plan', {str(path)!r}, '-o', {str(tmp_path / 'out.csv')!r}]; main(); "
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('fastapi', 'pydantic', 'starlette') "
+        "or m.startswith('swivel.api')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=300)
+    assert out.stdout.strip() == "[]", out.stdout
+    assert (tmp_path / "out.csv").read_text().startswith("time,")
