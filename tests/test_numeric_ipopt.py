@@ -177,6 +177,9 @@ def test_deadline_honoured():
     chain = chain_from_model(model)
     pose = np.eye(4)
     pose[:3, 3] = [1.5, 0.0, 0.5]  # out of reach: every start runs to its limit
+    # The chain's NLP is built once (~0.1 s of CasADi, cached per chain) before any start can run; the deadline
+    # bounds the search, so the first call builds it and the second is timed.
+    solve_ipopt(chain, pose, IpoptIKInput(starts=1, max_time=0.03))
     start = time.monotonic()
     result = solve_ipopt(chain, pose, IpoptIKInput(starts=50, max_time=0.03))
     assert time.monotonic() - start < 0.15
