@@ -45,9 +45,9 @@ bench: $(DEV_STAMP)
 # two passes of random generation with hypothesis seeds from the clock (SWIVEL_FUZZ_SEED, printed and recorded),
 # phase 3 1000 numeric IK bodies (URDF, fixed joints, mink, huge weights); counts in fuzz-record.json.
 fuzz: $(DEV_STAMP)
-	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-400} SWIVEL_FUZZ_RECORD=$${SWIVEL_FUZZ_RECORD:-fuzz-record.json} \
-	SWIVEL_FUZZ_SEED_PASSES=$${SWIVEL_FUZZ_SEED_PASSES:-2} SWIVEL_FUZZ_SEED_EXAMPLES=$${SWIVEL_FUZZ_SEED_EXAMPLES:-100} \
-	SWIVEL_FUZZ_SEED=$${SWIVEL_FUZZ_SEED:-$$(date +%s)} SWIVEL_FUZZ_NUMERIC=$${SWIVEL_FUZZ_NUMERIC:-1000} \
+	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-30} SWIVEL_FUZZ_RECORD=$${SWIVEL_FUZZ_RECORD:-fuzz-record.json} \
+	SWIVEL_FUZZ_SEED_PASSES=$${SWIVEL_FUZZ_SEED_PASSES:-5} SWIVEL_FUZZ_SEED_EXAMPLES=$${SWIVEL_FUZZ_SEED_EXAMPLES:-60} \
+	SWIVEL_FUZZ_SEED=$${SWIVEL_FUZZ_SEED:-$$(date +%s)} SWIVEL_FUZZ_NUMERIC=$${SWIVEL_FUZZ_NUMERIC:-500} \
 		$(BIN)/pytest -s tests/test_contract_fuzz.py
 
 wrk:

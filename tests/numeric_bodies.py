@@ -75,27 +75,35 @@ def urdf_text(kinds: list[str], fixed_after: list[bool], rng: np.random.Generato
     return f'<robot name="fuzz">{"".join(links)}{"".join(joints)}</robot>', link
 
 
+def _chance(draw: st.DrawFn, probability: float) -> bool:
+    """True with ``probability``, as drawn (hypothesis favours 0 and the first choice: ``integers(0, 9) == 0`` or
+    ``sampled_from`` would pick the rare case far more often than its share)."""
+    return bool(np.random.default_rng(draw(st.integers(0, 2**32 - 1))).random() < probability)
+
+
 @st.composite
-def limit_kinds(draw: st.DrawFn, count: int, continuous: bool = True) -> list[str]:
-    """``count`` joints' limit kinds; one in five lists has one refused kind (1e308 or lower > upper)."""
-    good = GOOD_KINDS if continuous else GOOD_KINDS[:-1]
+def limit_kinds(draw: st.DrawFn, count: int, continuous: bool = True, wide: bool = True) -> list[str]:
+    """``count`` joints' limit kinds; one in eight lists has one refused kind (1e308 or lower > upper)."""
+    good = tuple(kind for kind in GOOD_KINDS if (continuous or kind != "continuous") and (wide or kind != "wide"))
     kinds = draw(st.lists(st.sampled_from(good), min_size=count, max_size=count))
-    if draw(st.integers(0, 4)) == 0:
+    if _chance(draw, 1 / 8):
         kinds[draw(st.integers(0, count - 1))] = draw(st.sampled_from(BAD_KINDS))
     return kinds
 
 
 @st.composite
-def model_refs(draw: st.DrawFn) -> tuple[Any, int]:
-    """A request's ``model`` and its joint count (7 for DH models)."""
+def model_refs(draw: st.DrawFn) -> tuple[Any, int, bool]:
+    """A request's ``model``, its joint count (7 for DH models) and whether it is SRS (the built-ins)."""
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     source = draw(st.sampled_from(["id", "override", "override", "inline", "urdf", "urdf", "urdf"]))
     if source == "id":
-        return draw(st.sampled_from(BUILTIN_IDS)), 7
+        return draw(st.sampled_from(BUILTIN_IDS)), 7, True
     if source == "override":
-        kinds = draw(limit_kinds(7, continuous=False))
+        model_id = draw(st.sampled_from(BUILTIN_IDS))
+        # a human arm's coupled shoulder limit needs its three shoulder joints within a turn: no wide limits there
+        kinds = draw(limit_kinds(7, continuous=False, wide=not model_id.startswith("human")))
         limits = [list(_limit(kind, rng) or ()) for kind in kinds]
-        return {"id": draw(st.sampled_from(BUILTIN_IDS)), "limits": limits}, 7
+        return {"id": model_id, "limits": limits}, 7, True
     if source == "inline":
         joints = []
         for i, kind in enumerate(draw(limit_kinds(7))):
@@ -108,12 +116,12 @@ def model_refs(draw: st.DrawFn) -> tuple[Any, int]:
             if limit is not None:
                 joint |= {"lower": limit[0], "upper": limit[1]}
             joints.append(joint)
-        return {"dh_convention": draw(st.sampled_from(["modified", "standard"])), "joints": joints}, 7
-    count = draw(st.sampled_from([5, 6, 7, 7, 7, 7, 8, 9, 10, 11]))  # 6 to 10 revolute joints are served
+        return {"dh_convention": draw(st.sampled_from(["modified", "standard"])), "joints": joints}, 7, False
+    count = int(rng.choice([5, 6, 7, 7, 7, 7, 8, 9, 10, 11]))  # 6 to 10 revolute joints are served
     kinds = draw(limit_kinds(count))
     fixed_after = draw(st.lists(st.booleans(), min_size=count, max_size=count))
     urdf, tip = urdf_text(kinds, fixed_after, rng)
-    return {"urdf": urdf, "base_link": "l0", "tip_link": f"l{tip}"}, count
+    return {"urdf": urdf, "base_link": "l0", "tip_link": f"l{tip}"}, count, False
 
 
 def _reached_pose(model: Any, rng: np.random.Generator) -> dict[str, Any] | None:
@@ -137,39 +145,79 @@ def _random_pose(rng: np.random.Generator) -> dict[str, list[float]]:
     }
 
 
+#: The deliberate mistakes, one per refused body: an IPOPT-only option with mink, phi and phi_interval together,
+#: a swivel angle on a chain that is not SRS, a reference weight without q0, a q0 of the wrong size.
+MISTAKES = ("mink-phi", "mink-all", "mink-axis", "phi-and-interval", "phi-not-srs", "reference-no-q0", "q0-size")
+
+
+def _axis_tolerance(draw: st.DrawFn) -> dict[str, Any]:
+    bound = st.one_of(st.none(), st.floats(1e-9, 4.0))
+    return {
+        "position": draw(st.lists(bound, min_size=3, max_size=3)),
+        "orientation": draw(st.lists(bound, min_size=3, max_size=3)),
+        "frame": draw(st.sampled_from(["target", "world"])),
+    }
+
+
+def _ipopt_options(draw: st.DrawFn, srs: bool) -> dict[str, Any]:
+    """IPOPT's own options, consistent: one swivel target at most (phi or an interval, on SRS chains only)."""
+    options: dict[str, Any] = {}
+    swivel = draw(st.sampled_from(["none", "none", "phi", "interval"])) if srs else "none"
+    if swivel == "phi":
+        options["phi"] = draw(small_float)
+    elif swivel == "interval":
+        options["phi_interval"] = sorted(draw(st.lists(small_float, min_size=2, max_size=2)))
+    if draw(st.integers(0, 3)) == 0:
+        options["axis_tolerance"] = _axis_tolerance(draw)
+    options["starts"] = draw(st.integers(1, 6))
+    options["all"] = draw(st.booleans())
+    options["seed"] = draw(st.integers(0, 2**32 - 1))
+    return options
+
+
+def _with_mistake(draw: st.DrawFn, body: dict[str, Any], dof: int) -> dict[str, Any]:
+    """``body`` with one deliberate mistake (MISTAKES), refused with a 422."""
+    mistake = MISTAKES[int(np.random.default_rng(draw(st.integers(0, 2**32 - 1))).integers(len(MISTAKES)))]
+    phi = draw(small_float)
+    changes: dict[str, Any] = {
+        "mink-phi": {"method": "mink", "phi": phi},
+        "mink-all": {"method": "mink", "all": True},
+        "mink-axis": {"method": "mink", "axis_tolerance": _axis_tolerance(draw)},
+        "phi-and-interval": {"method": "ipopt", "phi": phi, "phi_interval": [phi - 0.5, phi + 0.5]},
+        "phi-not-srs": {"method": "ipopt", "phi": phi} if isinstance(body["model"], dict) else {},
+        "reference-no-q0": {"weights": {**body.get("weights", {}), "reference": 1.0}},
+        "q0-size": {"q0": [0.1] * (dof + 1)},
+    }[mistake]
+    body = body | changes
+    if mistake == "reference-no-q0":
+        body.pop("q0", None)
+    if mistake == "phi-not-srs" and changes:
+        body.pop("phi_interval", None)
+    return body
+
+
 @st.composite
 def numeric_bodies(draw: st.DrawFn) -> dict[str, Any]:
-    """A ``/v1/ik/numeric`` body: mostly valid, with the edge values above (some refused with a 4xx)."""
-    model, dof = draw(model_refs())
+    """A ``/v1/ik/numeric`` body: valid options for its method and model (the solver is reached unless the model
+    has a refused limit), with the edge values above; one body in ten has one deliberate mistake (a 422)."""
+    model, dof, srs = draw(model_refs())
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     pose = _reached_pose(model, rng) if draw(st.booleans()) else None
+    method = draw(st.sampled_from(["ipopt", "mink"]))
     body: dict[str, Any] = {
         "model": model,
         "pose": pose or _random_pose(rng),
-        "method": draw(st.sampled_from(["ipopt", "mink"])),
+        "method": method,
         "max_time": draw(st.floats(0.02, 0.3)),
     }
     if draw(st.booleans()):
-        keys = draw(st.sets(st.sampled_from(["position", "orientation", "reference", "margin", "posture"])))
-        body["weights"] = {key: draw(weight) for key in keys}
+        value = st.one_of(*[small_float] * 9, st.sampled_from([1e300, -1e300]))
+        body["q0"] = draw(st.lists(value, min_size=dof, max_size=dof))
+    if draw(st.booleans()):
+        names = ["position", "orientation", "margin", "posture"] + (["reference"] if "q0" in body else [])
+        body["weights"] = {key: draw(weight) for key in draw(st.sets(st.sampled_from(names)))}
     if draw(st.booleans()):
         body["tolerance"] = {"position": draw(st.floats(1e-9, 0.1)), "orientation": draw(st.floats(1e-9, 1.0))}
-    if draw(st.booleans()):
-        length = draw(st.sampled_from([dof] * 9 + [dof + 1]))
-        value = st.one_of(*[small_float] * 9, st.sampled_from([1e300, -1e300]))
-        body["q0"] = draw(st.lists(value, min_size=length, max_size=length))
-    if draw(st.integers(0, 3)) == 0:
-        body["phi"] = draw(small_float)
-    if draw(st.integers(0, 3)) == 0:
-        body["phi_interval"] = sorted(draw(st.lists(small_float, min_size=2, max_size=2)))
-    if draw(st.integers(0, 3)) == 0:
-        bound = st.one_of(st.none(), st.floats(1e-9, 4.0))
-        body["axis_tolerance"] = {
-            "position": draw(st.lists(bound, min_size=3, max_size=3)),
-            "orientation": draw(st.lists(bound, min_size=3, max_size=3)),
-            "frame": draw(st.sampled_from(["target", "world"])),
-        }
-    body["starts"] = draw(st.integers(1, 6))
-    body["all"] = draw(st.booleans())
-    body["seed"] = draw(st.integers(0, 2**32 - 1))
-    return body
+    if method == "ipopt":
+        body |= _ipopt_options(draw, srs)
+    return _with_mistake(draw, body, dof) if _chance(draw, 1 / 10) else body

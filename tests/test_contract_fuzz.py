@@ -72,8 +72,10 @@ schema = _schema()
 #: fuzz``) with the server's own count (its /metrics request counter before and after): the number of requests
 #: sent and that none was a 5xx are visible, not only implied by a passing test.
 COUNTS: collections.Counter[tuple[str, str, int]] = collections.Counter()
-#: Phase 3's answers by status and problem type (or "ok").
+#: Phase 3's answers by status and problem type (or "ok"), and by method and chain kind (built-in id, override,
+#: inline DH, URDF) with the outcome: which solver and chain each answer came from.
 NUMERIC_OUTCOMES: collections.Counter[str] = collections.Counter()
+NUMERIC_BY_CHAIN: collections.Counter[str] = collections.Counter()
 
 
 def _server_counts(client) -> collections.Counter[tuple[str, str, int]]:  # type: ignore[no-untyped-def]
@@ -95,9 +97,63 @@ def _summary(counts: collections.Counter[tuple[str, str, int]]) -> tuple[int, di
     return sum(counts.values()), dict(sorted(by_status.items()))
 
 
+def _by_phase() -> tuple[dict[str, collections.Counter[int]], dict[str, dict[str, int]]]:
+    phases: dict[str, collections.Counter[int]] = collections.defaultdict(collections.Counter)
+    per_operation: dict[str, dict[str, int]] = collections.defaultdict(dict)
+    for (phase, operation, status), n in sorted(COUNTS.items()):
+        phases[phase][status] += n
+        per_operation[operation][str(status)] = per_operation[operation].get(str(status), 0) + n
+    return phases, per_operation
+
+
+def _write_record(wall: float, served: collections.Counter[tuple[str, str, int]] | None = None) -> None:
+    """SWIVEL_FUZZ_RECORD: the client's counts so far (rewritten after every test, so a stopped run leaves its
+    numbers, ``"complete": false``), and at the end of the module the server's counts too (``"complete": true``)."""
+    record = os.environ.get("SWIVEL_FUZZ_RECORD")
+    if not record:
+        return
+    total, statuses = _summary(COUNTS)
+    phases, per_operation = _by_phase()
+    body: dict[str, object] = {
+        "complete": served is not None,
+        "settings": {
+            "examples": EXAMPLES,
+            "seed": SEED,
+            "seed_passes": SEED_PASSES,
+            "seed_examples": SEED_EXAMPLES,
+            "numeric_examples": NUMERIC_EXAMPLES,
+        },
+        "wall_seconds": round(wall, 1),
+        "requests": total,
+        "statuses": statuses,
+        "phases": {phase: dict(sorted(counts.items())) for phase, counts in sorted(phases.items())},
+        "operations": per_operation,
+        "numeric_outcomes": dict(NUMERIC_OUTCOMES.most_common()),
+        "numeric_by_method_and_chain": dict(sorted(NUMERIC_BY_CHAIN.items())),
+    }
+    if served is not None:
+        served_total, served_statuses = _summary(served)
+        body["server"] = {
+            "requests": served_total,
+            "statuses": served_statuses,
+            "routes": {f"{m} {r} {s}": n for (m, r, s), n in sorted(served.items())},
+        }
+    Path(record).write_text(json.dumps(body, indent=1) + "\n")
+
+
+_STARTED = [time.monotonic()]
+
+
+@pytest.fixture(autouse=True)
+def _record_after_each_test():  # type: ignore[no-untyped-def]
+    yield
+    _write_record(time.monotonic() - _STARTED[0])
+
+
 @pytest.fixture(scope="module", autouse=True)
 def _record_counts(client):  # type: ignore[no-untyped-def]
-    before, started = _server_counts(client), time.monotonic()
+    before = _server_counts(client)
+    started = _STARTED[0] = time.monotonic()
     yield
     wall = time.monotonic() - started
     served = _server_counts(client)
@@ -106,39 +162,13 @@ def _record_counts(client):  # type: ignore[no-untyped-def]
     served = collections.Counter({key: n for key, n in served.items() if n > 0})
     total, statuses = _summary(COUNTS)
     served_total, served_statuses = _summary(served)
-    phases = collections.defaultdict(collections.Counter)
-    per_operation: dict[str, dict[str, int]] = collections.defaultdict(dict)
-    for (phase, operation, status), n in sorted(COUNTS.items()):
-        phases[phase][status] += n
-        per_operation[operation][str(status)] = per_operation[operation].get(str(status), 0) + n
     print(f"\nschemathesis + numeric fuzz: {total} requests in {wall:.0f} s, statuses {statuses}")
-    for phase, counts in sorted(phases.items()):
+    for phase, counts in sorted(_by_phase()[0].items()):
         print(f"  {phase}: {sum(counts.values())} requests, statuses {dict(sorted(counts.items()))}")
     print(f"  numeric outcomes: {dict(NUMERIC_OUTCOMES.most_common())}")
+    print(f"  numeric by method and chain: {dict(sorted(NUMERIC_BY_CHAIN.items()))}")
     print(f"  the server counted {served_total} requests, statuses {served_statuses}")
-    record = os.environ.get("SWIVEL_FUZZ_RECORD")
-    if record:
-        body = {
-            "settings": {
-                "examples": EXAMPLES,
-                "seed": SEED,
-                "seed_passes": SEED_PASSES,
-                "seed_examples": SEED_EXAMPLES,
-                "numeric_examples": NUMERIC_EXAMPLES,
-            },
-            "wall_seconds": round(wall, 1),
-            "requests": total,
-            "statuses": statuses,
-            "phases": {phase: dict(sorted(counts.items())) for phase, counts in sorted(phases.items())},
-            "operations": per_operation,
-            "numeric_outcomes": dict(NUMERIC_OUTCOMES.most_common()),
-            "server": {
-                "requests": served_total,
-                "statuses": served_statuses,
-                "routes": {f"{m} {r} {s}": n for (m, r, s), n in sorted(served.items())},
-            },
-        }
-        Path(record).write_text(json.dumps(body, indent=1) + "\n")
+    _write_record(wall, served)
     # Every request counted here reached the server and was answered (its access counter says the same).
     assert (served_total, served_statuses) == (total, statuses)
 
@@ -190,6 +220,13 @@ for _i in range(SEED_PASSES):
     globals()[f"test_every_operation_with_seed_{SEED + _i}"] = _seeded_pass(SEED + _i)
 
 
+def _chain_kind(model: object) -> str:
+    if isinstance(model, str):
+        return "id"
+    assert isinstance(model, dict)
+    return "urdf" if "urdf" in model else "override" if "id" in model else "inline-dh"
+
+
 @seed(SEED)
 @settings(max_examples=NUMERIC_EXAMPLES, deadline=None, database=None, suppress_health_check=list(HealthCheck))
 @given(body=numeric_bodies())
@@ -199,6 +236,7 @@ def test_numeric_ik_over_urdf_mink_and_edge_options_never_answers_5xx(body, clie
     COUNTS[("3 numeric bodies", "POST /v1/ik/numeric", response.status_code)] += 1
     outcome = "ok" if response.status_code == 200 else response.json().get("type", "?").removeprefix("/problems/")
     NUMERIC_OUTCOMES[f"{response.status_code} {outcome}"] += 1
+    NUMERIC_BY_CHAIN[f"{body['method']} {_chain_kind(body['model'])} {response.status_code} {outcome}"] += 1
     assert response.status_code < 500, response.text
     if response.status_code == 200:
         answer = NumericIKResponse.model_validate(response.json())
