@@ -40,10 +40,10 @@ test: lint chromium
 bench: $(DEV_STAMP)
 	$(BIN)/python -m benchmarks
 
-# The schemathesis contract run of `make test`, with many more examples per operation (a few minutes).
-# The long contract fuzz: phase 1 fixed (explicit examples, coverage cases, 400 generated per operation), phase 2
-# two passes of random generation with hypothesis seeds from the clock (SWIVEL_FUZZ_SEED, printed and recorded),
-# phase 3 1000 numeric IK bodies (URDF, fixed joints, mink, huge weights); counts in fuzz-record.json.
+# The long contract fuzz (~14,000 requests, 10-15 min): phase 1 fixed (explicit examples, coverage cases, 30
+# generated per operation: the coverage cases dominate), phase 2 five passes of 60 random cases per operation with
+# hypothesis seeds from the clock (SWIVEL_FUZZ_SEED, printed and recorded), phase 3 500 numeric IK bodies (URDF,
+# fixed joints, mink, huge weights); counts in fuzz-record.json, rewritten after every test.
 fuzz: $(DEV_STAMP)
 	SWIVEL_FUZZ_EXAMPLES=$${SWIVEL_FUZZ_EXAMPLES:-30} SWIVEL_FUZZ_RECORD=$${SWIVEL_FUZZ_RECORD:-fuzz-record.json} \
 	SWIVEL_FUZZ_SEED_PASSES=$${SWIVEL_FUZZ_SEED_PASSES:-5} SWIVEL_FUZZ_SEED_EXAMPLES=$${SWIVEL_FUZZ_SEED_EXAMPLES:-60} \
