@@ -360,3 +360,10 @@ def test_a_mounted_app_still_guards_its_v1_routes(tmp_path):
     finally:
         process.terminate()
         process.wait(timeout=15)
+
+
+def test_requests_answered_by_the_workers_carry_their_route_in_the_metrics(client):
+    # the offloaded routes run in worker processes; the access log and the metrics still name their route
+    client.post("/v1/trajectories/joint", json={"model": "kuka-iiwa14", "waypoints": [[0.0] * 7, [0.1] * 7]})
+    metrics = client.get("/metrics").text
+    assert 'route="/v1/trajectories/joint",status="422"' in metrics

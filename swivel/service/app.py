@@ -118,7 +118,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.add_middleware(
             FastLane, routes=router.routes, paths=FAST_LANE_PATHS, app_dependencies=app.router.dependencies
         )
-    app.add_middleware(OffloadMiddleware, state=app.state, routes=app.routes)  # inside the deadline: it stops them
+    app.add_middleware(OffloadMiddleware, state=app.state)  # inside the deadline: it stops them
     app.add_middleware(DeadlineMiddleware, timeout=settings.request_timeout)
     app.add_middleware(probes.ReadinessGate, state=app.state)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)

@@ -13,12 +13,10 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
-from collections.abc import Iterable
-from typing import Any
+from typing import Any, NamedTuple
 
 from starlette.exceptions import HTTPException
 from starlette.requests import ClientDisconnect, Request
-from starlette.routing import BaseRoute
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from swivel.api.problems import problem_response
@@ -38,12 +36,17 @@ OFFLOADED = {
 POLL = 0.02
 
 
+class OffloadedRoute(NamedTuple):
+    """What the access log and the metrics read from ``scope["route"]`` for a request answered by a worker."""
+
+    path: str
+
+
 class OffloadMiddleware:
     """Sends POSTs to :data:`OFFLOADED` paths to ``app.state.workers`` (a :class:`WorkerPool`)."""
 
-    def __init__(self, app: ASGIApp, state: Any, routes: Iterable[BaseRoute]) -> None:
+    def __init__(self, app: ASGIApp, state: Any) -> None:
         self.app, self.state = app, state
-        self.routes = {getattr(r, "path", None): r for r in routes if getattr(r, "path", None) in OFFLOADED}
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         pool: WorkerPool | None = getattr(self.state, "workers", None)
@@ -51,7 +54,9 @@ class OffloadMiddleware:
         if pool is None or path not in OFFLOADED or scope["method"] != "POST":
             await self.app(scope, receive, send)
             return
-        scope["route"] = self.routes.get(path)  # the metrics' route label
+        # the access log's and the metrics' route label: the router never sees these requests (their routes run
+        # in the workers), and each offloaded path is its own template
+        scope["route"] = OffloadedRoute(path)
         request = Request(scope, receive)
         try:
             body = await request.body()
