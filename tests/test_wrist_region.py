@@ -248,3 +248,12 @@ def test_the_numpy_predicate_agrees_with_the_compiled_margin(wrist, tolerance, m
     margin = float(region_margins(model, q))
     if abs(margin + tolerance) > 1e-9:  # away from the boundary, where round-off may decide either way
         assert bool(region_within(model, q, tolerance)) == (margin >= -tolerance)
+
+
+def test_the_model_answer_lists_the_wrist_region(client):
+    left = client.get("/v1/models/human-arm-left").json()["wrist_region"]
+    assert left["name"] == "wrist_region"
+    np.testing.assert_allclose(np.degrees(left["flexion"]), [-EXT, FLEX], atol=1e-9)
+    np.testing.assert_allclose(np.degrees(left["deviation"]), [-RADIAL, ULNAR], atol=1e-9)
+    assert client.get("/v1/models/human-arm-right").json()["wrist_region"] == left  # the same anatomical angles
+    assert client.get("/v1/models/kuka-iiwa14").json()["wrist_region"] is None

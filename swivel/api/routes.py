@@ -162,6 +162,13 @@ def get_model(model_id: str) -> schemas.ModelDetail:
             schemas.CoupledLimitOut(name=c.name, coefficients=list(c.coefficients), lower=c.lower, upper=c.upper)
             for c in model.coupled_limits
         ],
+        wrist_region=None
+        if (region := model.wrist_region) is None
+        else schemas.WristRegionOut(
+            name=region.name,
+            flexion=(region.flexion_lower, region.flexion_upper),
+            deviation=(region.deviation_lower, region.deviation_upper),
+        ),
     )
 
 

@@ -284,10 +284,19 @@ class CoupledLimitOut(BaseModel):
     upper: float = Field(description="[rad]")
 
 
+class WristRegionOut(BaseModel):
+    name: str
+    flexion: tuple[float, float] = Field(description="q6 bounds on its axis [rad] (extension, flexion)")
+    deviation: tuple[float, float] = Field(description="q7 bounds on its axis [rad] (radial, ulnar)")
+
+
 class ModelDetail(ModelSummary):
     dh_convention: Literal["modified", "standard"]
     joints: list[JointOut]
     coupled_limits: list[CoupledLimitOut] = Field(description="limits on linear combinations of joints")
+    wrist_region: WristRegionOut | None = Field(
+        None, description="the region of the wrist's tilt (quarter-ellipse cones), besides the boxes of q6 and q7"
+    )
     base: list[list[float]] = Field(description="transform_chain_base_to_world")
     tool: list[list[float]] = Field(description="transform_hand_to_last_DH_frame")
     up: list[float]
