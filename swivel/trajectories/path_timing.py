@@ -153,6 +153,20 @@ def conservative_timing(path: PathDerivatives, limits: KinematicLimits, speed: f
     return PathTiming(starts, state, segment.jerk[0][keep])
 
 
+def _squared_speed_caps(
+    path: PathDerivatives, limits: KinematicLimits, speed: float | None, s_nodes: FloatArray, p1: FloatArray
+) -> FloatArray:
+    """Upper bounds of x = sd^2 at the nodes: every joint's velocity limit over the largest |q'| near the node,
+    the hand speed over |p'|; 0 at both ends (at rest)."""
+    with np.errstate(divide="ignore"):
+        top = np.min((limits.velocity / _envelope(path.s, np.abs(path.d1), s_nodes)) ** 2, axis=1)
+        if speed is not None:
+            top = np.minimum(top, (speed / np.linalg.norm(p1, axis=1)) ** 2)
+    top = np.minimum(top, 1e12)
+    top[[0, -1]] = 0.0
+    return np.asarray(top)
+
+
 def _node_profile(
     path: PathDerivatives,
     limits: KinematicLimits,
@@ -176,12 +190,7 @@ def _node_profile(
     d1, d2, _, p1, p2 = path.at(s_nodes)
     m1, m2, m3, _, _ = path.at(middle)
     count, width = nodes + 1, 2 * (nodes + 1)
-    with np.errstate(divide="ignore"):
-        top = np.min((limits.velocity / _envelope(path.s, np.abs(path.d1), s_nodes)) ** 2, axis=1)
-        if speed is not None:
-            top = np.minimum(top, (speed / np.linalg.norm(p1, axis=1)) ** 2)
-    top = np.minimum(top, 1e12)
-    top[[0, -1]] = 0.0
+    top = _squared_speed_caps(path, limits, speed, s_nodes, p1)
     x_of, a_of = np.arange(count), count + np.arange(count)  # variable columns
     equality, blocks, bounds = _static_rows(d1, d2, p1, p2, limits, hand_acceleration, step, x_of, a_of)
     objective = np.concatenate([-np.ones(count), np.zeros(count)])

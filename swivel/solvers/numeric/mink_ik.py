@@ -174,6 +174,43 @@ def solve_mink(
     posture = mink.PostureTask(model, cost=spec.posture_weight / scale) if spec.posture_weight > 0 else None
     if posture is not None:
         posture.set_target(q)
+    q, status, iterations, (position, orientation) = _iterate(
+        chain, configuration, q, (frame, posture), target, spec, started, deadline
+    )
+    solution = NumericSolution(
+        q=q,
+        within_limits=bool(np.all((q >= chain.lower) & (q <= chain.upper))),
+        position_error=position,
+        orientation_error=orientation,
+        phi=_phi(chain, q),
+        status=status,
+        iterations=iterations,
+        start=start_kind,
+        success=status == "converged",
+    )
+    return NumericIKResult(
+        method="mink",
+        solutions=(solution,) if solution.success else (),
+        best=solution,
+        starts_tried=1,
+        deadline_exceeded=status == "deadline",
+        elapsed=time.monotonic() - started,
+    )
+
+
+def _iterate(
+    chain: Chain,
+    configuration: mink.Configuration,
+    q: FloatArray,
+    tasks: tuple[mink.FrameTask, mink.PostureTask | None],
+    target: FloatArray,
+    spec: MinkIKInput,
+    started: float,
+    deadline: Deadline | None,
+) -> tuple[FloatArray, str, int, tuple[float, float]]:
+    """Differential-IK steps until converged, out of steps or time, stalled or a QP fails: (q, status,
+    iterations, (position error [m], orientation error [rad]))."""
+    frame, posture = tasks
     position_only = spec.orientation_weight == 0
 
     def errors(q: FloatArray) -> tuple[float, float]:
@@ -194,11 +231,11 @@ def solve_mink(
             break
         check(deadline)
         combined = position + (0.0 if position_only else orientation)
-        tasks: list[mink.Task] = [frame]
+        active: list[mink.Task] = [frame]
         if posture is not None and combined > POSTURE_OFF_BELOW:
-            tasks.append(posture)
+            active.append(posture)
         try:
-            q = _step(chain, configuration, tasks, spec.dt)
+            q = _step(chain, configuration, active, spec.dt)
         except NotConvergedError:
             status = "qp_failed"
             break
@@ -214,25 +251,7 @@ def solve_mink(
             break
     else:
         status = "converged"
-    solution = NumericSolution(
-        q=q,
-        within_limits=bool(np.all((q >= chain.lower) & (q <= chain.upper))),
-        position_error=position,
-        orientation_error=orientation,
-        phi=_phi(chain, q),
-        status=status,
-        iterations=iterations,
-        start=start_kind,
-        success=status == "converged",
-    )
-    return NumericIKResult(
-        method="mink",
-        solutions=(solution,) if solution.success else (),
-        best=solution,
-        starts_tried=1,
-        deadline_exceeded=status == "deadline",
-        elapsed=time.monotonic() - started,
-    )
+    return q, status, iterations, (position, orientation)
 
 
 def _phi(chain: Chain, q: FloatArray) -> float | None:
